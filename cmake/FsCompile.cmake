@@ -1,0 +1,21 @@
+# Warnings and sanitizers for every target of the project.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+if(FS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# fs_library(NAME SOURCES... [DEPS ...]): a static library of the project with include/ on its path.
+function(fs_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_link_libraries(${name} PUBLIC fs_common ${ARG_DEPS})
+endfunction()
+
+# fs_app(NAME SOURCE DEPS...): a thin main in src/apps/, built only when its source exists.
+function(fs_app name source)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE fs_common ${ARGN})
+  endif()
+endfunction()

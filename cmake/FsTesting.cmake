@@ -1,0 +1,19 @@
+# fs_gtest(NAME SOURCES... DEPS ... [LABELS ...]): one GoogleTest binary, its tests registered with ctest.
+# Tests run with the source tree's tests/data and ../shared (if present) on hand via environment variables:
+#   FS_TEST_DATA  = <source>/tests/data
+#   FS_SHARED_DIR = <source>/../shared   (tests that need it skip with a message when it is absent)
+set(FS_TEST_DATA ${PROJECT_SOURCE_DIR}/tests/data)
+get_filename_component(FS_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+
+function(fs_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE fs_common ${ARG_DEPS} GTest::gtest GTest::gtest_main Threads::Threads)
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "${ARG_LABELS}"
+               ENVIRONMENT "FS_TEST_DATA=${FS_TEST_DATA};FS_SHARED_DIR=${FS_SHARED_DIR};FS_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
+endfunction()

@@ -1,0 +1,7 @@
+# Thin mains: option parsing and error reporting only; the work is in the libraries.
+fs_app(fs_server fs_server.cpp fs_server_lib CLI11::CLI11 spdlog::spdlog)
+fs_app(fs_player fs_player.cpp fs_agent CLI11::CLI11 spdlog::spdlog)
+fs_app(fs_train  fs_train.cpp  fs_learn CLI11::CLI11 spdlog::spdlog)
+fs_app(fs_tune   fs_tune.cpp   fs_assign fs_sim CLI11::CLI11 spdlog::spdlog)
+fs_app(fs_eval   fs_eval.cpp   fs_learn fs_sim CLI11::CLI11 spdlog::spdlog)
+fs_app(fs_edit   fs_edit.cpp   fs_learn CLI11::CLI11 spdlog::spdlog)

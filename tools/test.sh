@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The test command: set up a fresh Debian machine, build, and run every test.
+#   1. Release build in build/: unit tests, regression matches, tool tests (ctest).
+#   2. Debug build with AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/: the unit tests.
+#   3. clang libFuzzer build in build-fuzz/: a replay of tests/fuzz/ corpora plus a short fuzz run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+
+bash tools/setup.sh
+
+echo "== release build and all tests"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j "$jobs"
+ctest --test-dir build --output-on-failure -j "$jobs" --timeout 600
+
+echo "== asan/ubsan build and unit tests"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DFS_SANITIZE=ON -DFS_BUILD_BENCH=OFF >/dev/null
+cmake --build build-asan -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit --timeout 600
+
+if [ -d tests/fuzz ] && [ -f tests/fuzz/CMakeLists.txt ]; then
+  echo "== fuzz targets: corpus replay + short fuzz"
+  CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFS_BUILD_FUZZ=ON \
+    -DFS_BUILD_TESTS=OFF -DFS_BUILD_BENCH=OFF >/dev/null
+  cmake --build build-fuzz -j "$jobs"
+  bash tools/fuzz.sh build-fuzz 20
+fi
+echo "== all tests passed"
