@@ -1,0 +1,85 @@
+#pragma once
+/// @file
+/// LmTrainer: Levenberg-Marquardt training of an Mlp with MATLAB `trainlm` semantics (mu adaptation, min_grad,
+/// goal, max epochs, early stopping on a validation set with the best weights restored), an analytic Jacobian,
+/// optional weight decay and `trainbr`-style Bayesian regularisation (MacKay's evidence update of the decay).
+/// Style of Ceres' TinySolver: Options with defaults, a Summary with a Status; every buffer is allocated in
+/// `setup()` (once per problem size) and the epoch loop allocates nothing.
+///
+/// Data are given in *scaled* units (the net's MinMaxScaling already applied): X is inputs x samples, T is
+/// outputs x samples. The objective is F(w) = SSE(w) + lambda * |w|^2 (lambda = 0 without regularisation).
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "fs/common/result.h"
+#include "fs/learn/mlp.h"
+
+namespace fs::learn {
+
+struct LmOptions {
+  int max_epochs = 1000;      ///< trainlm epochs
+  double mu = 1e-3;           ///< initial damping
+  double mu_dec = 0.1;        ///< factor on mu after an accepted step
+  double mu_inc = 10.0;       ///< factor on mu after a rejected step
+  double mu_max = 1e10;       ///< stop when mu exceeds this
+  double min_grad = 1e-7;     ///< stop when |gradient of F| (scaled units) is below this
+  double goal = 0.0;          ///< stop when the training mse (scaled units) is <= this
+  int max_fail = 6;           ///< validation checks: stop after this many epochs without a new best (0 = off)
+  double weight_decay = 0.0;  ///< lambda in F = SSE + lambda |w|^2 (fixed unless `bayesian`)
+  bool bayesian = false;      ///< update lambda each epoch by MacKay's evidence rule (as MATLAB trainbr)
+  bool record_history = false;  ///< keep F after every accepted step in Summary::objective_history
+
+  Status validate() const;
+};
+
+enum class LmStatus { kMaxEpochs, kGoal, kMinGrad, kMuMax, kValidationStop };
+std::string to_string(LmStatus s);
+
+struct LmSummary {
+  LmStatus status = LmStatus::kMaxEpochs;
+  int epochs = 0;                ///< epochs run (accepted or final rejected)
+  double final_mse = 0.0;        ///< training mse (scaled units) of the returned weights
+  double best_val_mse = -1.0;    ///< validation mse of the returned weights (-1 without validation)
+  double initial_mse = 0.0;      ///< training mse before the first epoch
+  double lambda = 0.0;           ///< final weight decay (Bayesian: the evidence estimate)
+  double effective_params = 0.0; ///< Bayesian: gamma, the effective number of parameters
+  std::string message;           ///< human-readable stop reason
+  std::vector<double> objective_history;  ///< F after each accepted step (when record_history)
+};
+
+class LmTrainer {
+ public:
+  explicit LmTrainer(LmOptions options = {});
+
+  /// Trains `net` in place from its current weights. `xval`/`tval` may be empty (0 columns): no early stop.
+  LmSummary train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t, const Eigen::MatrixXd& xval,
+                  const Eigen::MatrixXd& tval);
+
+  /// The analytic Jacobian of the outputs (row n*outputs+o, column = parameter) at `net`'s weights for the
+  /// scaled inputs `x`; for tests (gradient check) and diagnostics.
+  Eigen::MatrixXd jacobian(const Mlp& net, const Eigen::MatrixXd& x);
+
+  const LmOptions& options() const { return options_; }
+
+ private:
+  void setup(const Mlp& net, Eigen::Index n, Eigen::Index nval);
+  double sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t, Eigen::MatrixXd& z,
+             Eigen::MatrixXd& y);
+  void fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x);
+
+  LmOptions options_;
+  int ni_ = 0, nh_ = 0, no_ = 0, np_ = 0;
+  Activation act_ = Activation::kTanh;
+  Eigen::MatrixXd jt_;       // np x (n*no): transposed Jacobian
+  Eigen::MatrixXd jtj_, a_;  // np x np
+  Eigen::MatrixXd inv_;      // np x np (Bayesian trace)
+  Eigen::VectorXd g_, dw_, w_, wtry_, wbest_;
+  Eigen::MatrixXd z_, y_, e_;        // training buffers
+  Eigen::MatrixXd zv_, yv_;          // validation buffers
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+};
+
+}  // namespace fs::learn

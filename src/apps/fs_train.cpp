@@ -1,0 +1,92 @@
+// fs_train: offline trainer of the learned formation (paper §4, §6.1). Thin main: options and errors here,
+// the work in fs_learn. Subcommands: train, eval, import, scheme.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "fs/learn/atomic_file.h"
+#include "fs/learn/train_app.h"
+
+int main(int argc, char** argv) {
+  using namespace fs::learn;
+  CLI::App app{"fs_train: learn formation nets from expert snapshots (Levenberg-Marquardt, modular scheme)"};
+  app.require_subcommand(1);
+
+  TrainCommand tc;
+  auto* train = app.add_subcommand("train", "train one context's nets; writes weights and a report");
+  train->add_option("--data", tc.data, "snapshot CSV (split 70/10/20 unless --val/--test are given)")->required();
+  train->add_option("--val", tc.val, "explicit validation CSV");
+  train->add_option("--test", tc.test, "explicit test CSV");
+  train->add_option("--scheme", tc.scheme, "scheme JSON file or built-in name (ball, ball_teammates, modular, modular_direct); default: ball");
+  train->add_option("--out", tc.out, "weight file to write")->required();
+  train->add_option("--report", tc.report, "report JSON to write");
+  train->add_option("--context", tc.context, "context name stored in the weights; selects rows of a 'context' column when present");
+  train->add_option("--hidden", tc.options.hidden, "hidden units")->capture_default_str();
+  std::string act = "tanh";
+  train->add_option("--activation", act, "hidden units: tanh or logistic")->capture_default_str();
+  train->add_option("--seed", tc.options.seed, "weight-initialisation seed")->capture_default_str();
+  train->add_option("--test-seed", tc.split.test_seed, "seed fixing the test part")->capture_default_str();
+  train->add_option("--val-seed", tc.split.val_seed, "seed of the train/validation shuffle")->capture_default_str();
+  bool no_update = false;
+  train->add_flag("--no-update", no_update, "do not replace leaders' columns by their estimates");
+  train->add_option("--epochs", tc.options.lm.max_epochs, "maximum LM epochs")->capture_default_str();
+  train->add_option("--max-fail", tc.options.lm.max_fail, "validation failures before stopping (0 = off)")->capture_default_str();
+  train->add_option("--restarts", tc.options.restarts, "nets per ensemble member, best on validation kept")->capture_default_str();
+  train->add_option("--ensemble", tc.options.ensemble, "nets averaged per agent")->capture_default_str();
+  train->add_flag("--mirror", tc.options.mirror, "augment with mirrored samples (pairs from --pairs or HELIOS')");
+  train->add_option("--pairs", tc.pairs, "roles side file (from 'import') giving the mirror pairs");
+  train->add_option("--weight-decay", tc.options.lm.weight_decay, "lambda in SSE + lambda |w|^2")->capture_default_str();
+  train->add_flag("--bayesian", tc.options.lm.bayesian, "Bayesian regularisation (trainbr-style evidence update)");
+  train->add_option("-j,--threads", tc.options.threads, "worker threads")->capture_default_str();
+  train->add_option("--loo", tc.loo, "also report leave-one-out errors over the whole data (0 = off, N = first N rows)");
+  train->add_flag("-q,--quiet", tc.quiet, "no progress lines");
+
+  EvalCommand ec;
+  auto* eval = app.add_subcommand("eval", "evaluate weights (and the Delaunay baseline) on a data file");
+  eval->add_option("--weights", ec.weights, "weight file")->required();
+  eval->add_option("--data", ec.data, "snapshot CSV")->required();
+  eval->add_option("--report", ec.report, "report JSON to write");
+  eval->add_option("--delaunay-from", ec.delaunay_from, "build the Delaunay baseline from this CSV (its samples)");
+
+  std::string in_conf, out_csv;
+  auto* imp = app.add_subcommand("import", "convert a HELIOS/fedit formation file to snapshot CSV (+ .roles.json)");
+  imp->add_option("FILE", in_conf, "formation file (.conf: JSON, CSV 2021, v1/v2/v3 text, Static)")->required();
+  imp->add_option("OUT", out_csv, "snapshot CSV to write (roles go to OUT.roles.json)")->required();
+
+  std::string scheme_name;
+  auto* sch = app.add_subcommand("scheme", "validate a scheme (file or built-in name); print it and its learning order");
+  sch->add_option("SCHEME", scheme_name, "file or built-in name")->required();
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    fs::Status st = fs::ok_status();
+    if (*train) {
+      auto a = activation_from_string(act);
+      if (!a) throw std::runtime_error(a.error().message);
+      tc.options.activation = *a;
+      tc.options.update = !no_update;
+      st = run_train(tc);
+    } else if (*eval) {
+      st = run_eval(ec);
+    } else if (*imp) {
+      st = run_import(in_conf, out_csv);
+    } else if (*sch) {
+      auto s = fs::learn::Scheme::load(scheme_name);
+      if (!s) throw std::runtime_error(s.error().message);
+      std::cout << s->to_json();
+      std::cout << "learning order:";
+      for (int u : s->order()) std::cout << ' ' << u;
+      std::cout << '\n';
+    }
+    if (!st) {
+      std::fprintf(stderr, "fs_train: error: %s\n", st.error().message.c_str());
+      return 1;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fs_train: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

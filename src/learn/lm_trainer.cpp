@@ -1,0 +1,234 @@
+#include "fs/learn/lm_trainer.h"
+
+#include <cmath>
+#include <limits>
+
+namespace fs::learn {
+
+Status LmOptions::validate() const {
+  auto bad = [](const std::string& field, double v, const std::string& rule) {
+    return Status(Error{"LmOptions." + field + " = " + std::to_string(v) + ": must be " + rule});
+  };
+  if (max_epochs < 0) return bad("max_epochs", max_epochs, ">= 0");
+  if (!(mu > 0)) return bad("mu", mu, "> 0");
+  if (!(mu_dec > 0 && mu_dec < 1)) return bad("mu_dec", mu_dec, "in (0, 1)");
+  if (!(mu_inc > 1)) return bad("mu_inc", mu_inc, "> 1");
+  if (!(mu_max > mu)) return bad("mu_max", mu_max, "> mu");
+  if (!(min_grad >= 0)) return bad("min_grad", min_grad, ">= 0");
+  if (!(goal >= 0)) return bad("goal", goal, ">= 0");
+  if (max_fail < 0) return bad("max_fail", max_fail, ">= 0");
+  if (!(weight_decay >= 0)) return bad("weight_decay", weight_decay, ">= 0");
+  return ok_status();
+}
+
+std::string to_string(LmStatus s) {
+  switch (s) {
+    case LmStatus::kMaxEpochs: return "max_epochs";
+    case LmStatus::kGoal: return "goal";
+    case LmStatus::kMinGrad: return "min_grad";
+    case LmStatus::kMuMax: return "mu_max";
+    case LmStatus::kValidationStop: return "validation_stop";
+  }
+  return "?";
+}
+
+LmTrainer::LmTrainer(LmOptions options) : options_(options) {}
+
+void LmTrainer::setup(const Mlp& net, Eigen::Index n, Eigen::Index nval) {
+  act_ = net.activation();
+  const bool same = ni_ == net.inputs() && nh_ == net.hidden() && no_ == net.outputs() && z_.cols() == n &&
+                    zv_.cols() == nval;
+  if (same) return;
+  ni_ = net.inputs();
+  nh_ = net.hidden();
+  no_ = net.outputs();
+  np_ = net.num_params();
+  jt_ = Eigen::MatrixXd::Zero(np_, n * no_);  // cross-output entries stay zero for good
+  jtj_.resize(np_, np_);
+  a_.resize(np_, np_);
+  inv_.resize(np_, np_);
+  a_.setIdentity();
+  llt_.compute(a_);  // sizes the factorisation buffers once
+  g_.resize(np_);
+  dw_.resize(np_);
+  w_.resize(np_);
+  wtry_.resize(np_);
+  wbest_.resize(np_);
+  z_.resize(nh_, n);
+  y_.resize(no_, n);
+  e_.resize(no_, n);
+  zv_.resize(nh_, nval);
+  yv_.resize(no_, nval);
+}
+
+// Forward pass for parameter vector w; z receives the hidden activations, y the outputs. Returns the SSE.
+double LmTrainer::sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
+                      Eigen::MatrixXd& z, Eigen::MatrixXd& y) {
+  if (x.cols() == 0) return 0.0;
+  const Eigen::Map<const Eigen::MatrixXd> w1(w.data(), nh_, ni_);
+  const Eigen::Map<const Eigen::VectorXd> b1(w.data() + nh_ * ni_, nh_);
+  const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
+  const Eigen::Map<const Eigen::VectorXd> b2(w.data() + nh_ * (ni_ + 1) + no_ * nh_, no_);
+  z.noalias() = w1 * x;
+  z.colwise() += b1;
+  if (act_ == Activation::kTanh) {
+    z.array() = z.array().tanh();
+  } else {
+    z.array() = (1.0 + (-z.array()).exp()).inverse();
+  }
+  y.noalias() = w2 * z;
+  y.colwise() += b2;
+  return (y - t).squaredNorm();
+}
+
+void LmTrainer::fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x) {
+  const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
+  const int p1 = nh_ * (ni_ + 1);
+  const Eigen::Index n = x.cols();
+  for (Eigen::Index s = 0; s < n; ++s) {
+    for (int o = 0; o < no_; ++o) {
+      double* col = jt_.col(s * no_ + o).data();
+      for (int h = 0; h < nh_; ++h) {
+        const double a = z_(h, s);
+        const double c = w2(o, h) * Mlp::act_deriv_from_value(act_, a);
+        for (int i = 0; i < ni_; ++i) col[h + nh_ * i] = c * x(i, s);
+        col[nh_ * ni_ + h] = c;
+        col[p1 + o + no_ * h] = a;
+      }
+      col[p1 + no_ * nh_ + o] = 1.0;
+    }
+  }
+}
+
+Eigen::MatrixXd LmTrainer::jacobian(const Mlp& net, const Eigen::MatrixXd& x) {
+  setup(net, x.cols(), 0);
+  net.get_params(w_);
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(no_, x.cols());
+  sse(w_, x, t, z_, y_);
+  fill_jacobian(w_, x);
+  return jt_.transpose();
+}
+
+LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
+                           const Eigen::MatrixXd& xval, const Eigen::MatrixXd& tval) {
+  FS_DEMAND(x.rows() == net.inputs() && t.rows() == net.outputs() && x.cols() == t.cols() && x.cols() > 0);
+  FS_DEMAND(xval.cols() == tval.cols());
+  const LmOptions& op = options_;
+  setup(net, x.cols(), xval.cols());
+  LmSummary sum;
+  if (op.record_history) sum.objective_history.reserve(static_cast<size_t>(op.max_epochs) + 1);
+  const double n_err = static_cast<double>(x.cols() * no_);
+  const bool use_val = xval.cols() > 0 && op.max_fail > 0;
+
+  net.get_params(w_);
+  double lambda = op.bayesian ? 0.0 : op.weight_decay;
+  double e_d = sse(w_, x, t, z_, y_);
+  double f = e_d + lambda * w_.squaredNorm();
+  sum.initial_mse = e_d / n_err;
+  if (op.record_history) sum.objective_history.push_back(f);
+  double mu = op.mu;
+  double best_val = use_val ? sse(w_, xval, tval, zv_, yv_) : 0.0;
+  wbest_ = w_;
+  int fails = 0;
+  sum.status = LmStatus::kMaxEpochs;
+  sum.message = "maximum epochs reached";
+  double gamma = np_;
+
+  int epoch = 0;
+  for (; epoch < op.max_epochs; ++epoch) {
+    if (e_d / n_err <= op.goal) {
+      sum.status = LmStatus::kGoal;
+      sum.message = "performance goal met";
+      break;
+    }
+    // z_ holds the activations at w_ (the last sse() call on the training set was for w_).
+    fill_jacobian(w_, x);
+    e_.noalias() = y_ - t;
+    jtj_.setZero();
+    jtj_.selfadjointView<Eigen::Lower>().rankUpdate(jt_);
+    g_.noalias() = jt_ * e_.reshaped();
+    if (lambda > 0) g_ += lambda * w_;
+    if (g_.norm() < op.min_grad) {
+      sum.status = LmStatus::kMinGrad;
+      sum.message = "minimum gradient reached";
+      break;
+    }
+    bool accepted = false;
+    double f_try = f, ed_try = e_d;
+    while (mu <= op.mu_max) {
+      a_.triangularView<Eigen::Lower>() = jtj_;
+      a_.diagonal().array() += mu + lambda;
+      llt_.compute(a_);
+      if (llt_.info() == Eigen::Success) {
+        dw_ = -g_;
+        llt_.solveInPlace(dw_);
+        wtry_ = w_ + dw_;
+        ed_try = sse(wtry_, x, t, z_, y_);
+        f_try = ed_try + lambda * wtry_.squaredNorm();
+        if (f_try < f) {
+          accepted = true;
+          break;
+        }
+      }
+      mu *= op.mu_inc;
+    }
+    if (!accepted) {
+      sse(w_, x, t, z_, y_);  // restore activations/outputs at w_
+      sum.status = LmStatus::kMuMax;
+      sum.message = "maximum mu reached";
+      break;
+    }
+    w_.swap(wtry_);
+    e_d = ed_try;
+    f = f_try;
+    mu = std::max(mu * op.mu_dec, 1e-20);
+    if (op.record_history) sum.objective_history.push_back(f);
+
+    if (op.bayesian) {
+      // MacKay's evidence update (as MATLAB trainbr): gamma = P - lambda tr((J'J + lambda I)^-1),
+      // lambda = alpha / beta = gamma E_D / ((N - gamma) E_W); F is re-based on the new lambda.
+      fill_jacobian(w_, x);
+      jtj_.setZero();
+      jtj_.selfadjointView<Eigen::Lower>().rankUpdate(jt_);
+      const double lam_for_trace = lambda > 0 ? lambda : 1e-8;
+      a_.triangularView<Eigen::Lower>() = jtj_;
+      a_.diagonal().array() += lam_for_trace;
+      llt_.compute(a_);
+      if (llt_.info() == Eigen::Success) {
+        inv_.setIdentity();
+        llt_.solveInPlace(inv_);
+        gamma = np_ - lam_for_trace * inv_.trace();
+        gamma = std::clamp(gamma, 1.0, std::min<double>(np_, n_err - 1.0));
+        const double ew = std::max(w_.squaredNorm(), 1e-12);
+        lambda = gamma * e_d / ((n_err - gamma) * ew);
+        f = e_d + lambda * w_.squaredNorm();
+      }
+    }
+
+    if (use_val) {
+      const double v = sse(w_, xval, tval, zv_, yv_);
+      if (v < best_val) {
+        best_val = v;
+        wbest_ = w_;
+        fails = 0;
+      } else if (++fails >= op.max_fail) {
+        ++epoch;
+        sum.status = LmStatus::kValidationStop;
+        sum.message = "validation stop";
+        break;
+      }
+    }
+  }
+  sum.epochs = epoch;
+  if (use_val) {
+    w_ = wbest_;
+    sum.best_val_mse = best_val / static_cast<double>(xval.cols() * no_);
+  }
+  net.set_params(w_);
+  sum.final_mse = sse(w_, x, t, z_, y_) / n_err;
+  sum.lambda = lambda;
+  sum.effective_params = gamma;
+  return sum;
+}
+
+}  // namespace fs::learn
