@@ -321,6 +321,7 @@ Result<TrainResult> train_formation(const Scheme& scheme, const SnapshotTable& t
   meta["bayesian"] = o.lm.bayesian;
   meta["train_rows"] = train_in.rows();
   w.meta_json = meta.dump();
+  res.working_train = std::move(work);
   res.seconds = since(t0);
   return res;
 }

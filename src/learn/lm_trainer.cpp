@@ -43,7 +43,14 @@ void LmTrainer::setup(const Mlp& net, Eigen::Index n, Eigen::Index nval) {
   nh_ = net.hidden();
   no_ = net.outputs();
   np_ = net.num_params();
-  jt_ = Eigen::MatrixXd::Zero(np_, n * no_);  // cross-output entries stay zero for good
+  b_.resize(n, nh_ * (ni_ + 1));
+  at_.resize(n, nh_ + 1);
+  btb_.resize(nh_ * (ni_ + 1), nh_ * (ni_ + 1));
+  bta_.resize(nh_ * (ni_ + 1), nh_ + 1);
+  ata_.resize(nh_ + 1, nh_ + 1);
+  ww_.resize(nh_, nh_);
+  se_.resize(n, nh_);
+  ge_.resize(nh_ + 1, no_);
   jtj_.resize(np_, np_);
   a_.resize(np_, np_);
   inv_.resize(np_, np_);
@@ -72,7 +79,8 @@ double LmTrainer::sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& x, const 
   z.noalias() = w1 * x;
   z.colwise() += b1;
   if (act_ == Activation::kTanh) {
-    z.array() = z.array().tanh();
+    // tanh via Eigen's vectorised exp (libm's scalar tanh was ~25% of an epoch); exact to ~1e-16 absolute.
+    z.array() = 1.0 - 2.0 / ((2.0 * z.array()).exp() + 1.0);
   } else {
     z.array() = (1.0 + (-z.array()).exp()).inverse();
   }
@@ -100,13 +108,72 @@ void LmTrainer::fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x
   }
 }
 
+// J'J and J'e without forming J: a row of J for (sample n, output o) is
+//   hidden part (h, i):  w2(o,h) f'(z_nh) xt_ni   (xt = [x; 1])      output part (o, h'): at_nh' (at = [a; 1])
+// so with B(n, h + H i) = f'(z_nh) xt_ni and A = [a 1]:
+//   hid-hid = (W2'W2)(h,h') .* (B'B),  hid-out(o) = w2(o,h) .* (B'A),  out(o)-out(o') = delta_oo' A'A.
+// This needs ~3x fewer flops than the dense J'J (and no J), which dominates an epoch.
+void LmTrainer::normal_equations(const Eigen::VectorXd& w, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t) {
+  const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
+  const Eigen::Index n = x.cols();
+  const int nhid = nh_ * (ni_ + 1), p1 = nhid;
+  for (int h = 0; h < nh_; ++h) {
+    for (Eigen::Index s = 0; s < n; ++s) {
+      const double a = z_(h, s);
+      const double d = Mlp::act_deriv_from_value(act_, a);
+      for (int i = 0; i < ni_; ++i) b_(s, h + nh_ * i) = d * x(i, s);
+      b_(s, h + nh_ * ni_) = d;
+      at_(s, h) = a;
+    }
+  }
+  at_.col(nh_).setOnes();
+  btb_.setZero();
+  btb_.selfadjointView<Eigen::Lower>().rankUpdate(b_.transpose());
+  bta_.noalias() = b_.transpose() * at_;
+  ata_.setZero();
+  ata_.selfadjointView<Eigen::Lower>().rankUpdate(at_.transpose());
+  ww_.noalias() = w2.transpose() * w2;
+  // Lower triangle of J'J (row >= column), which is all the Cholesky reads.
+  for (int q = 0; q < nhid; ++q) {
+    const int hq = q % nh_;
+    for (int r = q; r < nhid; ++r) jtj_(r, q) = ww_(r % nh_, hq) * btb_(r, q);
+    for (int o = 0; o < no_; ++o)
+      for (int hp = 0; hp <= nh_; ++hp) jtj_(p1 + o + no_ * hp, q) = w2(o, hq) * bta_(q, hp);
+  }
+  for (int hp = 0; hp <= nh_; ++hp)
+    for (int o = 0; o < no_; ++o) {
+      const int q = p1 + o + no_ * hp;
+      for (int hr = hp; hr <= nh_; ++hr)
+        for (int o2 = (hr == hp ? o : 0); o2 < no_; ++o2) jtj_(p1 + o2 + no_ * hr, q) = o2 == o ? ata_(hr, hp) : 0.0;
+    }
+  // Gradient J'e: hidden part sum_n B(n,(h,i)) (E'W2)(n,h); output part A'E'.
+  e_.noalias() = y_ - t;
+  se_.noalias() = e_.transpose() * w2;
+  for (int i = 0; i <= ni_; ++i)
+    for (int h = 0; h < nh_; ++h) g_[h + nh_ * i] = b_.col(h + nh_ * i).dot(se_.col(h));
+  ge_.noalias() = at_.transpose() * e_.transpose();
+  for (int hp = 0; hp <= nh_; ++hp)
+    for (int o = 0; o < no_; ++o) g_[p1 + o + no_ * hp] = ge_(hp, o);
+}
+
 Eigen::MatrixXd LmTrainer::jacobian(const Mlp& net, const Eigen::MatrixXd& x) {
   setup(net, x.cols(), 0);
   net.get_params(w_);
   Eigen::MatrixXd t = Eigen::MatrixXd::Zero(no_, x.cols());
   sse(w_, x, t, z_, y_);
+  jt_ = Eigen::MatrixXd::Zero(np_, x.cols() * no_);
   fill_jacobian(w_, x);
   return jt_.transpose();
+}
+
+void LmTrainer::normal_equations_for_test(const Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
+                                          Eigen::MatrixXd& jtj, Eigen::VectorXd& g) {
+  setup(net, x.cols(), 0);
+  net.get_params(w_);
+  sse(w_, x, t, z_, y_);
+  normal_equations(w_, x, t);
+  jtj = jtj_.selfadjointView<Eigen::Lower>();
+  g = g_;
 }
 
 LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
@@ -142,11 +209,7 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
       break;
     }
     // z_ holds the activations at w_ (the last sse() call on the training set was for w_).
-    fill_jacobian(w_, x);
-    e_.noalias() = y_ - t;
-    jtj_.setZero();
-    jtj_.selfadjointView<Eigen::Lower>().rankUpdate(jt_);
-    g_.noalias() = jt_ * e_.reshaped();
+    normal_equations(w_, x, t);
     if (lambda > 0) g_ += lambda * w_;
     if (g_.norm() < op.min_grad) {
       sum.status = LmStatus::kMinGrad;
@@ -187,9 +250,7 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
     if (op.bayesian) {
       // MacKay's evidence update (as MATLAB trainbr): gamma = P - lambda tr((J'J + lambda I)^-1),
       // lambda = alpha / beta = gamma E_D / ((N - gamma) E_W); F is re-based on the new lambda.
-      fill_jacobian(w_, x);
-      jtj_.setZero();
-      jtj_.selfadjointView<Eigen::Lower>().rankUpdate(jt_);
+      normal_equations(w_, x, t);
       const double lam_for_trace = lambda > 0 ? lambda : 1e-8;
       a_.triangularView<Eigen::Lower>() = jtj_;
       a_.diagonal().array() += lam_for_trace;

@@ -77,6 +77,7 @@ struct AgentReport {
 
 struct TrainResult {
   FormationWeights weights;
+  SnapshotTable working_train;      ///< the training rows (incl. mirrored ones) after the data-set updates
   std::vector<AgentReport> agents;  ///< in learning order
   double seconds = 0;
 };

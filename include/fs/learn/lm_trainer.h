@@ -62,6 +62,10 @@ class LmTrainer {
   /// scaled inputs `x`; for tests (gradient check) and diagnostics.
   Eigen::MatrixXd jacobian(const Mlp& net, const Eigen::MatrixXd& x);
 
+  /// J'J and J'e as the epoch loop builds them (structured, without J), for tests against the dense J.
+  void normal_equations_for_test(const Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
+                                 Eigen::MatrixXd& jtj, Eigen::VectorXd& g);
+
   const LmOptions& options() const { return options_; }
 
  private:
@@ -69,11 +73,13 @@ class LmTrainer {
   double sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t, Eigen::MatrixXd& z,
              Eigen::MatrixXd& y);
   void fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x);
+  void normal_equations(const Eigen::VectorXd& w, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t);
 
   LmOptions options_;
   int ni_ = 0, nh_ = 0, no_ = 0, np_ = 0;
   Activation act_ = Activation::kTanh;
-  Eigen::MatrixXd jt_;       // np x (n*no): transposed Jacobian
+  Eigen::MatrixXd jt_;       // np x (n*no): transposed Jacobian (tests only)
+  Eigen::MatrixXd b_, at_, btb_, bta_, ata_, ww_, se_, ge_;  // structured normal equations
   Eigen::MatrixXd jtj_, a_;  // np x np
   Eigen::MatrixXd inv_;      // np x np (Bayesian trace)
   Eigen::VectorXd g_, dw_, w_, wtry_, wbest_;

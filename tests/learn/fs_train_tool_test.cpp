@@ -1,0 +1,66 @@
+// Runs the fs_train binary: import, train (report JSON with nets and Delaunay side by side), eval, errors.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "test_util.h"
+
+namespace fs::learn {
+namespace {
+
+// FS_BIN_DIR, else the directory of this test binary (fs_train is built next to it in build/bin).
+std::string bin() {
+  if (const char* d = std::getenv("FS_BIN_DIR")) return std::string(d) + "/fs_train";
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  std::string self = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string("build/bin/x");
+  return self.substr(0, self.rfind('/')) + "/fs_train";
+}
+int run(const std::string& args) {
+  const std::string log = test::tmp_path("fs_train.log");
+  const int rc = std::system((bin() + " " + args + " >" + log + " 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(FsTrainTool, ImportTrainEvalAndReport) {
+  const std::string csv = test::tmp_path("tiny.csv"), w = test::tmp_path("tiny.fsw"), rep = test::tmp_path("rep.json"),
+                    ev = test::tmp_path("ev.json");
+  ASSERT_EQ(run("import " + test::test_data("tiny-v2.conf") + " " + csv), 0);
+  ASSERT_TRUE(std::ifstream(csv + ".roles.json").good());
+  const SnapshotTable syn = test::synthetic_table(60);
+  ASSERT_TRUE(syn.save_csv(csv).ok());
+  ASSERT_EQ(run("train --data " + csv + " --scheme modular --out " + w + " --report " + rep +
+                " --hidden 4 --epochs 5 -q --context normal"), 0);
+  std::ifstream in(rep);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["test"]["samples"], 12);
+  EXPECT_TRUE(j["delaunay"]["test"].contains("mean_error_m"));
+  EXPECT_EQ(j["order"], (std::vector<int>{1, 4, 5, 3, 2, 7, 6, 8, 10, 9, 11}));
+  EXPECT_EQ(j["agents"].size(), 11u);
+  ASSERT_EQ(run("eval --weights " + w + " --data " + csv + " --report " + ev), 0);
+  std::ifstream ein(ev);
+  const auto e = nlohmann::json::parse(ein);
+  EXPECT_EQ(e["test"]["samples"], 60);
+  EXPECT_EQ(e["context"], "normal");
+  for (const auto& p : {csv, csv + ".roles.json", w, rep, ev}) std::remove(p.c_str());
+}
+
+TEST(FsTrainTool, BadInputFailsAndWritesNothing) {
+  const std::string csv = test::tmp_path("bad.csv"), w = test::tmp_path("bad.fsw");
+  std::ofstream(csv) << "ball_x,ball_y\n1,nan\n";
+  EXPECT_NE(run("train --data " + csv + " --out " + w), 0);
+  EXPECT_FALSE(std::ifstream(w).good());
+  EXPECT_NE(run("import " + test::test_data("bad-index-v2.conf") + " " + csv + ".out"), 0);
+  EXPECT_FALSE(std::ifstream(csv + ".out").good());
+  EXPECT_NE(run("eval --weights /nonexistent.fsw --data " + csv), 0);
+  EXPECT_EQ(run("--help"), 0);
+  std::remove(csv.c_str());
+}
+
+}  // namespace
+}  // namespace fs::learn

@@ -1,0 +1,51 @@
+#pragma once
+// Helpers shared by the learn tests: fixture paths and a small synthetic formation data set.
+#include <cmath>
+#include <cstdlib>
+#include <unistd.h>
+#include <random>
+#include <string>
+
+#include "fs/learn/snapshot_table.h"
+
+namespace fs::learn::test {
+
+inline std::string shared_dir() {
+  const char* d = std::getenv("FS_SHARED_DIR");
+  return d ? d : "";
+}
+inline std::string test_data(const std::string& name) {
+  const char* d = std::getenv("FS_TEST_DATA");
+  return std::string(d ? d : "tests/data") + "/learn/" + name;
+}
+inline std::string tmp_path(const std::string& name) {
+  return (std::getenv("TMPDIR") ? std::string(std::getenv("TMPDIR")) : std::string("/tmp")) + "/fs_learn_test_" +
+         std::to_string(::getpid()) + "_" + name;
+}
+
+/// A smooth, mirror-symmetric synthetic formation: agent u sits at a fixed base plus a fraction of the ball
+/// position; followers (2, 3, 5) are offsets from agent 4.
+inline SnapshotTable synthetic_table(int n, unsigned seed = 7) {
+  std::vector<std::string> cols{"ball_x", "ball_y"};
+  for (int u = 1; u <= kNumAgents; ++u) {
+    cols.push_back(agent_column(u, 'x'));
+    cols.push_back(agent_column(u, 'y'));
+  }
+  SnapshotTable t(cols);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(-52.0, 52.0), uy(-34.0, 34.0);
+  for (int i = 0; i < n; ++i) {
+    const double bx = ux(rng), by = uy(rng);
+    std::vector<double> row{bx, by};
+    for (int u = 1; u <= kNumAgents; ++u) {
+      const double base_x = -50.0 + 9.0 * u, base_y = (u % 2 ? 1.0 : -1.0) * 2.0 * u;
+      double px = base_x + 0.4 * bx + 3.0 * std::sin(by / 20.0), py = 0.5 * base_y + 0.45 * by;
+      row.push_back(px);
+      row.push_back(py);
+    }
+    t.add_row(row);
+  }
+  return t;
+}
+
+}  // namespace fs::learn::test
