@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   train->add_option("--seed", tc.options.seed, "weight-initialisation seed")->capture_default_str();
   train->add_option("--test-seed", tc.split.test_seed, "seed fixing the test part")->capture_default_str();
   train->add_option("--val-seed", tc.split.val_seed, "seed of the train/validation shuffle")->capture_default_str();
+  bool random_split = false;
+  train->add_flag("--random-split", random_split, "plain random split (default keeps mirror twins in one part)");
   bool no_update = false;
   train->add_flag("--no-update", no_update, "do not replace leaders' columns by their estimates");
   train->add_option("--epochs", tc.options.lm.max_epochs, "maximum LM epochs")->capture_default_str();
@@ -67,6 +69,7 @@ int main(int argc, char** argv) {
       if (!a) throw std::runtime_error(a.error().message);
       tc.options.activation = *a;
       tc.options.update = !no_update;
+      tc.split.twins_together = !random_split;
       st = run_train(tc);
     } else if (*eval) {
       st = run_eval(ec);

@@ -51,7 +51,7 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
       Net n;
       n.n_in = mlp.inputs();
       n.n_hidden = mlp.hidden();
-      n.n_pad = (n.n_hidden + 7) / 8 * 8;
+      n.n_pad = (n.n_hidden + 3) / 4 * 4;
       n.w1t.assign(static_cast<size_t>(n.n_in * n.n_pad), 0.0f);
       n.b1.assign(static_cast<size_t>(n.n_pad), 0.0f);
       n.w2.assign(static_cast<size_t>(2 * n.n_pad), 0.0f);

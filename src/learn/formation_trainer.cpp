@@ -112,15 +112,53 @@ Status SplitOptions::validate() const {
   return ok_status();
 }
 
+std::vector<std::vector<int>> twin_groups(const SnapshotTable& t) {
+  const int bx = t.column("ball_x"), by = t.column("ball_y");
+  std::vector<int> group_of(static_cast<size_t>(t.rows()), -1);
+  std::vector<std::vector<int>> groups;
+  for (int i = 0; i < t.rows(); ++i) {
+    if (group_of[static_cast<size_t>(i)] >= 0) continue;
+    group_of[static_cast<size_t>(i)] = static_cast<int>(groups.size());
+    groups.push_back({i});
+    if (bx < 0 || by < 0 || std::abs(t.at(i, by)) < 1e-9) continue;
+    for (int j = i + 1; j < t.rows(); ++j) {
+      if (group_of[static_cast<size_t>(j)] >= 0) continue;
+      if (std::abs(t.at(j, bx) - t.at(i, bx)) < 1e-6 && std::abs(t.at(j, by) + t.at(i, by)) < 1e-6) {
+        group_of[static_cast<size_t>(j)] = group_of[static_cast<size_t>(i)];
+        groups.back().push_back(j);
+        break;
+      }
+    }
+  }
+  return groups;
+}
+
 Split split_table(const SnapshotTable& t, const SplitOptions& o) {
   const int n = t.rows();
   const int n_test = static_cast<int>(std::lround(n * (1.0 - o.train_fraction - o.val_fraction)));
   const int n_val = static_cast<int>(std::lround(n * o.val_fraction));
-  const auto perm = shuffled(n, o.test_seed);
-  std::vector<int> test(perm.begin(), perm.begin() + n_test), rest(perm.begin() + n_test, perm.end());
-  const auto perm2 = shuffled(static_cast<int>(rest.size()), o.val_seed);
+  std::vector<std::vector<int>> groups;
+  if (o.twins_together) {
+    groups = twin_groups(t);
+  } else {
+    for (int i = 0; i < n; ++i) groups.push_back({i});
+  }
+  // Whole groups go to the test part until it is full, then (reshuffled) to validation, the rest to training.
+  const auto perm = shuffled(static_cast<int>(groups.size()), o.test_seed);
+  std::vector<int> test, rest_groups;
+  for (int g : perm) {
+    if (static_cast<int>(test.size()) < n_test) {
+      for (int r : groups[static_cast<size_t>(g)]) test.push_back(r);
+    } else {
+      rest_groups.push_back(g);
+    }
+  }
+  const auto perm2 = shuffled(static_cast<int>(rest_groups.size()), o.val_seed);
   std::vector<int> val, train;
-  for (size_t k = 0; k < perm2.size(); ++k) (static_cast<int>(k) < n_val ? val : train).push_back(rest[static_cast<size_t>(perm2[k])]);
+  for (int k : perm2) {
+    auto& dst = static_cast<int>(val.size()) < n_val ? val : train;
+    for (int r : groups[static_cast<size_t>(rest_groups[static_cast<size_t>(k)])]) dst.push_back(r);
+  }
   std::sort(test.begin(), test.end());
   std::sort(val.begin(), val.end());
   std::sort(train.begin(), train.end());

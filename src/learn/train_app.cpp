@@ -1,6 +1,7 @@
 #include "fs/learn/train_app.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -60,13 +61,34 @@ Result<LooResult> leave_one_out(const Scheme& scheme, const SnapshotTable& data,
   TrainOptions o = options;
   o.progress = nullptr;
   const double vf = split.val_fraction / (split.train_fraction + split.val_fraction);
-  for (int i = 0; i < std::min(n, data.rows()); ++i) {
-    std::vector<int> rest;
+  // Leave out each row together with its mirror twin (when split.twins_together) and predict both: a
+  // leave-one-out where no sample's mirror image is seen while learning it.
+  std::vector<std::vector<int>> groups;
+  if (split.twins_together) {
+    groups = twin_groups(data);
+  } else {
+    for (int r = 0; r < data.rows(); ++r) groups.push_back({r});
+  }
+  int done = 0;
+  for (size_t g = 0; g < groups.size() && done < n; ++g) {
+    std::vector<int> rest, held;
+    for (int r : groups[g])
+      if (done < n) {
+        held.push_back(r);
+        ++done;
+      }
     for (int k = 0; k < data.rows(); ++k)
-      if (k != i) rest.push_back(k);
-    const SnapshotTable others = data.select(rest), one = data.select({i});
-    SplitOptions so{1.0 - vf, vf, split.test_seed, split.val_seed + static_cast<std::uint64_t>(i)};
-    const Split sp = split_table(others, so);  // test part is empty: fractions sum to 1
+      if (std::find(groups[g].begin(), groups[g].end(), k) == groups[g].end()) rest.push_back(k);
+    const SnapshotTable others = data.select(rest), one = data.select(held);
+    SplitOptions so = split;
+    so.train_fraction = 1.0 - vf;
+    so.val_fraction = vf;
+    so.val_seed = split.val_seed + g;
+    Split sp = split_table(others, so);  // test part is empty: fractions sum to 1
+    if (options.lm.bayesian && options.lm.max_fail == 0) {  // no early stopping: learn from every row
+      sp.train = others;
+      sp.val = SnapshotTable(others.columns());
+    }
     auto tr = train_formation(scheme, sp.train, sp.val, o);
     if (!tr) return tr.error();
     auto model = FormationModel::create(tr->weights);
@@ -81,8 +103,8 @@ Result<LooResult> leave_one_out(const Scheme& scheme, const SnapshotTable& data,
     auto dm = DelaunayFormation::create(*both);
     if (!dm) return dm.error();
     r.delaunay_mirror = merge(r.delaunay_mirror, evaluate(*dm, one)->all);
-    if (options.progress && (i + 1) % 10 == 0)
-      options.progress("loo " + std::to_string(i + 1) + "/" + std::to_string(n) + ": nets " +
+    if (options.progress && (g + 1) % 10 == 0)
+      options.progress("loo " + std::to_string(done) + "/" + std::to_string(n) + ": nets " +
                        std::to_string(r.nets.mean_error_m) + " m, delaunay " + std::to_string(r.delaunay.mean_error_m) + " m");
   }
   return r;
@@ -116,6 +138,13 @@ Status run_train(TrainCommand cmd) {
   }
   auto scheme = Scheme::load(cmd.scheme);
   if (!scheme) return scheme.error();
+  if (cmd.options.lm.bayesian && cmd.options.lm.max_fail == 0 && sp.val.rows() > 0) {
+    // Bayesian regularisation without early stopping (as trainbr): the validation rows join the training.
+    auto all = sp.train.concat(sp.val);
+    if (!all) return all.error();
+    sp.train = std::move(*all);
+    sp.val = SnapshotTable(sp.train.columns());
+  }
   if (!cmd.pairs.empty()) {
     auto p = load_pairs(cmd.pairs);
     if (!p) return p.error();

@@ -104,3 +104,31 @@ TEST(FormationTrainer, SplitIsSeededAndTheTestPartFixed) {
 
 }  // namespace
 }  // namespace fs::learn
+
+namespace fs::learn {
+namespace {
+
+TEST(FormationTrainer, TwinsStayInOnePartOfTheSplit) {
+  SnapshotTable t = test::synthetic_table(30);
+  const SnapshotTable m = mirror_table(t, helios_pairs());
+  t = *t.concat(m);  // every row has its mirror twin
+  const auto groups = twin_groups(t);
+  EXPECT_EQ(groups.size(), 30u);
+  const Split sp = split_table(t, {});
+  auto has_twin = [](const SnapshotTable& part) {
+    for (int r = 0; r < part.rows(); ++r) {
+      bool found = false;
+      for (int k = 0; k < part.rows() && !found; ++k)
+        found = part.at(k, 0) == part.at(r, 0) && part.at(k, 1) == -part.at(r, 1);
+      if (!found) return false;
+    }
+    return true;
+  };
+  EXPECT_TRUE(has_twin(sp.test));
+  EXPECT_TRUE(has_twin(sp.val));
+  EXPECT_TRUE(has_twin(sp.train));
+  EXPECT_EQ(sp.train.rows() + sp.val.rows() + sp.test.rows(), 60);
+}
+
+}  // namespace
+}  // namespace fs::learn

@@ -42,7 +42,7 @@ class FormationModel final : public FormationFunction {
 
  private:
   struct Net {
-    int n_in = 0, n_hidden = 0, n_pad = 0;  // n_pad: hidden rounded up to a multiple of 8
+    int n_in = 0, n_hidden = 0, n_pad = 0;  // n_pad: hidden rounded up to a multiple of 4
     std::vector<float> w1t;                 // n_in x n_pad (input-major), raw-input weights
     std::vector<float> b1;                  // n_pad
     std::vector<float> w2;                  // 2 x n_pad (row-major), raw-output weights incl. 1/ensemble

@@ -40,14 +40,21 @@ struct SplitOptions {
   double val_fraction = 0.1;        ///< share for validation (early stopping); the rest is the test part
   std::uint64_t test_seed = 2012;   ///< fixes the test part (the paper's constant test part)
   std::uint64_t val_seed = 1;       ///< shuffles train/validation among the non-test rows
+  /// Keep a row and its exact mirror twin (same ball x, negated ball y: HELIOS' editor writes most samples
+  /// twice) in the same part, so that neither the nets with mirror augmentation nor the Delaunay baseline
+  /// see a test sample's mirror image while learning. Off = the paper's plain random split.
+  bool twins_together = true;
   Status validate() const;
 };
 
 struct Split {
   SnapshotTable train, val, test;
 };
-/// Seeded split: the test rows depend only on `test_seed` and the row count.
+/// Seeded split: the test rows depend only on `test_seed` and the rows (groups of twins when
+/// `twins_together`).
 Split split_table(const SnapshotTable& t, const SplitOptions& o);
+/// Groups of row indices: each row alone, or with its mirror twin (same ball x, ball y negated, y != 0).
+std::vector<std::vector<int>> twin_groups(const SnapshotTable& t);
 
 struct TrainOptions {
   int hidden = 36;                         ///< hidden units per net
