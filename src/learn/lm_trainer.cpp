@@ -49,6 +49,11 @@ void LmTrainer::setup(const Mlp& net, Eigen::Index n, Eigen::Index nval) {
   bta_.resize(nh_ * (ni_ + 1), nh_ + 1);
   ata_.resize(nh_ + 1, nh_ + 1);
   ww_.resize(nh_, nh_);
+  bf_.resize(n, nh_ * (ni_ + 1));
+  atf_.resize(n, nh_ + 1);
+  btbf_.resize(nh_ * (ni_ + 1), nh_ * (ni_ + 1));
+  btaf_.resize(nh_ * (ni_ + 1), nh_ + 1);
+  ataf_.resize(nh_ + 1, nh_ + 1);
   se_.resize(n, nh_);
   ge_.resize(nh_ + 1, no_);
   jtj_.resize(np_, np_);
@@ -127,11 +132,28 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w, const Eigen::MatrixXd
     }
   }
   at_.col(nh_).setOnes();
-  btb_.setZero();
-  btb_.selfadjointView<Eigen::Lower>().rankUpdate(b_.transpose());
-  bta_.noalias() = b_.transpose() * at_;
-  ata_.setZero();
-  ata_.selfadjointView<Eigen::Lower>().rankUpdate(at_.transpose());
+  // The three products dominate an epoch; for large problems they run in float, which halves their cost on
+  // SSE2 (4 lanes). J'J is only the curvature model of the step (a step is kept only if F decreases) and
+  // the gradient stays double. Small problems and the Bayesian trace (which needs J'J's small
+  // eigenvalues) use double.
+  if (n < kFloatProductsMinSamples || options_.bayesian) {
+    btb_.setZero();
+    btb_.selfadjointView<Eigen::Lower>().rankUpdate(b_.transpose());
+    bta_.noalias() = b_.transpose() * at_;
+    ata_.setZero();
+    ata_.selfadjointView<Eigen::Lower>().rankUpdate(at_.transpose());
+  } else {
+  bf_ = b_.cast<float>();
+  atf_ = at_.cast<float>();
+  btbf_.setZero();
+  btbf_.selfadjointView<Eigen::Lower>().rankUpdate(bf_.transpose());
+  btaf_.noalias() = bf_.transpose() * atf_;
+  ataf_.setZero();
+  ataf_.selfadjointView<Eigen::Lower>().rankUpdate(atf_.transpose());
+  btb_ = btbf_.cast<double>();
+  bta_ = btaf_.cast<double>();
+  ata_ = ataf_.cast<double>();
+  }
   ww_.noalias() = w2.transpose() * w2;
   // Lower triangle of J'J (row >= column), which is all the Cholesky reads.
   for (int q = 0; q < nhid; ++q) {
@@ -250,20 +272,22 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
     if (op.bayesian) {
       // MacKay's evidence update (as MATLAB trainbr): gamma = P - lambda tr((J'J + lambda I)^-1),
       // lambda = alpha / beta = gamma E_D / ((N - gamma) E_W); F is re-based on the new lambda.
-      normal_equations(w_, x, t);
-      const double lam_for_trace = lambda > 0 ? lambda : 1e-8;
-      a_.triangularView<Eigen::Lower>() = jtj_;
-      a_.diagonal().array() += lam_for_trace;
-      llt_.compute(a_);
-      if (llt_.info() == Eigen::Success) {
-        inv_.setIdentity();
-        llt_.solveInPlace(inv_);
-        gamma = np_ - lam_for_trace * inv_.trace();
-        gamma = std::clamp(gamma, 1.0, std::min<double>(np_, n_err - 1.0));
-        const double ew = std::max(w_.squaredNorm(), 1e-12);
-        lambda = gamma * e_d / ((n_err - gamma) * ew);
-        f = e_d + lambda * w_.squaredNorm();
+      // First update as trainbr (gamma = P, from alpha = 0), then the trace at the current lambda.
+      if (lambda > 0) {
+        normal_equations(w_, x, t);
+        a_.triangularView<Eigen::Lower>() = jtj_;
+        a_.diagonal().array() += lambda;
+        llt_.compute(a_);
+        if (llt_.info() == Eigen::Success) {
+          inv_.setIdentity();
+          llt_.solveInPlace(inv_);
+          gamma = np_ - lambda * inv_.trace();
+        }
       }
+      gamma = std::clamp(gamma, 1.0, std::min<double>(np_, n_err - 1.0));
+      const double ew = std::max(w_.squaredNorm(), 1e-12);
+      lambda = gamma * e_d / ((n_err - gamma) * ew);
+      f = e_d + lambda * w_.squaredNorm();
     }
 
     if (use_val) {

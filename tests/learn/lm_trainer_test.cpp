@@ -77,14 +77,18 @@ TEST(LmTrainer, AnalyticJacobianMatchesFiniteDifferences) {
   }
 }
 
-TEST(LmTrainer, StructuredNormalEquationsEqualDenseJacobianProducts) {
+class NormalEquations : public ::testing::TestWithParam<int> {};
+
+// 30 samples: double products; 300: float products (LmTrainer::kFloatProductsMinSamples).
+TEST_P(NormalEquations, StructuredEqualDenseJacobianProducts) {
+  const int n = GetParam();
   Eigen::MatrixXd x, t;
-  make_data(30, x, t);
+  make_data(n, x, t);
   Mlp net = make_net(7, Activation::kTanh, 9);
   LmTrainer tr;
   const Eigen::MatrixXd j = tr.jacobian(net, x);
-  Eigen::VectorXd e(60);
-  for (int s = 0; s < 30; ++s) {
+  Eigen::VectorXd e(2 * n);
+  for (int s = 0; s < n; ++s) {
     double y[2];
     net.forward_scaled(x.col(s).data(), y);
     e[2 * s] = y[0] - t(0, s);
@@ -93,9 +97,12 @@ TEST(LmTrainer, StructuredNormalEquationsEqualDenseJacobianProducts) {
   Eigen::MatrixXd jtj;
   Eigen::VectorXd g;
   tr.normal_equations_for_test(net, x, t, jtj, g);
-  EXPECT_LT((jtj - j.transpose() * j).cwiseAbs().maxCoeff(), 1e-10);
-  EXPECT_LT((g - j.transpose() * e).cwiseAbs().maxCoeff(), 1e-10);
+  const Eigen::MatrixXd dense = j.transpose() * j;
+  const double tol = n >= LmTrainer::kFloatProductsMinSamples ? 1e-6 : 1e-13;
+  EXPECT_LT((jtj - dense).cwiseAbs().maxCoeff(), tol * dense.cwiseAbs().maxCoeff());
+  EXPECT_LT((g - j.transpose() * e).cwiseAbs().maxCoeff(), 1e-10 * n);
 }
+INSTANTIATE_TEST_SUITE_P(LmTrainer, NormalEquations, ::testing::Values(30, 300));
 
 TEST(LmTrainer, FirstStepIsTheDampedGaussNewtonStep) {
   // Brute force: w1 = w0 - (J'J + mu I)^-1 J'e with the dense Jacobian, when the first try is accepted.

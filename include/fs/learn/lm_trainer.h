@@ -52,6 +52,9 @@ struct LmSummary {
 
 class LmTrainer {
  public:
+  /// From this many training samples on (and without `bayesian`), J'J's products are computed in float.
+  static constexpr int kFloatProductsMinSamples = 256;
+
   explicit LmTrainer(LmOptions options = {});
 
   /// Trains `net` in place from its current weights. `xval`/`tval` may be empty (0 columns): no early stop.
@@ -80,6 +83,7 @@ class LmTrainer {
   Activation act_ = Activation::kTanh;
   Eigen::MatrixXd jt_;       // np x (n*no): transposed Jacobian (tests only)
   Eigen::MatrixXd b_, at_, btb_, bta_, ata_, ww_, se_, ge_;  // structured normal equations
+  Eigen::MatrixXf bf_, atf_, btbf_, btaf_, ataf_;             // their float products
   Eigen::MatrixXd jtj_, a_;  // np x np
   Eigen::MatrixXd inv_;      // np x np (Bayesian trace)
   Eigen::VectorXd g_, dw_, w_, wtry_, wbest_;
