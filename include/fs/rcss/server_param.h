@@ -4,6 +4,9 @@
 /// `(server_param ...)` message, in the message's (alphabetical) order.
 
 #include <string>
+#include <string_view>
+
+#include "fs/common/result.h"
 
 namespace fs::rcss {
 
@@ -210,6 +213,13 @@ struct ServerParam {
   bool wind_none = false;
   double wind_rand = 0.0;
   bool wind_random = false;
+
+  /// Reads `(server_param (name value)...)`: unknown keys are ignored (newer servers add keys), missing keys keep
+  /// their defaults; a malformed entry or a value of the wrong type is an Error naming the key.
+  static Result<ServerParam> parse(std::string_view text);
+  /// The message in rcssserver's form: alphabetical keys, strings quoted, booleans 0/1, numbers like ostream.
+  std::string to_string() const;
+  bool operator==(const ServerParam&) const = default;
 
   /// Calls `v(name, member)` for every parameter in the message's order, so that parsing, formatting and the
   /// `server::NAME=VALUE` command line share one definition.
