@@ -4,4 +4,17 @@ fs_library(fs_rcss SOURCES
   wire_format.cpp
   types.cpp
   field.cpp
+  server_param.cpp
+  player_param.cpp
+  player_type.cpp
+  simple_messages.cpp
+  sense_body.cpp
+  object_name.cpp
+  see.cpp
+  hear.cpp
+  fullstate.cpp
+  server_message.cpp
+  player_command.cpp
+  player_command_format.cpp
+  coach_command.cpp
 )

@@ -10,6 +10,7 @@
 
 #include "fs/common/result.h"
 #include "fs/rcss/play_mode.h"
+#include "fs/rcss/types.h"
 
 namespace fs::rcss {
 

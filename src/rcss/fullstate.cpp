@@ -1,0 +1,242 @@
+#include "fs/rcss/fullstate.h"
+
+#include "parse_util.h"
+
+namespace fs::rcss {
+namespace {
+
+using detail::error_at;
+using detail::excerpt;
+using detail::get_double;
+using detail::get_int;
+
+sexp::Value find_sub(const sexp::Value& section, std::string_view name) {
+  for (sexp::Value c = section.first().next(); c.valid(); c = c.next())
+    if (c.is_list() && c.first().is(name)) return c;
+  return {};
+}
+
+Result<int> sub_int(const sexp::Value& section, std::string_view name) {
+  const sexp::Value c = find_sub(section, name);
+  if (!c.valid() || c.size() != 2) return error_at(section, "fullstate arm: missing (" + std::string(name) + " N)");
+  return get_int(c[1], name);
+}
+
+Result<FullState::Player> parse_player(const sexp::Value& obj) {
+  FullState::Player p;
+  const sexp::Value name = obj.first();
+  // (p SIDE UNUM [g] TYPE)
+  if (name.size() != 4 && name.size() != 5) return error_at(name, "fullstate: expected (p SIDE UNUM [g] TYPE)");
+  auto side = side_from_string(name[1].is_atom() ? name[1].text() : std::string_view());
+  if (!side) return error_at(name[1], "fullstate: expected side l or r, got '" + excerpt(name[1]) + "'");
+  p.side = *side;
+  FS_RCSS_TRY(p.unum, get_int(name[2], "fullstate unum"));
+  if (name.size() == 5) {
+    if (!name[3].is("g")) return error_at(name[3], "fullstate: expected 'g', got '" + excerpt(name[3]) + "'");
+    p.goalie = true;
+  }
+  FS_RCSS_TRY(p.type, get_int(name[name.size() - 1], "fullstate player type"));
+
+  sexp::Value v = name.next();
+  double x[8];
+  int n = 0;
+  for (; v.valid() && v.is_atom() && n < 9; v = v.next()) {
+    auto d = v.as_double();
+    if (!d) break;
+    if (n == 8) return error_at(v, "fullstate: too many numbers in player");
+    x[n++] = *d;
+  }
+  if (n != 6 && n != 8) return error_at(obj, "fullstate: expected X Y VX VY BODY NECK [ARMDIST ARMDIR]");
+  p.x = x[0], p.y = x[1], p.vx = x[2], p.vy = x[3], p.body = x[4], p.neck = x[5];
+  if (n == 8) p.arm_dist = x[6], p.arm_dir = x[7];
+  bool have_stamina = false;
+  for (; v.valid(); v = v.next()) {
+    if (v.is_list() && v.first().is("focus_point")) {
+      if (v.size() != 3) return error_at(v, "fullstate: expected (focus_point DIST DIR)");
+      double d = 0, a = 0;
+      FS_RCSS_TRY(d, get_double(v[1], "focus_point dist"));
+      FS_RCSS_TRY(a, get_double(v[2], "focus_point dir"));
+      p.focus_point_dist = d;
+      p.focus_point_dir = a;
+    } else if (v.is_list() && v.first().is("stamina")) {
+      if (v.size() != 4 && v.size() != 5) return error_at(v, "fullstate: expected (stamina S E R [C])");
+      FS_RCSS_TRY(p.stamina, get_double(v[1], "stamina"));
+      FS_RCSS_TRY(p.effort, get_double(v[2], "effort"));
+      FS_RCSS_TRY(p.recovery, get_double(v[3], "recovery"));
+      if (v.size() == 5) {
+        double c = 0;
+        FS_RCSS_TRY(c, get_double(v[4], "stamina capacity"));
+        p.stamina_capacity = c;
+      }
+      have_stamina = true;
+    } else if (v.is_atom() && v.text().size() == 1) {
+      switch (v.text()[0]) {
+        case 't': p.action = ActionFlag::Tackle; break;
+        case 'k': p.action = ActionFlag::Kick; break;
+        case 'f': p.action = ActionFlag::Foul; break;
+        case 'y': p.card = Card::Yellow; break;
+        case 'r': p.card = Card::Red; break;
+        default: return error_at(v, "fullstate: unexpected '" + excerpt(v) + "'");
+      }
+    } else {
+      return error_at(v, "fullstate: unexpected '" + excerpt(v) + "' in player");
+    }
+  }
+  if (!have_stamina) return error_at(obj, "fullstate: player without (stamina ...)");
+  return p;
+}
+
+void sp(std::string& out, double v) {
+  out.push_back(' ');
+  append_number(out, v);
+}
+
+}  // namespace
+
+Result<FullState> FullState::from_sexp(const sexp::Value& list) {
+  if (auto st = detail::expect_head(list, "fullstate"); !st) return st.error();
+  FullState f;
+  FS_RCSS_TRY(f.time, get_int(list[1], "fullstate time"));
+  bool have_mode = false, have_ball = false;
+  for (sexp::Value s = list[1].next(); s.valid(); s = s.next()) {
+    if (!s.is_list() || s.size() == 0) return error_at(s, "fullstate: unexpected '" + excerpt(s) + "'");
+    const sexp::Value head = s.first();
+    if (head.is("pmode")) {
+      if (s.size() != 2 || !s[1].is_atom()) return error_at(s, "fullstate: expected (pmode MODE)");
+      f.play_mode = std::string(s[1].text());
+      have_mode = true;
+    } else if (head.is("vmode")) {
+      if (s.size() != 3) return error_at(s, "fullstate: expected (vmode QUALITY WIDTH)");
+      auto q = view_quality_from_string(s[1].text());
+      auto w = view_width_from_string(s[2].text());
+      if (!q || !w) return error_at(s, "fullstate: bad vmode '" + excerpt(s) + "'");
+      f.view_quality = *q;
+      f.view_width = *w;
+    } else if (head.is("count")) {
+      if (s.size() != 9 && s.size() != 10) return error_at(s, "fullstate: expected 8 or 9 counters");
+      int* c[] = {&f.count.kick, &f.count.dash, &f.count.turn, &f.count.catch_count,
+                  &f.count.move, &f.count.turn_neck, &f.count.change_view, &f.count.say};
+      for (int i = 0; i < 8; ++i) FS_RCSS_TRY(*c[i], get_int(s[i + 1], "fullstate count"));
+      if (s.size() == 10) {
+        int cf = 0;
+        FS_RCSS_TRY(cf, get_int(s[9], "fullstate count change_focus"));
+        f.count.change_focus = cf;
+      }
+    } else if (head.is("arm")) {
+      Arm a;
+      FS_RCSS_TRY(a.movable, sub_int(s, "movable"));
+      FS_RCSS_TRY(a.expires, sub_int(s, "expires"));
+      const sexp::Value t = find_sub(s, "target");
+      if (!t.valid() || t.size() != 3) return error_at(s, "fullstate arm: missing (target DIST DIR)");
+      FS_RCSS_TRY(a.target_dist, get_double(t[1], "arm target dist"));
+      FS_RCSS_TRY(a.target_dir, get_double(t[2], "arm target dir"));
+      FS_RCSS_TRY(a.count, sub_int(s, "count"));
+      f.arm = a;
+    } else if (head.is("score")) {
+      if (s.size() != 3) return error_at(s, "fullstate: expected (score OUR THEIR)");
+      FS_RCSS_TRY(f.score_our, get_int(s[1], "score"));
+      FS_RCSS_TRY(f.score_their, get_int(s[2], "score"));
+    } else if (head.is_list() && head.size() == 1 && head.first().is("b")) {
+      if (s.size() != 5) return error_at(s, "fullstate: expected ((b) X Y VX VY)");
+      FS_RCSS_TRY(f.ball_x, get_double(s[1], "ball x"));
+      FS_RCSS_TRY(f.ball_y, get_double(s[2], "ball y"));
+      FS_RCSS_TRY(f.ball_vx, get_double(s[3], "ball vx"));
+      FS_RCSS_TRY(f.ball_vy, get_double(s[4], "ball vy"));
+      have_ball = true;
+    } else if (head.is_list() && head.first().is("p")) {
+      Player p;
+      FS_RCSS_TRY(p, parse_player(s));
+      f.players.push_back(std::move(p));
+    } else {
+      return error_at(s, "fullstate: unknown section '" + excerpt(s) + "'");
+    }
+  }
+  if (!have_mode || !have_ball) return error_at(list, "fullstate: missing (pmode ...) or ball");
+  return f;
+}
+
+Result<FullState> FullState::parse(std::string_view text) { return detail::parse_single<FullState>(text); }
+
+std::string FullState::to_string() const {
+  std::string out;
+  out.reserve(256 + players.size() * 160);
+  out += "(fullstate ";
+  append_int(out, time);
+  out += " (pmode " + play_mode + ") (vmode ";
+  out += rcss::to_string(view_quality);
+  out.push_back(' ');
+  out += rcss::to_string(view_width);
+  out += ") (count";
+  for (int c : {count.kick, count.dash, count.turn, count.catch_count, count.move, count.turn_neck,
+                count.change_view, count.say}) {
+    out.push_back(' ');
+    append_int(out, c);
+  }
+  if (count.change_focus) {
+    out.push_back(' ');
+    append_int(out, *count.change_focus);
+  }
+  out.push_back(')');
+  if (arm) {
+    out += " (arm (movable ";
+    append_int(out, arm->movable);
+    out += ") (expires ";
+    append_int(out, arm->expires);
+    out += ") (target ";
+    append_number(out, arm->target_dist);
+    sp(out, arm->target_dir);
+    out += ") (count ";
+    append_int(out, arm->count);
+    out += "))";
+  }
+  out += " (score ";
+  append_int(out, score_our);
+  out.push_back(' ');
+  append_int(out, score_their);
+  out += ") ((b)";
+  sp(out, ball_x);
+  sp(out, ball_y);
+  sp(out, ball_vx);
+  sp(out, ball_vy);
+  out.push_back(')');
+  for (const Player& p : players) {
+    out += " ((p ";
+    out.push_back(side_char(p.side));
+    out.push_back(' ');
+    append_int(out, p.unum);
+    if (p.goalie) out += " g";
+    out.push_back(' ');
+    append_int(out, p.type);
+    out.push_back(')');
+    for (double v : {p.x, p.y, p.vx, p.vy, p.body, p.neck}) sp(out, v);
+    if (p.arm_dist && p.arm_dir) {
+      sp(out, *p.arm_dist);
+      sp(out, *p.arm_dir);
+    }
+    if (p.focus_point_dist && p.focus_point_dir) {
+      out += " (focus_point ";
+      append_number(out, *p.focus_point_dist);
+      sp(out, *p.focus_point_dir);
+      out.push_back(')');
+    }
+    out += " (stamina ";
+    append_number(out, p.stamina);
+    sp(out, p.effort);
+    sp(out, p.recovery);
+    if (p.stamina_capacity) sp(out, *p.stamina_capacity);
+    out.push_back(')');
+    switch (p.action) {
+      case ActionFlag::None: break;
+      case ActionFlag::Tackle: out += " t"; break;
+      case ActionFlag::Kick: out += " k"; break;
+      case ActionFlag::Foul: out += " f"; break;
+    }
+    if (p.card == Card::Red) out += " r";
+    else if (p.card == Card::Yellow) out += " y";
+    out.push_back(')');
+  }
+  out.push_back(')');
+  return out;
+}
+
+}  // namespace fs::rcss

@@ -1,0 +1,78 @@
+#pragma once
+// Internal helpers shared by the typed message parsers (not installed API).
+
+#include <string>
+#include <string_view>
+
+#include "fs/common/result.h"
+#include "fs/rcss/sexp.h"
+#include "fs/rcss/wire_format.h"
+
+namespace fs::rcss::detail {
+
+inline Error error_at(const sexp::Value& at, std::string message) {
+  return Error{std::move(message), at.valid() ? at.offset() : -1};
+}
+
+/// Short, printable excerpt of a token for error messages.
+inline std::string excerpt(const sexp::Value& v) {
+  if (!v.valid()) return "<end of list>";
+  std::string_view t = v.text();
+  std::string out(t.substr(0, 40));
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+  if (t.size() > 40) out += "...";
+  return out;
+}
+
+inline Result<double> get_double(const sexp::Value& v, std::string_view what) {
+  if (auto d = v.as_double()) return *d;
+  return error_at(v, std::string(what) + ": expected a number, got '" + excerpt(v) + "'");
+}
+
+inline Result<int> get_int(const sexp::Value& v, std::string_view what) {
+  if (auto i = v.as_int()) return *i;
+  return error_at(v, std::string(what) + ": expected an integer, got '" + excerpt(v) + "'");
+}
+
+/// Checks that `list` is a list whose first child is the atom `head`.
+inline Status expect_head(const sexp::Value& list, std::string_view head) {
+  if (!list.is_list()) return error_at(list, "expected a list");
+  if (!list.first().is(head))
+    return error_at(list.first(), "expected '" + std::string(head) + "', got '" + excerpt(list.first()) + "'");
+  return ok_status();
+}
+
+/// Parses `text` into `doc` and returns its single top-level list.
+inline Result<sexp::Value> single_root(sexp::Document& doc, std::string_view text) {
+  if (auto st = doc.parse(text); !st) return st.error();
+  if (doc.roots().size() != 1)
+    return Error{"expected one message, got " + std::to_string(doc.roots().size()), -1};
+  return doc.front();
+}
+
+/// T::parse(text) in terms of T::from_sexp.
+template <class T>
+Result<T> parse_single(std::string_view text) {
+  sexp::Document doc;
+  auto root = single_root(doc, text);
+  if (!root) return root.error();
+  return T::from_sexp(*root);
+}
+
+/// `FS_TRY(var, expr)`-like helper: assigns or returns the error.
+#define FS_RCSS_TRY(lhs, expr)                  \
+  do {                                          \
+    auto fs_rcss_try_ = (expr);                 \
+    if (!fs_rcss_try_) return fs_rcss_try_.error(); \
+    lhs = std::move(*fs_rcss_try_);             \
+  } while (0)
+
+inline void append_opt(std::string& out, const std::optional<double>& v) {
+  if (v) {
+    out.push_back(' ');
+    append_number(out, *v);
+  }
+}
+
+}  // namespace fs::rcss::detail

@@ -1,0 +1,279 @@
+#include "fs/rcss/sense_body.h"
+
+#include "parse_util.h"
+
+namespace fs::rcss {
+namespace {
+
+using detail::error_at;
+using detail::excerpt;
+using detail::get_double;
+using detail::get_int;
+
+// `(NAME N)` -> N
+Result<int> int_section(const sexp::Value& s) {
+  if (s.size() != 2) return error_at(s, "sense_body: expected (" + std::string(s.first().text()) + " N)");
+  return get_int(s[1], s.first().text());
+}
+
+// `(sub (NAME N))` lookups inside arm/focus/tackle/foul: children are small lists headed by a name.
+sexp::Value find_sub(const sexp::Value& section, std::string_view name) {
+  for (sexp::Value c = section.first().next(); c.valid(); c = c.next())
+    if (c.is_list() && c.first().is(name)) return c;
+  return {};
+}
+
+Result<int> sub_int(const sexp::Value& section, std::string_view name) {
+  const sexp::Value c = find_sub(section, name);
+  if (!c.valid() || c.size() != 2)
+    return error_at(section, std::string(section.first().text()) + ": missing (" + std::string(name) + " N)");
+  return get_int(c[1], name);
+}
+
+Result<SenseBody::Arm> parse_arm(const sexp::Value& s) {
+  SenseBody::Arm a;
+  FS_RCSS_TRY(a.movable, sub_int(s, "movable"));
+  FS_RCSS_TRY(a.expires, sub_int(s, "expires"));
+  const sexp::Value t = find_sub(s, "target");
+  if (!t.valid() || t.size() != 3) return error_at(s, "arm: missing (target DIST DIR)");
+  FS_RCSS_TRY(a.target_dist, get_double(t[1], "arm target dist"));
+  FS_RCSS_TRY(a.target_dir, get_double(t[2], "arm target dir"));
+  FS_RCSS_TRY(a.count, sub_int(s, "count"));
+  return a;
+}
+
+Result<SenseBody::Focus> parse_focus(const sexp::Value& s) {
+  SenseBody::Focus f;
+  const sexp::Value t = find_sub(s, "target");
+  if (!t.valid()) return error_at(s, "focus: missing (target ...)");
+  if (t.size() == 2 && t[1].is("none")) {
+    f.side = Side::Neutral;
+  } else if (t.size() == 3) {
+    auto side = side_from_string(t[1].is_atom() ? t[1].text() : std::string_view());
+    if (!side) return error_at(t[1], "focus target: expected l or r, got '" + excerpt(t[1]) + "'");
+    f.side = *side;
+    FS_RCSS_TRY(f.unum, get_int(t[2], "focus target unum"));
+  } else {
+    return error_at(t, "focus: expected (target none) or (target SIDE UNUM)");
+  }
+  FS_RCSS_TRY(f.count, sub_int(s, "count"));
+  return f;
+}
+
+Result<SenseBody::Collision> parse_collision(const sexp::Value& s) {
+  SenseBody::Collision c;
+  if (s.size() == 2 && s[1].is("none")) return c;
+  for (sexp::Value v = s.first().next(); v.valid(); v = v.next()) {
+    if (v.is_list() && v.size() == 1 && v.first().is("ball")) c.ball = true;
+    else if (v.is_list() && v.size() == 1 && v.first().is("player")) c.player = true;
+    else if (v.is_list() && v.size() == 1 && v.first().is("post")) c.post = true;
+    else return error_at(v, "collision: unknown entry '" + excerpt(v) + "'");
+  }
+  if (!c.ball && !c.player && !c.post) return error_at(s, "collision: empty");
+  return c;
+}
+
+Result<SenseBody::Foul> parse_foul(const sexp::Value& s) {
+  SenseBody::Foul f;
+  FS_RCSS_TRY(f.charged, sub_int(s, "charged"));
+  const sexp::Value c = find_sub(s, "card");
+  if (!c.valid() || c.size() != 2) return error_at(s, "foul: missing (card ...)");
+  auto card = card_from_string(c[1].is_atom() ? c[1].text() : std::string_view());
+  if (!card) return error_at(c[1], "foul: unknown card '" + excerpt(c[1]) + "'");
+  f.card = *card;
+  return f;
+}
+
+void section(std::string& out, std::string_view name, int v) {
+  out += " (";
+  out += name;
+  out.push_back(' ');
+  append_int(out, v);
+  out.push_back(')');
+}
+
+}  // namespace
+
+Result<SenseBody> SenseBody::from_sexp(const sexp::Value& list) {
+  if (auto st = detail::expect_head(list, "sense_body"); !st) return st.error();
+  SenseBody b;
+  FS_RCSS_TRY(b.time, get_int(list[1], "sense_body time"));
+  bool have_view = false, have_stamina = false, have_speed = false, have_head = false;
+  for (sexp::Value s = list[1].next(); s.valid(); s = s.next()) {
+    if (!s.is_list() || !s.first().is_atom()) return error_at(s, "sense_body: expected a (name ...) section");
+    const std::string_view name = s.first().text();
+    if (name == "view_mode") {
+      if (s.size() != 3) return error_at(s, "view_mode: expected QUALITY WIDTH");
+      auto q = view_quality_from_string(s[1].text());
+      auto w = view_width_from_string(s[2].text());
+      if (!q || !w) return error_at(s, "view_mode: unknown value '" + excerpt(s) + "'");
+      b.view_quality = *q;
+      b.view_width = *w;
+      have_view = true;
+    } else if (name == "stamina") {
+      if (s.size() != 3 && s.size() != 4) return error_at(s, "stamina: expected STAMINA EFFORT [CAPACITY]");
+      FS_RCSS_TRY(b.stamina, get_double(s[1], "stamina"));
+      FS_RCSS_TRY(b.effort, get_double(s[2], "effort"));
+      if (s.size() == 4) {
+        double cap = 0;
+        FS_RCSS_TRY(cap, get_double(s[3], "stamina capacity"));
+        b.stamina_capacity = cap;
+      }
+      have_stamina = true;
+    } else if (name == "speed") {
+      if (s.size() != 3) return error_at(s, "speed: expected AMOUNT DIR");
+      FS_RCSS_TRY(b.speed_amount, get_double(s[1], "speed amount"));
+      FS_RCSS_TRY(b.speed_dir, get_double(s[2], "speed dir"));
+      have_speed = true;
+    } else if (name == "head_angle") {
+      if (s.size() != 2) return error_at(s, "head_angle: expected ANGLE");
+      FS_RCSS_TRY(b.head_angle, get_double(s[1], "head_angle"));
+      have_head = true;
+    } else if (name == "kick") {
+      FS_RCSS_TRY(b.kick, int_section(s));
+    } else if (name == "dash") {
+      FS_RCSS_TRY(b.dash, int_section(s));
+    } else if (name == "turn") {
+      FS_RCSS_TRY(b.turn, int_section(s));
+    } else if (name == "say") {
+      FS_RCSS_TRY(b.say, int_section(s));
+    } else if (name == "turn_neck") {
+      FS_RCSS_TRY(b.turn_neck, int_section(s));
+    } else if (name == "catch") {
+      FS_RCSS_TRY(b.catch_count, int_section(s));
+    } else if (name == "move") {
+      FS_RCSS_TRY(b.move, int_section(s));
+    } else if (name == "change_view") {
+      FS_RCSS_TRY(b.change_view, int_section(s));
+    } else if (name == "change_focus") {
+      int n = 0;
+      FS_RCSS_TRY(n, int_section(s));
+      b.change_focus = n;
+    } else if (name == "arm") {
+      Arm a;
+      FS_RCSS_TRY(a, parse_arm(s));
+      b.arm = a;
+    } else if (name == "focus") {
+      Focus f;
+      FS_RCSS_TRY(f, parse_focus(s));
+      b.focus = f;
+    } else if (name == "tackle") {
+      Tackle t;
+      FS_RCSS_TRY(t.expires, sub_int(s, "expires"));
+      FS_RCSS_TRY(t.count, sub_int(s, "count"));
+      b.tackle = t;
+    } else if (name == "collision") {
+      Collision c;
+      FS_RCSS_TRY(c, parse_collision(s));
+      b.collision = c;
+    } else if (name == "foul") {
+      Foul f;
+      FS_RCSS_TRY(f, parse_foul(s));
+      b.foul = f;
+    } else if (name == "focus_point") {
+      if (s.size() != 3) return error_at(s, "focus_point: expected DIST DIR");
+      double d = 0, a = 0;
+      FS_RCSS_TRY(d, get_double(s[1], "focus_point dist"));
+      FS_RCSS_TRY(a, get_double(s[2], "focus_point dir"));
+      b.focus_point_dist = d;
+      b.focus_point_dir = a;
+    }
+    // Unknown sections (a newer server) are skipped on purpose.
+  }
+  if (!have_view || !have_stamina || !have_speed || !have_head)
+    return error_at(list, "sense_body: missing view_mode, stamina, speed or head_angle");
+  return b;
+}
+
+Result<SenseBody> SenseBody::parse(std::string_view text) { return detail::parse_single<SenseBody>(text); }
+
+std::string SenseBody::to_string() const {
+  std::string out;
+  out.reserve(512);
+  out += "(sense_body ";
+  append_int(out, time);
+  out += " (view_mode ";
+  out += rcss::to_string(view_quality);
+  out.push_back(' ');
+  out += rcss::to_string(view_width);
+  out += ") (stamina ";
+  append_number(out, stamina);
+  out.push_back(' ');
+  append_number(out, effort);
+  detail::append_opt(out, stamina_capacity);
+  out += ") (speed ";
+  append_number(out, speed_amount);
+  out.push_back(' ');
+  append_number(out, speed_dir);
+  out += ") (head_angle ";
+  append_number(out, head_angle);
+  out.push_back(')');
+  section(out, "kick", kick);
+  section(out, "dash", dash);
+  section(out, "turn", turn);
+  section(out, "say", say);
+  section(out, "turn_neck", turn_neck);
+  section(out, "catch", catch_count);
+  section(out, "move", move);
+  section(out, "change_view", change_view);
+  if (change_focus) section(out, "change_focus", *change_focus);
+  if (arm) {
+    out += " (arm (movable ";
+    append_int(out, arm->movable);
+    out += ") (expires ";
+    append_int(out, arm->expires);
+    out += ") (target ";
+    append_number(out, arm->target_dist);
+    out.push_back(' ');
+    append_number(out, arm->target_dir);
+    out += ") (count ";
+    append_int(out, arm->count);
+    out += "))";
+  }
+  if (focus) {
+    out += " (focus (target ";
+    if (focus->side == Side::Neutral) {
+      out += "none";
+    } else {
+      out.push_back(side_char(focus->side));
+      out.push_back(' ');
+      append_int(out, focus->unum);
+    }
+    out += ") (count ";
+    append_int(out, focus->count);
+    out += "))";
+  }
+  if (tackle) {
+    out += " (tackle (expires ";
+    append_int(out, tackle->expires);
+    out += ") (count ";
+    append_int(out, tackle->count);
+    out += "))";
+  }
+  if (collision) {
+    out += " (collision";
+    if (!collision->ball && !collision->player && !collision->post) out += " none";
+    if (collision->ball) out += " (ball)";
+    if (collision->player) out += " (player)";
+    if (collision->post) out += " (post)";
+    out.push_back(')');
+  }
+  if (foul) {
+    out += " (foul (charged ";
+    append_int(out, foul->charged);
+    out += ") (card ";
+    out += rcss::to_string(foul->card);
+    out += "))";
+  }
+  if (focus_point_dist && focus_point_dir) {
+    out += " (focus_point ";
+    append_number(out, *focus_point_dist);
+    out.push_back(' ');
+    append_number(out, *focus_point_dir);
+    out.push_back(')');
+  }
+  out.push_back(')');
+  return out;
+}
+
+}  // namespace fs::rcss
