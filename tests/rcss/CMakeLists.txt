@@ -1,1 +1,3 @@
-fs_gtest(rcss_test SOURCES headers_test.cpp DEPS fs_rcss)
+fs_gtest(rcss_test
+  SOURCES headers_test.cpp sexp_test.cpp wire_format_test.cpp params_test.cpp server_message_test.cpp
+  DEPS fs_rcss)

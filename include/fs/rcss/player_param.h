@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// rcssserver 19's heterogeneous-player parameters (src/playerparam.cpp): the 28 keys of `(player_param ...)`.
+/// rcssserver 19's heterogeneous-player parameters (src/playerparam.cpp): the 29 keys of `(player_param ...)` (alphabetical).
 
 #include <string>
 #include <string_view>
