@@ -55,7 +55,7 @@ Result<CoachCommand> coach_command_from_sexp(const sexp::Value& list) {
     CoachChangePlayerTypeCommand c;
     sexp::Value v = list[1];
     if (args == 3) {
-      if (!v.is_atom() && !v.is_string()) return error_at(v, "change_player_type: expected a team name");
+      if (!v.is_atom()) return error_at(v, "change_player_type: expected a team name");
       c.team = std::string(v.text());
       v = v.next();
     } else if (args != 2) {

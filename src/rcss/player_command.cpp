@@ -83,7 +83,7 @@ Result<PlayerCommand> parse_attentionto(const sexp::Value& list) {
     return PlayerCommand(c);
   }
   FS_RCSS_CHECK(arity(list, 2));
-  if (!list[1].is_atom() && !list[1].is_string()) return error_at(list[1], "attentionto: expected a team");
+  if (!list[1].is_atom()) return error_at(list[1], "attentionto: expected a team");
   FS_RCSS_TRY(c.team, team_side(list[1]));
   if (c.team == AttentionToCommand::Team::Named) c.team_name = std::string(list[1].text());
   FS_RCSS_TRY(c.unum, get_int(list[2], "attentionto unum"));
@@ -102,7 +102,7 @@ Result<PlayerCommand> parse_ear(const sexp::Value& list) {
   else return error_at(spec.first(), "ear: expected on or off, got '" + excerpt(spec.first()) + "'");
   sexp::Value v = spec.first().next();
   if (v.valid() && !v.is("partial") && !v.is("complete")) {
-    if (!v.is_atom() && !v.is_string()) return error_at(v, "ear: expected a team");
+    if (!v.is_atom()) return error_at(v, "ear: expected a team");
     if (v.is("our")) c.team = EarCommand::Team::Our;
     else if (v.is("opp")) c.team = EarCommand::Team::Opp;
     else if (v.is("l")) c.team = EarCommand::Team::Left;

@@ -1,0 +1,19 @@
+# libFuzzer targets (FS_BUILD_FUZZ=ON, clang only). tools/fuzz.sh runs every bin/fuzz_NAME over tests/fuzz/NAME/.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "FS_BUILD_FUZZ needs clang (CXX=clang++): fuzz targets skipped")
+  return()
+endif()
+
+set(FS_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+# The library under test gets coverage instrumentation and the sanitizers too (the whole build-fuzz tree is clang).
+target_compile_options(fs_rcss PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+
+function(fs_fuzz name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE fs_rcss)
+  target_compile_options(${name} PRIVATE ${FS_FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE ${FS_FUZZ_FLAGS})
+endfunction()
+
+fs_fuzz(fuzz_sexp)
+fs_fuzz(fuzz_messages)
