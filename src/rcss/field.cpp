@@ -1,5 +1,7 @@
 #include "fs/rcss/field.h"
 
+#include <algorithm>
+
 namespace fs::rcss {
 
 // Positions from rcssserver src/field.cpp (Field::addLandmarks); verified against captured see messages.
@@ -62,9 +64,17 @@ const std::array<Landmark, 55> kLandmarks = {{
 }};
 
 std::optional<int> landmark_index(std::string_view name) {
-  for (int i = 0; i < static_cast<int>(kLandmarks.size()); ++i)
-    if (kLandmarks[i].name == name) return i;
-  return std::nullopt;
+  // Binary search over the names in lexicographic order (the see parser calls this for every flag).
+  static const std::array<int, kLandmarks.size()> sorted = [] {
+    std::array<int, kLandmarks.size()> idx{};
+    for (int i = 0; i < static_cast<int>(idx.size()); ++i) idx[i] = i;
+    std::sort(idx.begin(), idx.end(), [](int a, int b) { return kLandmarks[a].name < kLandmarks[b].name; });
+    return idx;
+  }();
+  const auto it = std::lower_bound(sorted.begin(), sorted.end(), name,
+                                   [](int i, std::string_view n) { return kLandmarks[i].name < n; });
+  if (it == sorted.end() || kLandmarks[*it].name != name) return std::nullopt;
+  return *it;
 }
 
 std::string_view line_name(LineId id) {

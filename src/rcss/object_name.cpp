@@ -8,26 +8,31 @@ using detail::error_at;
 using detail::excerpt;
 
 Result<ObjectName> ObjectName::from_sexp(const sexp::Value& name) {
+  ObjectName n;
+  if (auto st = read(name, n); !st) return st.error();
+  return n;
+}
+
+Status ObjectName::read(const sexp::Value& name, ObjectName& n) {
   if (!name.is_list() || name.size() == 0 || !name.first().is_atom())
     return error_at(name, "expected an object name list, got '" + excerpt(name) + "'");
-  ObjectName n;
   const std::string_view head = name.first().text();
   const std::size_t size = name.size();
   if (head.size() == 1 && head[0] >= 'A' && head[0] <= 'Z') {
     if (size != 1) return error_at(name, "close object '" + excerpt(name) + "' takes no arguments");
     n.close = true;
     switch (head[0]) {
-      case 'B': n.type = ObjectType::Ball; return n;
-      case 'P': n.type = ObjectType::Player; return n;
-      case 'F': n.type = ObjectType::Flag; return n;
-      case 'G': n.type = ObjectType::Goal; return n;
+      case 'B': n.type = ObjectType::Ball; return ok_status();
+      case 'P': n.type = ObjectType::Player; return ok_status();
+      case 'F': n.type = ObjectType::Flag; return ok_status();
+      case 'G': n.type = ObjectType::Goal; return ok_status();
       default: return error_at(name, "unknown object '" + excerpt(name) + "'");
     }
   }
   if (head == "b") {
     if (size != 1) return error_at(name, "ball name takes no arguments");
     n.type = ObjectType::Ball;
-    return n;
+    return ok_status();
   }
   if (head == "p") {
     n.type = ObjectType::Player;
@@ -47,7 +52,7 @@ Result<ObjectName> ObjectName::from_sexp(const sexp::Value& name) {
       if (!name[3].is("goalie")) return error_at(name[3], "player name: expected 'goalie', got '" + excerpt(name[3]) + "'");
       n.goalie = true;
     }
-    return n;
+    return ok_status();
   }
   if (head == "l") {
     n.type = ObjectType::Line;
@@ -55,7 +60,7 @@ Result<ObjectName> ObjectName::from_sexp(const sexp::Value& name) {
     auto id = line_from_string(name[1].text());
     if (!id) return error_at(name[1], "unknown line '" + excerpt(name[1]) + "'");
     n.line = *id;
-    return n;
+    return ok_status();
   }
   if (head == "f" || head == "g") {
     n.type = head == "f" ? ObjectType::Flag : ObjectType::Goal;
@@ -72,7 +77,7 @@ Result<ObjectName> ObjectName::from_sexp(const sexp::Value& name) {
     auto idx = landmark_index(std::string_view(buf, len));
     if (!idx) return error_at(name, "unknown landmark '" + excerpt(name) + "'");
     n.landmark = *idx;
-    return n;
+    return ok_status();
   }
   return error_at(name, "unknown object '" + excerpt(name) + "'");
 }

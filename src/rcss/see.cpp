@@ -47,10 +47,9 @@ int read_numbers(sexp::Value& v, double* nums, int max) {
   return n;
 }
 
-Result<SeenObject> parse_seen(const sexp::Value& obj) {
+Status parse_seen(const sexp::Value& obj, SeenObject& o) {
   if (!obj.is_list() || obj.size() < 2) return error_at(obj, "see: expected ((NAME) FIELDS...), got '" + excerpt(obj) + "'");
-  SeenObject o;
-  FS_RCSS_TRY(o.name, ObjectName::from_sexp(obj.first()));
+  if (auto st = ObjectName::read(obj.first(), o.name); !st) return st.error();
   sexp::Value v = obj.first().next();
   double x[7];
   const int n = read_numbers(v, x, 7);
@@ -76,7 +75,7 @@ Result<SeenObject> parse_seen(const sexp::Value& obj) {
     if (!player) return error_at(v, "see: unexpected '" + excerpt(v) + "' after the numbers");
     if (auto st = read_markers(v, o.action, o.card); !st) return st.error();
   }
-  return o;
+  return ok_status();
 }
 
 void append_seen(std::string& out, const SeenObject& o) {
@@ -105,10 +104,9 @@ void append_seen(std::string& out, const SeenObject& o) {
   out.push_back(')');
 }
 
-Result<GlobalObject> parse_global(const sexp::Value& obj) {
+Status parse_global(const sexp::Value& obj, GlobalObject& o) {
   if (!obj.is_list() || obj.size() < 3) return error_at(obj, "see_global: expected ((NAME) X Y ...), got '" + excerpt(obj) + "'");
-  GlobalObject o;
-  FS_RCSS_TRY(o.name, ObjectName::from_sexp(obj.first()));
+  if (auto st = ObjectName::read(obj.first(), o.name); !st) return st.error();
   sexp::Value v = obj.first().next();
   double x[7];
   const int n = read_numbers(v, x, 7);
@@ -130,7 +128,7 @@ Result<GlobalObject> parse_global(const sexp::Value& obj) {
     if (!player) return error_at(v, "see_global: unexpected '" + excerpt(v) + "' after the numbers");
     if (auto st = read_markers(v, o.action, o.card); !st) return st.error();
   }
-  return o;
+  return ok_status();
 }
 
 void append_global(std::string& out, const GlobalObject& o) {
@@ -162,12 +160,10 @@ Result<Msg> parse_objects(const sexp::Value& list, std::string_view head, ParseO
   if (auto st = detail::expect_head(list, head); !st) return st.error();
   Msg m;
   FS_RCSS_TRY(m.time, detail::get_int(list[1], std::string(head) + " time"));
-  m.objects.reserve(list.size() - 2);
-  for (sexp::Value obj = list[1].next(); obj.valid(); obj = obj.next()) {
-    Obj o;
-    FS_RCSS_TRY(o, parse_obj(obj));
-    m.objects.push_back(std::move(o));
-  }
+  m.objects.resize(list.size() - 2);  // filled in place: one allocation per message
+  std::size_t i = 0;
+  for (sexp::Value obj = list[1].next(); obj.valid(); obj = obj.next(), ++i)
+    if (auto st = parse_obj(obj, m.objects[i]); !st) return st.error();
   return m;
 }
 

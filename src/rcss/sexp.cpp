@@ -23,22 +23,21 @@ Status Document::parse(std::string_view text) {
   nodes_.push_back(Node{Kind::List, 0, static_cast<std::uint32_t>(text.size()), 0, 0, 0});
   stack_.emplace_back(0u, 0u);
 
-  // Links node `idx` as the last child of the innermost open list.
-  auto attach = [this](std::uint32_t idx) {
-    auto& [parent, last] = stack_.back();
-    Node& p = nodes_[parent];
-    if (p.count == 0) p.first = idx;
-    else nodes_[last].next = idx;
-    ++p.count;
-    last = idx;
-  };
-  auto add = [&](Kind kind, std::size_t offset, std::size_t length) -> Result<std::uint32_t> {
-    if (nodes_.size() >= options_.max_nodes)
-      return error_at(offset, "too many tokens (limit " + std::to_string(options_.max_nodes) + ")");
+  // Appends a node and links it as the last child of the innermost open list; false when over budget.
+  auto add = [this](Kind kind, std::size_t offset, std::size_t length) -> bool {
+    if (nodes_.size() >= options_.max_nodes) return false;
     const auto idx = static_cast<std::uint32_t>(nodes_.size());
     nodes_.push_back(Node{kind, static_cast<std::uint32_t>(offset), static_cast<std::uint32_t>(length), 0, 0, 0});
-    attach(idx);
-    return idx;
+    auto& open = stack_.back();
+    Node& p = nodes_[open.first];
+    if (p.count == 0) p.first = idx;
+    else nodes_[open.second].next = idx;
+    ++p.count;
+    open.second = idx;
+    return true;
+  };
+  auto over_budget = [this](std::size_t at) {
+    return error_at(at, "too many tokens (limit " + std::to_string(options_.max_nodes) + ")");
   };
 
   const std::size_t n = text.size();
@@ -57,9 +56,8 @@ Status Document::parse(std::string_view text) {
     if (c == '(') {
       if (static_cast<int>(stack_.size()) - 1 >= options_.max_depth)
         return error_at(i, "nesting deeper than " + std::to_string(options_.max_depth));
-      auto idx = add(Kind::List, i, 0);
-      if (!idx) return idx.error();
-      stack_.emplace_back(*idx, 0u);
+      if (!add(Kind::List, i, 0)) return over_budget(i);
+      stack_.emplace_back(static_cast<std::uint32_t>(nodes_.size() - 1), 0u);
       ++i;
       continue;
     }
@@ -75,15 +73,13 @@ Status Document::parse(std::string_view text) {
     if (c == '"') {
       const std::size_t close = text.find('"', i + 1);
       if (close == std::string_view::npos) return error_at(i, "unterminated string");
-      auto idx = add(Kind::String, i + 1, close - i - 1);
-      if (!idx) return idx.error();
+      if (!add(Kind::String, i + 1, close - i - 1)) return over_budget(i);
       i = close + 1;
       continue;
     }
     std::size_t j = i;
     while (j < n && !is_delim(text[j])) ++j;
-    auto idx = add(Kind::Atom, i, j - i);
-    if (!idx) return idx.error();
+    if (!add(Kind::Atom, i, j - i)) return over_budget(i);
     i = j;
   }
   if (stack_.size() > 1) {

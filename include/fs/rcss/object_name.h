@@ -30,6 +30,8 @@ struct ObjectName {
 
   /// Reads the name list (e.g. the `(p "a" 3)` of `((p "a" 3) 10 20)`); errors name the offending token.
   static Result<ObjectName> from_sexp(const sexp::Value& name);
+  /// As from_sexp, filling `out` in place (the see parser's allocation-free path); `out` must be default-valued.
+  static Status read(const sexp::Value& name, ObjectName& out);
   /// Appends the name list in rcssserver's form.
   void append_to(std::string& out) const;
   bool operator==(const ObjectName&) const = default;
