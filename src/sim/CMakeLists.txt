@@ -1,0 +1,10 @@
+fs_library(fs_sim
+  SOURCES
+    engine.cpp
+    engine_commands.cpp
+    engine_physics.cpp
+    engine_audio.cpp
+    player_type.cpp
+    referee.cpp
+    referee_setplay.cpp
+  DEPS)

@@ -1,0 +1,5 @@
+fs_gtest(sim_test
+  SOURCES
+    physics_test.cpp
+    referee_test.cpp
+  DEPS fs_sim)
