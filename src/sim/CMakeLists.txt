@@ -4,7 +4,11 @@ fs_library(fs_sim
     engine_commands.cpp
     engine_physics.cpp
     engine_audio.cpp
+    format.cpp
     player_type.cpp
+    rcg_reader.cpp
+    rcg_writer.cpp
+    trace_writer.cpp
     referee.cpp
     referee_setplay.cpp
   DEPS)

@@ -60,6 +60,8 @@ Engine::Engine(const rcss::ServerParam& sp, EngineOptions opt)
   for (int i = 0; i < 2 * kMaxPlayers; ++i) {
     players_[i].side = i < kMaxPlayers ? Side::Left : Side::Right;
     players_[i].unum = i % kMaxPlayers + 1;
+    players_[i].pos = {-3.0 * players_[i].unum * players_[i].sign(), -37.0};  // where rcssserver parks them
+    players_[i].synch_see = false;  // shown as (v h 90) while not connected
   }
   for (int i = 0; i <= kBall; ++i) order_[i] = i;
   referee_ = std::make_unique<Referee>(*this);
@@ -104,6 +106,7 @@ Result<int> Engine::add_player(Side side, bool goalie, int unum) {
   p.capacity = sp_.stamina_capacity;
   p.hear_capacity_mate = p.hear_capacity_opp = sp_.hear_max;
   p.kick_cycles = -1;
+  p.last_state = state_bit::kStand | (goalie ? state_bit::kGoalie : 0u);
   return unum;
 }
 
@@ -111,6 +114,7 @@ void Engine::remove_player(Side side, int unum) {
   if (unum < 1 || unum > kMaxPlayers || side == Side::Neutral) return;
   const int i = index(side, unum);
   players_[i].enabled = false;
+  players_[i].last_state = 0;
   if (catcher_ == i) catcher_ = -1;
 }
 
@@ -320,6 +324,14 @@ void Engine::step() {
     p.hear_capacity_opp = std::min(p.hear_capacity_opp + sp_.hear_inc, sp_.hear_max);
     if (p.catch_ban > 0) --p.catch_ban;
   }
+
+  for (PlayerState& p : players_) {
+    p.last_state = p.enabled ? (state_bit::kStand | (p.goalie ? state_bit::kGoalie : 0u) | p.state |
+                                (p.card == 1 ? state_bit::kYellowCard : 0u) | (p.card == 2 ? state_bit::kRedCard : 0u))
+                             : 0u;
+    p.state = 0;
+  }
+  ++cycle_;
 
   says_deliver_.swap(says_now_);
   says_now_.clear();

@@ -2,4 +2,5 @@ fs_gtest(sim_test
   SOURCES
     physics_test.cpp
     referee_test.cpp
+    log_test.cpp
   DEPS fs_sim)

@@ -114,6 +114,8 @@ class Engine {
   PlayMode play_mode() const { return pm_; }
   int time() const { return time_; }
   int stoppage_time() const { return stoppage_time_; }
+  /// Number of step() calls so far (monotonic, counts stoppage cycles too).
+  long cycle() const { return cycle_; }
   int score(Side side) const { return side == Side::Left ? score_l_ : score_r_; }
   Side kick_off_side() const { return kick_off_side_; }
   /// The goalie holding the ball (free kick after a catch), or nullptr.
@@ -179,6 +181,7 @@ class Engine {
   PlayMode pm_ = PlayMode::BeforeKickOff;
   int time_ = 0;
   int stoppage_time_ = 0;
+  long cycle_ = 0;
   int score_l_ = 0, score_r_ = 0;
   Side kick_off_side_ = Side::Left;
   int catcher_ = -1;

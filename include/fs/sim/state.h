@@ -98,7 +98,8 @@ struct PlayerState {
   int hear_capacity_opp = 1;   ///< ... and from opponents
   int card = 0;                ///< 0 none, 1 yellow, 2 red
 
-  std::uint32_t state = 0;     ///< state bits of this cycle (kick, tackle, collisions ...), see state_bit
+  std::uint32_t state = 0;     ///< state bits accumulating in the open cycle (kick, tackle, collisions ...)
+  std::uint32_t last_state = 0;  ///< state bits as rcssserver logs them for the last step (.rcg), incl. stand/goalie
   bool collided_ball = false, collided_player = false, collided_post = false;  ///< last step's collisions
   bool command_done = false;   ///< body slot used this cycle
   bool turn_neck_done = false; ///< turn_neck slot used this cycle
