@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# tools/match.sh: one full match on the bundled server (fs_server, synch mode), two teams of fs_player.
+#   tools/match.sh [--left KIND] [--right KIND] [--half-time SECONDS] [--seed N] [--out DIR] [--port P] [--view]
+# KIND is a formation source of fs_player: learned (formations/), static, sbsp.
+# Prints one result line `TEAM_L G_L - G_R TEAM_R`; keeps DIR/match.rcg (rcssmonitor / soccerwindow2 replay it),
+# DIR/match.csv (trace), DIR/match.png (everyone's paths) and, with --view, DIR/match.html (replay in a browser).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+bin=${FS_BIN:-$root/build/bin}
+
+left=learned; right=sbsp; half_time=300; seed=1; out=out/match; port=6000; view=0; extra=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --left) left=$2; shift 2 ;;
+    --right) right=$2; shift 2 ;;
+    --half-time) half_time=$2; shift 2 ;;
+    --seed) seed=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --port) port=$2; shift 2 ;;
+    --view) view=1; shift ;;
+    --server-option) extra+=("$2"); shift 2 ;;
+    -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "match.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+for b in fs_server fs_player; do
+  [ -x "$bin/$b" ] || { echo "match.sh: $bin/$b not built (run tools/demo.sh or cmake --build build)" >&2; exit 1; }
+done
+mkdir -p "$out"
+name_l="FS_$(echo "$left" | tr a-z A-Z)"; name_r="FS_$(echo "$right" | tr a-z A-Z)"
+[ "$name_l" = "$name_r" ] && name_r="${name_r}2"
+
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill -- -"$p" 2>/dev/null || kill "$p" 2>/dev/null || true; done; }
+trap cleanup EXIT INT TERM
+
+setsid "$bin/fs_server" server::port="$port" server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2)) \
+  server::synch_mode=true server::auto_mode=true server::half_time="$half_time" server::random_seed="$seed" \
+  server::game_logging=true server::game_log_dir="$out" server::game_log_fixed=true \
+  server::game_log_fixed_name=match server::text_logging=false "${extra[@]}" >"$out/server.log" 2>&1 &
+server_pid=$!
+pids+=("$server_pid")
+sleep 0.3
+
+setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_l" --formation "$left" --seed "$seed" \
+  --log-dir "$out/left" >"$out/left.log" 2>&1 &
+pids+=($!)
+sleep 0.5
+setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_r" --formation "$right" --seed $((seed + 100)) \
+  --log-dir "$out/right" >"$out/right.log" 2>&1 &
+pids+=($!)
+
+status=0
+wait "$server_pid" || status=$?
+if [ "$status" -ne 0 ]; then
+  echo "match.sh: fs_server exited with $status; see $out/server.log" >&2
+  tail -5 "$out/server.log" >&2
+  exit 1
+fi
+result=$(grep -E '^[^ ]+ [0-9]+ - [0-9]+ [^ ]+$' "$out/server.log" | tail -1 || true)
+[ -n "$result" ] || { echo "match.sh: no result line in $out/server.log" >&2; exit 1; }
+echo "$result"
+
+if [ -x "$bin/fs_view" ]; then
+  "$bin/fs_view" traces "$out/match.rcg" -o "$out/match.png" >/dev/null
+  overlays=()
+  for f in "$out"/left/*.trace.csv "$out"/right/*.trace.csv; do [ -f "$f" ] && overlays+=(--overlay "$f"); done
+  if [ "$view" -eq 1 ]; then
+    "$bin/fs_view" html "$out/match.rcg" "${overlays[@]}" -o "$out/match.html" >/dev/null
+    echo "replay: $out/match.html"
+  fi
+fi
+echo "log: $out/match.rcg  trace: $out/match.csv  picture: $out/match.png"
