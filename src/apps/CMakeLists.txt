@@ -2,6 +2,6 @@
 fs_app(fs_server fs_server.cpp fs_server_lib CLI11::CLI11 spdlog::spdlog)
 fs_app(fs_player fs_player.cpp fs_agent CLI11::CLI11 spdlog::spdlog)
 fs_app(fs_train  fs_train.cpp  fs_learn CLI11::CLI11 spdlog::spdlog)
-fs_app(fs_tune   fs_tune.cpp   fs_assign fs_sim CLI11::CLI11 spdlog::spdlog)
+fs_app(fs_tune   fs_tune.cpp   fs_assign CLI11::CLI11 spdlog::spdlog)
 fs_app(fs_eval   fs_eval.cpp   fs_learn fs_sim CLI11::CLI11 spdlog::spdlog)
 fs_app(fs_edit   fs_edit.cpp   fs_learn CLI11::CLI11 spdlog::spdlog)

@@ -1,4 +1,5 @@
 find_package(rapidcheck REQUIRED)   # targets: rapidcheck, rapidcheck_gtest
 fs_gtest(assign_test
-  SOURCES hungarian_solver_test.cpp position_assigner_test.cpp
+  SOURCES hungarian_solver_test.cpp position_assigner_test.cpp mark_weights_test.cpp marking_assigner_test.cpp
+          particle_swarm_test.cpp marking_metrics_test.cpp marking_scenario_test.cpp
   DEPS fs_assign rapidcheck rapidcheck_gtest)
