@@ -1,0 +1,65 @@
+#include "fs/viz/csv.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace fs::viz {
+namespace {
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+}  // namespace
+
+Result<std::vector<std::string>> split_csv_line(std::string_view line) {
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  std::vector<std::string> cells;
+  std::string cell;
+  bool in_quotes = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (in_quotes) {
+      if (c == '"') {
+        if (i + 1 < line.size() && line[i + 1] == '"') {
+          cell += '"';
+          ++i;
+        } else {
+          in_quotes = false;
+        }
+      } else {
+        cell += c;
+      }
+    } else if (c == '"') {
+      in_quotes = true;
+    } else if (c == ',') {
+      cells.push_back(std::move(cell));
+      cell.clear();
+    } else {
+      cell += c;
+    }
+  }
+  if (in_quotes) return Error{"unterminated quoted cell"};
+  cells.push_back(std::move(cell));
+  return cells;
+}
+
+Result<double> parse_csv_double(std::string_view cell, std::string_view what) {
+  const std::string_view s = trim(cell);
+  double v = 0.0;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc{} || p != s.data() + s.size() || !std::isfinite(v))
+    return Error{"expected a finite number for " + std::string(what) + ", got '" + std::string(cell) + "'"};
+  return v;
+}
+
+Result<int> parse_csv_int(std::string_view cell, std::string_view what) {
+  const std::string_view s = trim(cell);
+  int v = 0;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc{} || p != s.data() + s.size())
+    return Error{"expected an integer for " + std::string(what) + ", got '" + std::string(cell) + "'"};
+  return v;
+}
+
+}  // namespace fs::viz
