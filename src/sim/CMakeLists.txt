@@ -5,10 +5,9 @@ fs_library(fs_sim
     engine_physics.cpp
     engine_audio.cpp
     format.cpp
-    player_type.cpp
     rcg_reader.cpp
     rcg_writer.cpp
     trace_writer.cpp
     referee.cpp
     referee_setplay.cpp
-  DEPS)
+  DEPS fs_rcss)

@@ -173,7 +173,7 @@ Vector2D Engine::noise_vector(double max_len) {
 }
 
 bool Engine::ball_kickable(const PlayerState& p) const {
-  const double ka = type_of(p).kickable_area(sp_);
+  const double ka = kickable_area(type_of(p), sp_);
   return (ball_.pos - p.pos).length_sq() <= ka * ka;
 }
 

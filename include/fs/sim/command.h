@@ -8,10 +8,12 @@
 #include <string>
 #include <variant>
 
+#include "fs/rcss/types.h"
+
 namespace fs::sim {
 
-enum class ViewWidth { Narrow, Normal, Wide };
-enum class ViewQuality { High, Low };
+using ViewWidth = rcss::ViewWidth;      ///< narrow / normal / wide
+using ViewQuality = rcss::ViewQuality;  ///< low / high
 /// Team reference of attentionto/ear: relative (our/opp) or absolute side.
 enum class TeamRef { Our, Opp, Left, Right };
 
