@@ -1,5 +1,6 @@
 fs_library(fs_sim
   SOURCES
+    body_sensor.cpp
     engine.cpp
     engine_commands.cpp
     engine_physics.cpp
@@ -8,6 +9,7 @@ fs_library(fs_sim
     rcg_reader.cpp
     rcg_writer.cpp
     trace_writer.cpp
+    visual_sensor.cpp
     referee.cpp
     referee_setplay.cpp
   DEPS fs_rcss)

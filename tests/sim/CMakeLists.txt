@@ -3,4 +3,5 @@ fs_gtest(sim_test
     physics_test.cpp
     referee_test.cpp
     log_test.cpp
+    sensor_test.cpp
   DEPS fs_sim)
