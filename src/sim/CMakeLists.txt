@@ -6,6 +6,7 @@ fs_library(fs_sim
     engine_physics.cpp
     engine_audio.cpp
     format.cpp
+    match.cpp
     rcg_reader.cpp
     rcg_writer.cpp
     trace_writer.cpp

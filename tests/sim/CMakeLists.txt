@@ -4,4 +4,5 @@ fs_gtest(sim_test
     referee_test.cpp
     log_test.cpp
     sensor_test.cpp
+    match_test.cpp
   DEPS fs_sim)
