@@ -3,3 +3,4 @@ fs_gtest(assign_test
   SOURCES hungarian_solver_test.cpp position_assigner_test.cpp mark_weights_test.cpp marking_assigner_test.cpp
           particle_swarm_test.cpp marking_metrics_test.cpp marking_scenario_test.cpp
   DEPS fs_assign rapidcheck rapidcheck_gtest)
+fs_gtest(assign_allocation_test SOURCES allocation_test.cpp DEPS fs_assign)
