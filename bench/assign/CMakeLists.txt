@@ -1,1 +1,3 @@
 fs_bench(hungarian_bench SOURCES hungarian_bench.cpp DEPS fs_assign)
+add_executable(assign_agreement_table agreement_table.cpp)
+target_link_libraries(assign_agreement_table PRIVATE fs_assign)

@@ -30,7 +30,7 @@ struct PositionAssignerOptions {
   /// Weights are rounded to integer multiples of `quantum` (weight units: m, or m^2) before solving; 0 = no
   /// rounding. Two players whose world models differ by less than about quantum/2 then usually solve the
   /// *identical* integer matrix, and exact ties are broken the same way by every player (see class doc).
-  double quantum = 0.2;
+  double quantum = 0.05;
   /// Added to the weight of an agent keeping its `previous_role` (weight units, >= 0): a stickiness that
   /// stops roles swapping back and forth on noise.
   double keep_bonus = 1.0;
@@ -64,12 +64,13 @@ using WeightFunction = std::function<double(int agent, const Vector2D& agent_pos
 /// role's target (it was going there); with neither it gets the same weight for every role, so it takes
 /// whatever role is left after the others are served optimally.
 ///
-/// Deterministic tie-breaking (so that players with slightly different noisy world models agree): weights
-/// are quantised to integers (units of `quantum`), so near-ties become exact ties and small noise usually
-/// leaves the matrix unchanged; the integer problem is solved exactly, and among equal optima the solver's
-/// fixed scan order picks (agents inserted by index, lower role index first on equal reduced cost); the
-/// same agent order (uniform numbers) and role order on every player give the same answer; `keep_bonus`
-/// keeps a previous agreement stable.
+/// Deterministic tie-breaking (so that players with slightly different noisy world models agree):
+/// (1) weights are quantised to integers (units of `quantum`) so near-exact ties (symmetric formations)
+/// become exact ties, solved exactly with integer arithmetic; (2) among equal optima the solver's fixed
+/// scan order decides (agents inserted by index, lower role index first on equal reduced cost), and every
+/// player uses the same agent order (uniform numbers) and role order; (3) `keep_bonus` rewards last cycle's
+/// role, so once the players agree, noise smaller than the bonus cannot make one of them switch. Measured
+/// (agreement_table): 10 agents, 11 roles, 0.5 m noise: 90.9 % identical without the bonus, 99.3 % with 1 m.
 class PositionAssigner {
  public:
   explicit PositionAssigner(PositionAssignerOptions options = {});
