@@ -52,8 +52,8 @@ int run(int argc, char** argv) {
   pso.seed = seed;
   pso.threads = threads;
   // Bounds: distance terms penalise (<= 0), danger rewards (>= 0); the hand weights seed particle 0.
-  pso.lower = {-3.0, -1.0, -1.0, 0.0};
-  pso.upper = {0.0, 1.0, 1.0, 30.0};
+  pso.lower = {-3.0, -1.0, -1.0, 0.0, 0.0};
+  pso.upper = {0.0, 1.0, 1.0, 30.0, 15.0};
   const auto h = hand.to_array();
   pso.initial.assign(h.begin(), h.end());
 
@@ -91,7 +91,10 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "fs_tune: %s\n", s.error().message.c_str());
     return 1;
   }
-  std::printf("wrote %s\n\n", out.c_str());
+  std::printf("wrote %s\n", out.c_str());
+  auto hand_train = evaluate(hand, train, objective);
+  if (hand_train.ok())
+    std::printf("training objective: PSO %.4f, hand %.4f\n\n", summary->best_value, hand_train->objective);
 
   MarkingObjectiveOptions test_objective;
   test_objective.threads = threads;

@@ -43,24 +43,28 @@ double danger_priority(const Vector2D& opponent, const MarkingGeometry& g) {
 }
 
 MarkFeatures mark_features(const Vector2D& ours, const Vector2D& opponent, const Vector2D& ball,
-                           const MarkingGeometry& g) {
+                           const MarkingGeometry& g, bool kept) {
   return {ours.dist(marking_point(opponent, g)), opponent.dist(g.our_goal), opponent.dist(ball),
-          danger_priority(opponent, g)};
+          danger_priority(opponent, g), kept ? 1.0 : 0.0};
 }
 
 double mark_weight(const MarkFeatures& f, const MarkWeights& w) {
   return w.agent_to_opponent * f.agent_to_opponent + w.opponent_to_goal * f.opponent_to_goal +
-         w.opponent_to_ball * f.opponent_to_ball + w.danger * f.danger;
+         w.opponent_to_ball * f.opponent_to_ball + w.danger * f.danger + w.keep * f.kept;
 }
 
 MarkingAssigner::MarkingAssigner(MarkingGeometry geometry) : geometry_(geometry) {}
 
 Status MarkingAssigner::assign(std::span<const std::optional<Vector2D>> ours, std::span<const Vector2D> opponents,
-                               const Vector2D& ball, const MarkWeights& weights, MarkingResult& out) {
+                               const Vector2D& ball, const MarkWeights& weights, MarkingResult& out,
+                               std::span<const int> previous) {
   if (auto s = geometry_.validate(); !s.ok()) return s;
   if (auto s = weights.validate(); !s.ok()) return s;
   if (auto s = check_inputs(ours, opponents); !s.ok()) return s;
   if (!finite(ball)) return Error{"marking: ball position is not finite"};
+  if (!previous.empty() && previous.size() != ours.size())
+    return Error{"marking: previous has " + std::to_string(previous.size()) + " entries for " +
+                 std::to_string(ours.size()) + " players"};
 
   known_.clear();
   for (int i = 0; i < static_cast<int>(ours.size()); ++i)
@@ -79,7 +83,8 @@ Status MarkingAssigner::assign(std::span<const std::optional<Vector2D>> ours, st
   w_.resize(transposed ? m : n, transposed ? n : m);
   for (int r = 0; r < n; ++r)
     for (int j = 0; j < m; ++j) {
-      const double value = mark_weight(mark_features(*ours[known_[r]], opponents[j], ball, geometry_), weights);
+      const bool kept = !previous.empty() && previous[known_[r]] == j;
+      const double value = mark_weight(mark_features(*ours[known_[r]], opponents[j], ball, geometry_, kept), weights);
       if (transposed) w_(j, r) = value; else w_(r, j) = value;
     }
   if (auto s = solver_.solve(w_, solution_); !s.ok()) return s;
@@ -98,11 +103,28 @@ Status MarkingAssigner::assign(std::span<const std::optional<Vector2D>> ours, st
 
 Result<MarkingResult> assign_marking(std::span<const std::optional<Vector2D>> ours,
                                      std::span<const Vector2D> opponents, const Vector2D& ball,
-                                     const MarkWeights& weights, const MarkingGeometry& geometry) {
+                                     const MarkWeights& weights, const MarkingGeometry& geometry,
+                                     std::span<const int> previous) {
   MarkingAssigner assigner(geometry);
   MarkingResult out;
-  if (auto s = assigner.assign(ours, opponents, ball, weights, out); !s.ok()) return s.error();
+  if (auto s = assigner.assign(ours, opponents, ball, weights, out, previous); !s.ok()) return s.error();
   return out;
+}
+
+void current_marks(std::span<const std::optional<Vector2D>> ours, std::span<const Vector2D> opponents,
+                   const MarkingGeometry& g, double radius, std::vector<int>& out) {
+  out.assign(ours.size(), -1);
+  for (std::size_t i = 0; i < ours.size(); ++i) {
+    if (!ours[i]) continue;
+    double best = radius;
+    for (std::size_t j = 0; j < opponents.size(); ++j) {
+      const double d = ours[i]->dist(marking_point(opponents[j], g));
+      if (d <= best) {
+        best = d;
+        out[i] = static_cast<int>(j);
+      }
+    }
+  }
 }
 
 Result<MarkingResult> greedy_nearest_marking(std::span<const std::optional<Vector2D>> ours,

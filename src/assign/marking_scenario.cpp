@@ -78,6 +78,9 @@ Result<ScenarioRun> run_marking_scenario(const MarkingScenario& sc, MarkingPolic
   MarkingResult result;
   std::vector<std::optional<Vector2D>> view_ours(ours.size());
   std::vector<Vector2D> view_opp(opp.size()), target(ours.size());
+  // Keep bonus on the marks visible in the defender's own view (remembering its own last solution instead
+  // would also lock in disagreements between teammates).
+  std::vector<int> previous;
   std::vector<MarkingFrame> frames;
   frames.reserve(static_cast<std::size_t>(sc.cycles));
 
@@ -93,7 +96,9 @@ Result<ScenarioRun> run_marking_scenario(const MarkingScenario& sc, MarkingPolic
       for (int j = 0; j < sc.opponents; ++j) view_opp[j] = noisy(opp[j]);
       const Vector2D view_ball = view_opp[carrier];
       if (policy == MarkingPolicy::Assignment) {
-        if (auto s = assigner.assign(view_ours, view_opp, view_ball, weights, result); !s.ok()) return s.error();
+        current_marks(view_ours, view_opp, g, mo.mark_radius, previous);
+        if (auto s = assigner.assign(view_ours, view_opp, view_ball, weights, result, previous); !s.ok())
+          return s.error();
       } else {
         auto r = greedy_nearest_marking(view_ours, view_opp, g);
         if (!r.ok()) return r.error();

@@ -22,7 +22,7 @@ void write(const stdfs::path& p, const std::string& text) { std::ofstream(p) << 
 
 TEST(MarkWeights, SaveLoadRoundTripIsExactAndLeavesNoTemporary) {
   const auto dir = temp_dir("roundtrip");
-  const MarkWeights w{-1.25, 0.1 / 3.0, -0.0625, 12.5};
+  const MarkWeights w{-1.25, 0.1 / 3.0, -0.0625, 12.5, 0.7};
   ASSERT_TRUE(save_mark_weights(w, (dir / "w.json").string(), "a comment").ok());
   auto loaded = load_mark_weights((dir / "w.json").string());
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
@@ -36,7 +36,7 @@ TEST(MarkWeights, SaveReplacesAnExistingFile) {
   const auto dir = temp_dir("replace");
   const auto path = (dir / "w.json").string();
   ASSERT_TRUE(save_mark_weights(MarkWeights{}, path).ok());
-  const MarkWeights w2{-2, -2, -2, 2};
+  const MarkWeights w2{-2, -2, -2, 2, 1};
   ASSERT_TRUE(save_mark_weights(w2, path).ok());
   EXPECT_EQ(*load_mark_weights(path), w2);
 }

@@ -71,7 +71,30 @@ TEST(Marking, FeaturesAndWeightAreTheLinearFunction) {
   EXPECT_NEAR(f.opponent_to_goal, 20.0, 1e-12);
   EXPECT_NEAR(f.opponent_to_ball, 10.0, 1e-12);
   EXPECT_NEAR(f.danger, (1.0 - 20.0 / 105.0), 1e-12);
-  EXPECT_NEAR(mark_weight(f, {-1, -0.5, -0.25, 2}), -4 - 10 - 2.5 + 2 * f.danger, 1e-12);
+  EXPECT_EQ(f.kept, 0.0);
+  EXPECT_NEAR(mark_weight(f, {-1, -0.5, -0.25, 2, 3}), -4 - 10 - 2.5 + 2 * f.danger, 1e-12);
+  const MarkFeatures k = mark_features({-30, 0}, {-32.5, 0}, {-22.5, 0}, g, true);
+  EXPECT_NEAR(mark_weight(k, {-1, -0.5, -0.25, 2, 3}), mark_weight(f, {-1, -0.5, -0.25, 2, 3}) + 3, 1e-12);
+}
+
+TEST(Marking, KeepBonusHoldsLastCyclesOpponent) {
+  // Player 0 is 0.5 m nearer opponent 1's marking point than opponent 0's; player 1 mirrors it.
+  const std::vector<std::optional<Vector2D>> ours = {Vector2D{-30, 0.25}, Vector2D{-30, -0.25}};
+  const std::vector<Vector2D> opps = {{-28, -5}, {-28, 5}};
+  MarkWeights w;
+  w.keep = 0.0;
+  auto fresh = assign_marking(ours, opps, {0, 0}, w);
+  ASSERT_TRUE(fresh.ok());
+  EXPECT_EQ(fresh->opponent_of_player, (std::vector<int>{1, 0}));
+  const std::vector<int> previous = {0, 1};
+  w.keep = 2.0;
+  auto kept = assign_marking(ours, opps, {0, 0}, w, {}, previous);
+  ASSERT_TRUE(kept.ok());
+  EXPECT_EQ(kept->opponent_of_player, (std::vector<int>{0, 1}));
+  const std::vector<int> wrong_size = {0};
+  auto bad = assign_marking(ours, opps, {0, 0}, w, {}, wrong_size);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "marking: previous has 1 entries for 2 players");
 }
 
 TEST(Marking, GreedyNearestDoubleMarks) {

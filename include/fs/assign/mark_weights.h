@@ -6,7 +6,7 @@
 /// ```json
 /// { "format": "fs-mark-weights", "version": 1,
 ///   "weights": { "agent_to_opponent": -1.0, "opponent_to_goal": -0.2,
-///                "opponent_to_ball": -0.05, "danger": 8.0 },
+///                "opponent_to_ball": -0.05, "danger": 8.0, "keep": 2.0 },
 ///   "comment": "optional free text" }
 /// ```
 
@@ -24,14 +24,17 @@ struct MarkWeights {
   double opponent_to_goal = -0.2;   ///< per metre from the opponent to our goal centre
   double opponent_to_ball = -0.05;  ///< per metre from the opponent to the ball
   double danger = 8.0;              ///< per unit of the opponent's danger priority (0..1)
+  double keep = 2.0;                ///< bonus when the player marked this opponent last cycle (stickiness)
 
-  static constexpr int kSize = 4;
+  static constexpr int kSize = 5;
   /// In the order above (the PSO search vector).
-  std::array<double, kSize> to_array() const { return {agent_to_opponent, opponent_to_goal, opponent_to_ball, danger}; }
-  static MarkWeights from_array(const std::array<double, kSize>& a) { return {a[0], a[1], a[2], a[3]}; }
+  std::array<double, kSize> to_array() const {
+    return {agent_to_opponent, opponent_to_goal, opponent_to_ball, danger, keep};
+  }
+  static MarkWeights from_array(const std::array<double, kSize>& a) { return {a[0], a[1], a[2], a[3], a[4]}; }
   /// Field names in the order of `to_array`.
   static constexpr std::array<const char*, kSize> kNames = {"agent_to_opponent", "opponent_to_goal",
-                                                           "opponent_to_ball", "danger"};
+                                                           "opponent_to_ball", "danger", "keep"};
 
   /// Every coefficient must be finite; names the first that is not.
   Status validate() const;

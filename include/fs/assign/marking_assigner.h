@@ -39,9 +39,10 @@ struct MarkFeatures {
   double opponent_to_goal = 0.0;   ///< opponent -> our goal centre
   double opponent_to_ball = 0.0;   ///< opponent -> ball
   double danger = 0.0;             ///< `danger_priority(opponent)`
+  double kept = 0.0;               ///< 1 when our player marked this opponent last cycle, else 0
 };
 MarkFeatures mark_features(const Vector2D& ours, const Vector2D& opponent, const Vector2D& ball,
-                           const MarkingGeometry& g);
+                           const MarkingGeometry& g, bool kept = false);
 /// The linear weight: dot(weights, features).
 double mark_weight(const MarkFeatures& f, const MarkWeights& w);
 
@@ -62,9 +63,12 @@ class MarkingAssigner {
   explicit MarkingAssigner(MarkingGeometry geometry = {});
   const MarkingGeometry& geometry() const { return geometry_; }
 
-  /// Errors: invalid geometry or weights, a non-finite position.
+  /// `previous` (empty, or one entry per player of ours): the opponent each marked last cycle (-1 none),
+  /// rewarded by `MarkWeights::keep`. Errors: invalid geometry or weights, a non-finite position, a
+  /// `previous` of the wrong size.
   Status assign(std::span<const std::optional<Vector2D>> ours, std::span<const Vector2D> opponents,
-                const Vector2D& ball, const MarkWeights& weights, MarkingResult& out);
+                const Vector2D& ball, const MarkWeights& weights, MarkingResult& out,
+                std::span<const int> previous = {});
 
  private:
   MarkingGeometry geometry_;
@@ -77,7 +81,15 @@ class MarkingAssigner {
 /// Convenience wrapper with a fresh assigner.
 Result<MarkingResult> assign_marking(std::span<const std::optional<Vector2D>> ours,
                                      std::span<const Vector2D> opponents, const Vector2D& ball,
-                                     const MarkWeights& weights, const MarkingGeometry& geometry = {});
+                                     const MarkWeights& weights, const MarkingGeometry& geometry = {},
+                                     std::span<const int> previous = {});
+
+/// The opponent each of ours is visibly marking already: the one whose marking point is nearest to it and
+/// within `radius` (m), else -1 (also for unknown positions). Every teammate can compute this from its own
+/// view, so as a `previous` for `MarkingAssigner::assign` it keeps established marks without memory or
+/// communication, and teammates agree on it up to noise.
+void current_marks(std::span<const std::optional<Vector2D>> ours, std::span<const Vector2D> opponents,
+                   const MarkingGeometry& geometry, double radius, std::vector<int>& out);
 
 /// Baseline for comparison: every one of ours marks the opponent whose marking point is nearest to it,
 /// independently (what a team without assignment does); opponents may be marked twice or not at all.
