@@ -1,5 +1,19 @@
 # fs_viz: game-log/overlay readers, field pictures and plots (OpenCV), the HTML replay page and its server.
+# The viewer template (tools/viewer/) is embedded into the library at build time (cmake/FsEmbed.cmake).
+set(viewer_dir ${PROJECT_SOURCE_DIR}/tools/viewer)
+set(viewer_header ${CMAKE_CURRENT_BINARY_DIR}/generated/fs/viz/viewer_assets.h)
+add_custom_command(
+  OUTPUT ${viewer_header}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated/fs/viz
+  COMMAND ${CMAKE_COMMAND} -DOUT=${viewer_header} -DNAMESPACE=fs::viz::assets
+          "-DINPUTS=kViewerHtml=${viewer_dir}/viewer.html\;kViewerJs=${viewer_dir}/viewer.js\;kViewerCss=${viewer_dir}/viewer.css"
+          -P ${PROJECT_SOURCE_DIR}/cmake/FsEmbed.cmake
+  DEPENDS ${viewer_dir}/viewer.html ${viewer_dir}/viewer.js ${viewer_dir}/viewer.css
+          ${PROJECT_SOURCE_DIR}/cmake/FsEmbed.cmake
+  COMMENT "Embedding tools/viewer into fs_viz")
+
 fs_library(fs_viz
   SOURCES sexpr.cpp game_log.cpp rcg_parser.cpp csv.cpp trace_csv.cpp overlay.cpp file_io.cpp
-          field_canvas.cpp line_plot.cpp
-  DEPS opencv::core opencv::imgproc opencv::imgcodecs ZLIB::ZLIB nlohmann_json::nlohmann_json)
+          field_canvas.cpp field_scenes.cpp line_plot.cpp replay_page.cpp replay_server.cpp ${viewer_header}
+  DEPS opencv::core opencv::imgproc opencv::imgcodecs ZLIB::ZLIB nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(fs_viz PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
