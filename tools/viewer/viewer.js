@@ -1,6 +1,7 @@
 // formation-strategy replay viewer: draws an rcssserver game (fs_view's JSON, format "fs_view/1") on a canvas.
 // Coordinates are rcssserver's global frame: metres, origin at the centre, +x to the right goal, +y down.
-// URL hash options: #cycle=N (show cycle N, paused), &follow=1, &play=1, &speed=S.
+// URL hash options: #cycle=N (show cycle N, paused), &follow=1, &play=1, &speed=S, &canvas=WxH (fixed canvas
+// size in CSS pixels instead of filling the window, for reproducible screenshots).
 // The page writes what it drew into <pre id="fs-state"> (JSON) and document.title, for tests.
 "use strict";
 (function () {
@@ -18,6 +19,7 @@
   let game = null, frame = 0, playing = false, speed = 1, lastTick = 0, accum = 0;
   const opts = { follow: false, targets: true, contexts: false, marking: true, leaders: false, trail: true };
   let view = { scale: 8, ox: 0, oy: 0 };
+  let fixedSize = null;  // [w, h] from #canvas=WxH
 
   function lastAtOrBefore(list, cycle) {  // list sorted by [0] = cycle; binary search
     let lo = 0, hi = list.length - 1, best = -1;
@@ -36,8 +38,8 @@
 
   function resize() {
     const top = $("top").offsetHeight, bottom = $("controls").offsetHeight;
-    canvas.width = Math.max(320, window.innerWidth);
-    canvas.height = Math.max(200, window.innerHeight - top - bottom);
+    canvas.width = fixedSize ? fixedSize[0] : Math.max(320, window.innerWidth);
+    canvas.height = fixedSize ? fixedSize[1] : Math.max(200, window.innerHeight - top - bottom);
     draw();
   }
 
@@ -276,6 +278,8 @@
   function applyHash() {
     const params = new URLSearchParams(window.location.hash.replace(/^#/, ""));
     if (params.has("follow")) { opts.follow = params.get("follow") === "1"; $("opt-follow").checked = opts.follow; }
+    const size = /^(\d+)x(\d+)$/.exec(params.get("canvas") || "");
+    if (size) { fixedSize = [Math.max(100, +size[1]), Math.max(100, +size[2])]; resize(); }
     if (params.has("speed")) { speed = parseFloat(params.get("speed")) || 1; }
     if (params.has("cycle")) { playing = false; seek(frameIndexForCycle(parseInt(params.get("cycle"), 10) || 0)); }
     if (params.get("play") === "1") setPlaying(true);
