@@ -43,7 +43,7 @@ std::string unescape_html(std::string s) {
   return s;
 }
 
-// One page, three Chromium runs (about 2 s each) shared by the tests: the DOM at cycles 45 and 100, a screenshot.
+// One page per test process; the tests read the DOM at cycles 45 and 100 and take a screenshot.
 class Browser : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -62,10 +62,19 @@ class Browser : public ::testing::Test {
       setup_error_ = "fs_view html failed: " + r.out;
       return;
     }
-    state_at_cycle_ = drawn_state(kHash);
-    state100_ = drawn_state("#cycle=100&canvas=" + std::to_string(kWidth) + "x" + std::to_string(kCanvasHeight));
-    shot_ = dir_ / "shot.png";
-    chromium("--screenshot=" + shell_quote(shot_.string()), kHash);
+  }
+  // Chromium runs (about 2 s each) happen on first use: ctest runs each test in its own process.
+  static const nlohmann::json& state_at_cycle() {
+    if (state_at_cycle_.is_null()) state_at_cycle_ = drawn_state(kHash);
+    return state_at_cycle_;
+  }
+  static nlohmann::json state_at_100() {
+    return drawn_state("#cycle=100&canvas=" + std::to_string(kWidth) + "x" + std::to_string(kCanvasHeight));
+  }
+  static std::filesystem::path screenshot() {
+    const auto shot = dir_ / "shot.png";
+    chromium("--screenshot=" + shell_quote(shot.string()), kHash);
+    return shot;
   }
   static void TearDownTestSuite() {
     if (!dir_.empty()) std::filesystem::remove_all(dir_);
@@ -107,15 +116,15 @@ class Browser : public ::testing::Test {
   }
 
   static inline std::string chromium_, setup_error_;
-  static inline std::filesystem::path dir_, page_, shot_;
-  static inline nlohmann::json state_at_cycle_, state100_;
+  static inline std::filesystem::path dir_, page_;
+  static inline nlohmann::json state_at_cycle_;
 };
 
 TEST_F(Browser, PageDrawsTheLoggedPositionsAtTheRequestedCycle) {
   auto log = load_rcg(test::data_dir() / "synthetic_game.rcg.gz");
   ASSERT_TRUE(log.ok());
   const ShowFrame& f = log->frames.at(*log->frame_index_at(kCycle));
-  const nlohmann::json& s = state_at_cycle_;
+  const nlohmann::json& s = state_at_cycle();
   ASSERT_TRUE(s.is_object());
   EXPECT_EQ(s["cycle"], kCycle);
   EXPECT_NEAR(s["ball"]["x"].get<double>(), f.ball.pos.x, 1e-3);
@@ -142,19 +151,19 @@ TEST_F(Browser, PageDrawsTheLoggedPositionsAtTheRequestedCycle) {
   EXPECT_EQ(s["playmode"], log->playmode_at(kCycle));
   EXPECT_EQ(s["teams"][0], "SynthL");
   // Another cycle, after the goal: the score changed.
-  const nlohmann::json& later = state100_;
+  const nlohmann::json later = state_at_100();
   ASSERT_TRUE(later.is_object());
   EXPECT_EQ(later["cycle"], 100);
   EXPECT_EQ(later["score"][0], 1);
 }
 
 TEST_F(Browser, ScreenshotShowsBallAndPlayersAndMatchesTheReference) {
-  const auto& shot = shot_;
+  const auto shot = screenshot();
   const cv::Mat img = cv::imread(shot.string());
   ASSERT_FALSE(img.empty()) << "no screenshot";
   ASSERT_EQ(img.cols, kWidth);
   ASSERT_EQ(img.rows, kHeight);
-  const nlohmann::json& s = state_at_cycle_;
+  const nlohmann::json& s = state_at_cycle();
   ASSERT_TRUE(s.is_object());
   EXPECT_EQ(s["canvas"][1], kCanvasHeight);
   const double ox = s["canvas_offset"][0], oy = s["canvas_offset"][1];
