@@ -5,7 +5,7 @@ function(fs_bench name)
   target_link_libraries(${name} PRIVATE fs_common ${ARG_DEPS} benchmark::benchmark)
 endfunction()
 
-foreach(module rcss sim server learn assign agent)
+foreach(module rcss sim server learn assign agent viz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
