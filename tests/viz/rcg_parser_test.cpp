@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "fs/viz/file_io.h"
+
 #include "fs/viz/trace_csv.h"
 #include "test_data.h"
 
@@ -200,6 +204,32 @@ TEST(TraceCsv, BadTraceGivesLineNumber) {
   EXPECT_NE(r.error().message.find("line 2: expected a finite number for l1_y"), std::string::npos)
       << r.error().message;
   EXPECT_FALSE(parse_trace_csv("").ok());
+}
+
+TEST(RcgParser, MutatedRealLogsNeverCrashAndErrorsNameALine) {
+  auto text = read_text_file(test::data_dir() / "rcss19_probe_excerpt.rcg");
+  ASSERT_TRUE(text.ok());
+  std::mt19937 rng(20261214);  // seeded: the same 1000 mutants every run
+  const std::string alphabet = "() \"\n0x9.-eabl";
+  int rejected = 0;
+  for (int i = 0; i < 1000; ++i) {
+    std::string m = *text;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = 5 + rng() % (m.size() - 5);  // keep the ULG6 header
+      switch (rng() % 3) {
+        case 0: m[at] = alphabet[rng() % alphabet.size()]; break;
+        case 1: m.erase(at, 1 + rng() % 8); break;
+        default: m.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+      }
+    }
+    auto log = RcgParser::parse(m);
+    if (!log.ok()) {
+      ++rejected;
+      EXPECT_EQ(log.error().message.rfind("line ", 0), 0u) << log.error().message;
+    }
+  }
+  EXPECT_GT(rejected, 250);  // most mutants are malformed and must be reported, not silently accepted
 }
 
 }  // namespace
