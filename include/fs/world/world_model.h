@@ -12,6 +12,7 @@
 
 #include "fs/rcss/server_param.h"
 #include "fs/world/game_mode.h"
+#include "fs/world/localization.h"
 #include "fs/world/percepts.h"
 #include "fs/world/player_object.h"
 
@@ -125,7 +126,7 @@ class WorldModel {
   std::array<PlayerObject, 12> opponents_{};
   std::vector<PlayerObject> unknown_players_;
 
-  std::vector<struct LandmarkObservation> landmarks_;  // reused per see
+  std::vector<LandmarkObservation> landmarks_;  // reused per see
   std::optional<double> pending_turn_;
   std::optional<Vector2D> pending_move_;
   int last_turn_count_ = 0;

@@ -1,0 +1,78 @@
+#pragma once
+/// @file
+/// The per-cycle decision (librcsc's actionImpl): play mode -> context -> formation targets; the teammate with
+/// the earliest interception (by this player's own estimate for everybody) goes for the ball, the others go to
+/// their targets (kept onside and on the pitch); kickable ball -> ball handler; set plays are restarted by the
+/// nearest player within drop_ball_time; kick-off positions by `(move)`; the goalie catches.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "fs/agent/body_command.h"
+#include "fs/agent/formation.h"
+#include "fs/world/world_model.h"
+
+namespace fs::agent {
+
+/// One row of the overlay trace (`--trace`): targets in rcssserver's global frame.
+struct TraceRow {
+  int cycle = 0;
+  char side = 'l';
+  int unum = 0;
+  std::string context;
+  Vector2D target;            ///< global
+  std::optional<char> mark_side;
+  std::optional<int> mark_unum;
+  std::optional<int> leader;
+
+  static const char* header() { return "cycle,side,unum,context,target_x,target_y,mark_side,mark_unum,leader"; }
+  std::string to_csv() const;
+};
+
+struct DecisionOptions {
+  int set_play_wait = 12;        ///< cycles the set-play kicker waits for teammates before kicking
+  int set_play_max_wait = 45;    ///< kick at the latest this long after the mode started (< drop_ball_time 100)
+  int kicker_cooldown = 20;      ///< after a set-play kick, do not touch the ball again for this long (cycles)
+  double positioning_power = 80.0;  ///< dash power when moving to a formation target
+  double tired_stamina = 3200.0;    ///< below this stamina, positioning dashes are weak
+  double tired_power = 35.0;
+};
+
+/// What the decision did this cycle (for logs and tests).
+enum class Intent { None, Move, Position, Intercept, Kick, Catch, Wait, Search };
+const char* to_string(Intent i);
+
+class Decision {
+ public:
+  Decision(std::unique_ptr<Formation> formation, DecisionOptions options = {});
+
+  /// Commands for this cycle. Call once per cycle after the world model was updated.
+  CycleCommands decide(const world::WorldModel& wm);
+
+  const TraceRow& trace() const { return trace_; }
+  Intent intent() const { return intent_; }
+  const Formation& formation() const { return *formation_; }
+
+  /// Kick-off position of `unum` (own frame): formation targets for a centred ball, in our half, outside the
+  /// centre circle unless this player takes our kick-off.
+  Vector2D kickoff_position(const world::WorldModel& wm, int unum, bool our_kickoff) const;
+  /// True if, by this player's estimates, it reaches the ball first among the teammates.
+  bool is_fastest_to_ball(const world::WorldModel& wm, int* my_cycle = nullptr) const;
+
+ private:
+  BodyCommand decide_body(const world::WorldModel& wm, Vector2D target);
+  bool our_kickoff_expected(const world::WorldModel& wm) const;
+
+  std::unique_ptr<Formation> formation_;
+  DecisionOptions options_;
+  TraceRow trace_;
+  Intent intent_ = Intent::None;
+  world::GameType last_mode_type_ = world::GameType::BeforeKickOff;
+  rcss::PlayMode last_play_mode_ = rcss::PlayMode::BeforeKickOff;
+  int mode_start_cycle_ = 0;
+  int cooldown_until_ = -1;
+  int last_catch_cycle_ = -1000;
+};
+
+}  // namespace fs::agent

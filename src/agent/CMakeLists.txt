@@ -1,0 +1,13 @@
+fs_library(fs_agent SOURCES
+  body_command.cpp
+  intercept.cpp
+  body_skills.cpp
+  kick_planner.cpp
+  ball_handler.cpp
+  formation.cpp
+  learned_formation.cpp
+  sbsp_dump.cpp
+  decision.cpp
+  player_agent.cpp
+  udp_transport.cpp
+  DEPS fs_world)

@@ -1,0 +1,211 @@
+#include "fs/agent/decision.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "fs/agent/ball_handler.h"
+#include "fs/agent/body_skills.h"
+#include "fs/agent/intercept.h"
+
+namespace fs::agent {
+
+using world::GameType;
+
+const char* to_string(Intent i) {
+  switch (i) {
+    case Intent::None: return "none";
+    case Intent::Move: return "move";
+    case Intent::Position: return "position";
+    case Intent::Intercept: return "intercept";
+    case Intent::Kick: return "kick";
+    case Intent::Catch: return "catch";
+    case Intent::Wait: return "wait";
+    case Intent::Search: return "search";
+  }
+  return "?";
+}
+
+std::string TraceRow::to_csv() const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%d,%c,%d,%s,%.3f,%.3f,", cycle, side, unum, context.c_str(), target.x, target.y);
+  std::string s = buf;
+  if (mark_side) s += *mark_side;
+  s += ',';
+  if (mark_unum) s += std::to_string(*mark_unum);
+  s += ',';
+  if (leader) s += std::to_string(*leader);
+  return s;
+}
+
+Decision::Decision(std::unique_ptr<Formation> formation, DecisionOptions options)
+    : formation_(std::move(formation)), options_(options) {}
+
+bool Decision::our_kickoff_expected(const world::WorldModel& wm) const {
+  const auto& gm = wm.gameMode();
+  if (gm.type == GameType::AfterGoal) return gm.restart_side() == wm.side();
+  // Before kick-off: the left team starts the first half, the right team the second (referee.cpp).
+  const bool second_half = wm.time() > 0;
+  return (wm.side() == world::SideId::Left) != second_half;
+}
+
+Vector2D Decision::kickoff_position(const world::WorldModel& wm, int unum, bool our_kickoff) const {
+  if (our_kickoff && unum == 10) return {-0.6, 0.0};
+  const Targets t = formation_->targets_for(Vector2D{}, "before_kick_off");
+  Vector2D p = t[static_cast<std::size_t>(unum - 1)];
+  p.x = std::min(p.x, -1.0);
+  if (p.length() < 9.6) p = p.with_length(9.6);
+  if (p.x > -1.0) p.x = -1.0;
+  return p;
+}
+
+bool Decision::is_fastest_to_ball(const world::WorldModel& wm, int* my_cycle) const {
+  const auto& sp = wm.server_param();
+  const Vector2D bpos = *wm.ball().pos;
+  const Vector2D bvel = wm.ball().vel;
+  const int mine = intercept(self_runner(wm), bpos, bvel, sp, wm.self_type()).cycle;
+  if (my_cycle) *my_cycle = mine;
+  for (int u = 1; u <= 11; ++u) {
+    if (u == wm.unum()) continue;
+    const auto& m = wm.teammates()[u];
+    if (!m.known(8)) continue;
+    if (m.goalie && !wm.is_goalie()) {
+      // The goalie only leaves its area for balls inside it.
+      if (bpos.x > -36.0 || std::abs(bpos.y) > 20.16) continue;
+    }
+    RunnerState r;
+    r.pos = *m.pos;
+    r.vel = m.vel;
+    r.body = m.body;
+    const int theirs = intercept(r, bpos, bvel, sp, wm.self_type()).cycle + (m.pos_count > 2 ? 1 : 0);
+    if (theirs < mine || (theirs == mine && u < wm.unum())) return false;
+  }
+  return true;
+}
+
+CycleCommands Decision::decide(const world::WorldModel& wm) {
+  const auto& gm = wm.gameMode();
+  if (gm.play_mode != last_play_mode_) {
+    last_play_mode_ = gm.play_mode;
+    last_mode_type_ = gm.type;
+    mode_start_cycle_ = wm.cycle();
+  }
+  const std::string context = Formation::context_of(wm);
+  const Targets targets = formation_->targets(wm);
+  Vector2D target = constrain_target(targets[static_cast<std::size_t>(std::clamp(wm.unum(), 1, 11) - 1)],
+                                     wm.offsideLineX());
+  if (wm.their_set_play() && wm.ball().pos && target.dist(*wm.ball().pos) < 9.5) {
+    const Vector2D away = target - *wm.ball().pos;
+    target = *wm.ball().pos + (away.length() > 1e-3 ? away : Vector2D{-1.0, 0.0}).with_length(9.5);
+    target = constrain_target(target, 1e9);
+  }
+  if (gm.allows_move()) target = kickoff_position(wm, wm.unum(), our_kickoff_expected(wm));
+
+  CycleCommands cmds;
+  cmds.body = decide_body(wm, target);
+
+  // Neck: keep the ball in view; the body turn of this cycle changes what "relative to the body" means.
+  double body_after = wm.self().body;
+  if (cmds.body.kind == BodyCommand::Kind::Turn)
+    body_after += cmds.body.a / (1.0 + wm.self_type().inertia_moment * wm.self().vel.length());
+  if (wm.ball().pos && wm.ball().pos_count < 30) {
+    cmds.turn_neck = neck_to_point(wm, *wm.ball().pos, body_after);
+  } else if (std::abs(wm.self().neck) > 1.0) {
+    cmds.turn_neck = -wm.self().neck;
+  }
+
+  trace_.cycle = wm.time();
+  trace_.side = world::side_char(wm.side());
+  trace_.unum = wm.unum();
+  trace_.context = context;
+  trace_.target = wm.to_global(target);
+  return cmds;
+}
+
+BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) {
+  const auto& gm = wm.gameMode();
+  const auto& self = wm.self();
+  const auto& sp = wm.server_param();
+  intent_ = Intent::None;
+  if (gm.type == GameType::TimeOver) return BodyCommand::none();
+  if (!self.pos) {
+    intent_ = Intent::Search;
+    return BodyCommand::turn(60.0);
+  }
+
+  if (gm.allows_move()) {
+    if (self.pos->dist(target) > 1.0) {
+      intent_ = Intent::Move;
+      return BodyCommand::move(target);
+    }
+    intent_ = Intent::Wait;
+    const double diff = normalize_deg((Vector2D{} - *self.pos).dir_deg() - self.body);
+    return std::abs(diff) > 10.0 ? turn_to_point(wm, Vector2D{}) : BodyCommand::none();
+  }
+
+  const bool ball_known = wm.ball().pos && wm.ball().pos_count < 20;
+  if (!ball_known) {
+    intent_ = Intent::Search;
+    return BodyCommand::turn(90.0);
+  }
+  const Vector2D ball = *wm.ball().pos;
+  const bool play_on = gm.type == GameType::PlayOn;
+
+  // Goalie: catch balls coming into our penalty area (not ones we just kicked ourselves).
+  if (wm.is_goalie() && play_on && wm.cycle() - last_catch_cycle_ > sp.catch_ban_cycle &&
+      ball.x < -36.0 + 0.5 && std::abs(ball.y) < 20.16 - 0.5 && wm.ball_dist() < sp.catchable_area_l - 0.05 &&
+      wm.ball().vel.x <= 0.05) {
+    intent_ = Intent::Catch;
+    last_catch_cycle_ = wm.cycle();
+    return BodyCommand::catch_ball(normalize_deg((ball - *self.pos).dir_deg() - self.body));
+  }
+
+  const bool cooling = wm.cycle() < cooldown_until_;
+  if (wm.kickable() && !cooling) {
+    if (play_on) {
+      intent_ = Intent::Kick;
+      return handle_ball(wm, false);
+    }
+    if (wm.our_set_play()) {
+      const int waited = wm.cycle() - mode_start_cycle_;
+      const bool kick_off = gm.type == GameType::KickOff;
+      if ((kick_off && waited >= 2) || waited >= options_.set_play_wait || waited >= options_.set_play_max_wait) {
+        intent_ = Intent::Kick;
+        cooldown_until_ = wm.cycle() + options_.kicker_cooldown;
+        return handle_ball(wm, true);
+      }
+      intent_ = Intent::Wait;
+      return BodyCommand::none();
+    }
+  }
+
+  // Who goes for the ball: in play on the fastest teammate, in our set plays the nearest one (same estimate).
+  const bool may_chase = !cooling && (play_on || wm.our_set_play() || gm.type == GameType::DropBall);
+  int my_cycle = 0;
+  if (may_chase && is_fastest_to_ball(wm, &my_cycle)) {
+    if (!wm.is_goalie() || (ball.x < -36.0 && std::abs(ball.y) < 20.16)) {
+      intent_ = Intent::Intercept;
+      const auto res = intercept(self_runner(wm), ball, wm.ball().vel, sp, wm.self_type());
+      GoToOptions go;
+      go.dist_thr = 0.3;
+      go.max_power = self.stamina > 1000.0 ? sp.max_dash_power : 50.0;
+      // Set-play balls do not move: stand next to it rather than on it.
+      const Vector2D point = play_on ? res.point : ball + (*self.pos - ball).with_length(0.6);
+      BodyCommand c = go_to_point(wm, point, go);
+      if (!c.is_none()) return c;
+      return turn_to_point(wm, ball);
+    }
+  }
+
+  intent_ = Intent::Position;
+  GoToOptions go;
+  go.dist_thr = 1.0;
+  go.max_power = self.stamina > options_.tired_stamina ? options_.positioning_power : options_.tired_power;
+  BodyCommand c = go_to_point(wm, target, go);
+  if (!c.is_none()) return c;
+  intent_ = Intent::Wait;
+  const double diff = normalize_deg((ball - *self.pos).dir_deg() - self.body);
+  return std::abs(diff) > 30.0 ? turn_to_point(wm, ball) : BodyCommand::none();
+}
+
+}  // namespace fs::agent

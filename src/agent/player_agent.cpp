@@ -1,0 +1,189 @@
+#include "fs/agent/player_agent.h"
+
+#include <ostream>
+#include <type_traits>
+
+#include "fs/world/rcss_adapter.h"
+
+namespace fs::agent {
+
+std::string AgentOptions::validate() const {
+  if (team.empty() || team.size() > 15) return "team=" + team + ": must have 1-15 characters";
+  for (char c : team)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '+'))
+      return "team=" + team + ": only [-+_a-zA-Z0-9] allowed";
+  if (version < 7 || version > 19) return "version=" + std::to_string(version) + ": must be in [7, 19]";
+  if (server_timeout_ms <= reconnect_after_ms)
+    return "server_timeout_ms=" + std::to_string(server_timeout_ms) + ": must exceed reconnect_after_ms";
+  if (poll_ms <= 0) return "poll_ms=" + std::to_string(poll_ms) + ": must be > 0";
+  return {};
+}
+
+PlayerAgent::PlayerAgent(AgentOptions options, Transport& transport, Clock& clock,
+                         std::unique_ptr<Formation> formation, LogFn log, std::ostream* trace)
+    : options_(std::move(options)),
+      transport_(transport),
+      clock_(clock),
+      wm_(world::WorldModelOptions{options_.ignore_fullstate}),
+      decision_(std::move(formation)),
+      log_(std::move(log)),
+      trace_(trace) {
+  if (trace_) *trace_ << TraceRow::header() << "\n";
+}
+
+void PlayerAgent::log(std::string_view s) const {
+  if (log_) log_(s);
+}
+
+void PlayerAgent::handle(std::string_view datagram) {
+  if (datagram.rfind("(bye", 0) == 0) {
+    bye_ = true;
+    return;
+  }
+  auto parsed = parser_.parse(datagram);
+  if (!parsed) {
+    ++malformed_;
+    log("skipping message: " + parsed.error().to_string() + ": " + std::string(datagram.substr(0, 80)));
+    return;
+  }
+  std::visit(
+      [&](auto&& m) {
+        using T = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<T, rcss::InitReply>) {
+          if (m.kind != rcss::InitReply::Kind::Player) return;
+          wm_.on_init(world::to_side(m.side), m.unum, m.play_mode, options_.team, options_.goalie);
+          init_state_ = InitState::Accepted;
+          log("connected as " + std::string(1, world::side_char(wm_.side())) + " " + std::to_string(m.unum));
+        } else if constexpr (std::is_same_v<T, rcss::ReconnectReply>) {
+          wm_.on_init(world::to_side(m.side), wm_.unum(), m.play_mode, options_.team, options_.goalie);
+          init_state_ = InitState::Accepted;
+          log("reconnected");
+        } else if constexpr (std::is_same_v<T, rcss::ServerParam>) {
+          wm_.set_server_param(m);
+        } else if constexpr (std::is_same_v<T, rcss::PlayerType>) {
+          types_.push_back(world::to_params(m));
+          if (m.id == 0) wm_.set_self_type(types_.back());
+          wm_.set_player_types(types_);
+        } else if constexpr (std::is_same_v<T, rcss::ChangePlayerTypeMessage>) {
+          if (m.type && m.unum == wm_.unum()) wm_.change_self_type(*m.type);
+        } else if constexpr (std::is_same_v<T, rcss::SenseBody>) {
+          wm_.update_body(world::to_percept(m));
+          sense_pending_ = true;
+          see_this_cycle_ = false;
+          sense_time_ms_ = clock_.now_ms();
+        } else if constexpr (std::is_same_v<T, rcss::See>) {
+          wm_.update_see(world::to_percept(m));
+          see_this_cycle_ = true;
+        } else if constexpr (std::is_same_v<T, rcss::FullState>) {
+          wm_.update_fullstate(world::to_percept(m));
+        } else if constexpr (std::is_same_v<T, rcss::Hear>) {
+          if (m.sender == rcss::Hear::Sender::Referee && m.message) {
+            wm_.update_referee(m.time, *m.message);
+            if (wm_.gameMode().type == world::GameType::TimeOver) time_over_ = true;
+          }
+        } else if constexpr (std::is_same_v<T, rcss::ThinkMessage>) {
+          think_pending_ = true;
+        } else if constexpr (std::is_same_v<T, rcss::ErrorMessage>) {
+          ++errors_;
+          if (init_state_ == InitState::None) {
+            init_state_ = InitState::Refused;
+            refusal_ = m.what;
+          }
+          log("server error: " + m.what);
+        } else if constexpr (std::is_same_v<T, rcss::WarningMessage>) {
+          log("server warning: " + m.what);
+        }
+      },
+      *parsed);
+}
+
+void PlayerAgent::act(bool synch_done) {
+  if (acted_cycle_ == wm_.cycle()) {
+    if (synch_done) (void)transport_.send("(done)");
+    return;
+  }
+  acted_cycle_ = wm_.cycle();
+  CycleCommands cmds = decision_.decide(wm_);
+  cmds.done = synch_done;
+  switch (cmds.body.kind) {
+    case BodyCommand::Kind::Turn: wm_.note_turn(cmds.body.a); break;
+    case BodyCommand::Kind::Move: wm_.note_move({cmds.body.a, cmds.body.b}); break;
+    case BodyCommand::Kind::Kick: wm_.note_kick(); break;
+    default: break;
+  }
+  const std::string out = cmds.to_string();
+  if (!out.empty()) {
+    if (auto st = transport_.send(out); !st) log(st.error().message);
+  }
+  ++acted_;
+  if (trace_) *trace_ << decision_.trace().to_csv() << "\n";
+}
+
+AgentExit PlayerAgent::connect() {
+  std::string init = "(init " + options_.team + " (version " + std::to_string(options_.version) + ")";
+  if (options_.goalie) init += " (goalie)";
+  init += ")";
+  for (int attempt = 0; attempt < options_.init_attempts; ++attempt) {
+    transport_.reset_peer();
+    if (auto st = transport_.send(init); !st) return {2, st.error().message, 0};
+    const std::int64_t start = clock_.now_ms();
+    while (clock_.now_ms() - start < options_.init_timeout_ms) {
+      auto msg = transport_.receive(options_.poll_ms);
+      if (!msg) continue;
+      handle(*msg);
+      if (init_state_ == InitState::Accepted) return {0, {}, 0};
+      if (init_state_ == InitState::Refused) return {1, "server refused init: (error " + refusal_ + ")", 0};
+    }
+  }
+  return {2, "no reply to init after " + std::to_string(options_.init_attempts) + " attempts", 0};
+}
+
+AgentExit PlayerAgent::run() {
+  if (auto problem = options_.validate(); !problem.empty()) return {1, "bad options: " + problem, 0};
+  if (AgentExit e = connect(); e.code != 0) return e;
+  std::int64_t last_recv = clock_.now_ms();
+  std::int64_t time_over_at = -1;
+  bool reconnect_sent = false;
+  for (;;) {
+    auto msg = transport_.receive(options_.poll_ms);
+    const std::int64_t now = clock_.now_ms();
+    if (msg) {
+      last_recv = now;
+      reconnect_sent = false;
+      handle(*msg);
+      if (think_pending_) {
+        think_pending_ = false;
+        sense_pending_ = false;
+        act(true);
+      }
+    }
+    if (bye_) {
+      bye_ = false;
+      log("server said bye; reconnecting");
+      transport_.reset_peer();
+      (void)transport_.send("(reconnect " + options_.team + " " + std::to_string(wm_.unum()) + ")");
+      reconnect_sent = true;
+    }
+    if (!wm_.server_param().synch_mode && sense_pending_ &&
+        (see_this_cycle_ || now - sense_time_ms_ >= options_.see_wait_ms)) {
+      sense_pending_ = false;
+      act(false);
+    }
+    if (time_over_) {
+      if (time_over_at < 0) time_over_at = now;
+      // Keep answering (think) for a moment so a synch-mode server can finish its game_over_wait.
+      if (now - time_over_at > 1000) return {0, "game over (time_over)", acted_};
+    }
+    const std::int64_t silent = now - last_recv;
+    if (silent > options_.server_timeout_ms)
+      return {2, "server gone: no message for " + std::to_string(silent / 1000) + " s", acted_};
+    if (silent > options_.reconnect_after_ms && !reconnect_sent && wm_.unum() > 0) {
+      log("server silent; trying (reconnect)");
+      transport_.reset_peer();
+      (void)transport_.send("(reconnect " + options_.team + " " + std::to_string(wm_.unum()) + ")");
+      reconnect_sent = true;
+    }
+  }
+}
+
+}  // namespace fs::agent

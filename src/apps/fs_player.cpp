@@ -1,0 +1,101 @@
+// fs_player: one rcssserver client of the formation-strategy team. Thin main: options, logging, exit codes.
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "fs/agent/formation.h"
+#include "fs/agent/player_agent.h"
+#include "fs/agent/sbsp_dump.h"
+#include "fs/agent/udp_transport.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"fs_player: a formation-strategy player for rcssserver (protocol v7-19)"};
+  app.set_help_flag("--help", "Print this help and exit");
+  std::string host = "127.0.0.1";
+  int port = 6000;
+  fs::agent::AgentOptions opt;
+  std::string formation_kind = "static";
+  std::string formations_dir;
+  std::uint64_t seed = 1;
+  std::string log_file, trace_file;
+  int dump_sbsp = -1;
+  app.add_option("-h,--host", host, "Server host")->capture_default_str();
+  app.add_option("-p,--port", port, "Server player port")->capture_default_str();
+  app.add_option("-t,--team", opt.team, "Team name (1-15 chars of [-+_a-zA-Z0-9])")->capture_default_str();
+  app.add_flag("-g,--goalie", opt.goalie, "Connect as the goalie");
+  app.add_option("--version", opt.version, "Protocol version")->capture_default_str()->check(CLI::Range(7, 19));
+  app.add_option("--formation", formation_kind, "Formation source: learned | static | sbsp")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"learned", "static", "sbsp"}));
+  app.add_option("--formations", formations_dir, "Directory with the learned formation models (--formation learned)");
+  app.add_option("--seed", seed, "Random seed (used by --dump-sbsp)")->capture_default_str();
+  app.add_option("--log", log_file, "Write a log to FILE");
+  app.add_option("--trace", trace_file,
+                 "Write the overlay CSV to FILE (cycle,side,unum,context,target_x,target_y,mark_side,mark_unum,leader)");
+  app.add_flag("--ignore-fullstate", opt.ignore_fullstate, "Localise from see messages even if fullstate arrives");
+  app.add_option("--server-timeout", opt.server_timeout_ms, "Exit after this many ms without a server message")
+      ->capture_default_str();
+  app.add_option("--dump-sbsp", dump_sbsp,
+                 "Do not connect: write N SBSP snapshots (ball_x,ball_y,p1_x,...,p11_y) to stdout and exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  if (dump_sbsp >= 0) {
+    fs::agent::dump_sbsp(std::cout, dump_sbsp, seed);
+    return std::cout.good() ? 0 : 1;
+  }
+
+  std::shared_ptr<spdlog::logger> logger;
+  try {
+    if (!log_file.empty()) {
+      logger = spdlog::basic_logger_mt("fs_player", log_file, true);
+      logger->flush_on(spdlog::level::info);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fs_player: cannot open log %s: %s\n", log_file.c_str(), e.what());
+    return 1;
+  }
+  std::ofstream trace;
+  if (!trace_file.empty()) {
+    trace.open(trace_file);
+    if (!trace) {
+      std::fprintf(stderr, "fs_player: cannot open trace %s\n", trace_file.c_str());
+      return 1;
+    }
+  }
+  std::string note;
+  auto formation = fs::agent::make_formation(formation_kind, formations_dir, &note);
+  if (!formation) {
+    std::fprintf(stderr, "fs_player: %s\n", formation.error().message.c_str());
+    return 1;
+  }
+  if (!note.empty()) {
+    std::fprintf(stderr, "fs_player: %s\n", note.c_str());
+    if (logger) logger->warn("{}", note);
+  }
+  try {
+    fs::agent::UdpTransport transport(host, port);
+    fs::agent::SteadyClock clock;
+    fs::agent::PlayerAgent agent(
+        opt, transport, clock, std::move(*formation),
+        [&](std::string_view s) {
+          if (logger) logger->info("{}", s);
+        },
+        trace_file.empty() ? nullptr : &trace);
+    const auto result = agent.run();
+    if (logger) logger->info("exit {}: {}", result.code, result.reason);
+    if (result.code != 0) std::fprintf(stderr, "fs_player %s: %s\n", opt.team.c_str(), result.reason.c_str());
+    return result.code;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fs_player: %s\n", e.what());
+    return 2;
+  }
+}
