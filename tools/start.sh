@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# Starts a formation-strategy team against rcssserver (or fs_server), like helios-base's start.sh:
+# the goalie first, then the field players, all in this script's process group. Waits for them and stops them
+# all on SIGINT/SIGTERM.
+#
+#   tools/start.sh -h HOST -p PORT -t TEAM [-n N] [--formation learned|static|sbsp] [--formations DIR]
+#                  [--player PATH] [--log-dir DIR] [--trace-dir DIR] [-- extra fs_player options]
+set -euo pipefail
+
+host=127.0.0.1
+port=6000
+team=FormationStr
+num=11
+formation=static
+formations=""
+log_dir=""
+trace_dir=""
+here="$(cd "$(dirname "$0")/.." && pwd)"
+player="${FS_PLAYER:-$here/build/bin/fs_player}"
+extra=()
+
+usage() {
+  sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+}
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -h|--host) host="$2"; shift 2 ;;
+    -p|--port) port="$2"; shift 2 ;;
+    -t|--team) team="$2"; shift 2 ;;
+    -n|--number) num="$2"; shift 2 ;;
+    --formation) formation="$2"; shift 2 ;;
+    --formations) formations="$2"; shift 2 ;;
+    --player) player="$2"; shift 2 ;;
+    --log-dir) log_dir="$2"; shift 2 ;;
+    --trace-dir) trace_dir="$2"; shift 2 ;;
+    --help) usage; exit 0 ;;
+    --) shift; extra=("$@"); break ;;
+    *) echo "start.sh: unknown option '$1' (see --help)" >&2; exit 1 ;;
+  esac
+done
+
+if ! [[ "$num" =~ ^[0-9]+$ ]] || [ "$num" -lt 1 ] || [ "$num" -gt 11 ]; then
+  echo "start.sh: -n must be 1..11, got '$num'" >&2
+  exit 1
+fi
+if [ ! -x "$player" ]; then
+  echo "start.sh: player binary '$player' not found (build first, or --player PATH)" >&2
+  exit 1
+fi
+
+pids=()
+stop() {
+  trap - INT TERM
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  exit 130
+}
+trap stop INT TERM
+
+common=(-h "$host" -p "$port" -t "$team" --formation "$formation")
+[ -n "$formations" ] && common+=(--formations "$formations")
+
+for i in $(seq 1 "$num"); do
+  args=("${common[@]}")
+  [ "$i" -eq 1 ] && args+=(-g)
+  [ -n "$log_dir" ] && args+=(--log "$log_dir/${team}_$i.log")
+  [ -n "$trace_dir" ] && args+=(--trace "$trace_dir/${team}_$i.csv")
+  "$player" "${args[@]}" "${extra[@]}" &
+  pids+=($!)
+  # The server numbers players in connect order: give the goalie's init a head start.
+  [ "$i" -eq 1 ] && sleep 0.5 || sleep 0.1
+done
+
+status=0
+for pid in "${pids[@]}"; do
+  wait "$pid" || status=$?
+done
+exit "$status"
