@@ -69,7 +69,8 @@ std::optional<PassCandidate> best_pass(const world::WorldModel& wm, const BallHa
   for (int u = 1; u <= 11; ++u) {
     if (u == wm.unum()) continue;
     const auto& m = wm.teammates()[u];
-    if (!m.known(opt.teammate_max_age)) continue;
+    // Never pass to the goalie: a catch after a teammate's kick is a back pass (referee.cpp).
+    if (!m.known(opt.teammate_max_age) || m.goalie) continue;
     // Lead the receiver slightly toward the opponent goal.
     const Vector2D target = *m.pos + Vector2D{1.5, 0.0};
     const double dist = target.dist(from);
@@ -78,7 +79,7 @@ std::optional<PassCandidate> best_pass(const world::WorldModel& wm, const BallHa
     if (target.x > 0.0 && target.x > wm.offsideLineX()) continue;
     if (!lane_open(wm, from, target)) continue;
     const double open = std::min(nearest_opponent_dist(wm, target), 12.0);
-    const double score = (target.x - from.x) * 0.6 + open * 1.5 - dist * 0.1 - (m.goalie ? 50.0 : 0.0);
+    const double score = (target.x - from.x) * 0.6 + open * 1.5 - dist * 0.1;
     if (!best || score > best->score) best = PassCandidate{u, target, score};
   }
   return best;

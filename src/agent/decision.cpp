@@ -128,6 +128,11 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
   const auto& sp = wm.server_param();
   intent_ = Intent::None;
   if (gm.type == GameType::TimeOver) return BodyCommand::none();
+  if (gm.allows_move() && !self.pos) {
+    // (move) needs no localisation: go to the kick-off spot right away.
+    intent_ = Intent::Move;
+    return BodyCommand::move(target);
+  }
   if (!self.pos) {
     intent_ = Intent::Search;
     return BodyCommand::turn(60.0);
