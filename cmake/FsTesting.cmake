@@ -12,8 +12,11 @@ function(fs_gtest name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
+  # The environment goes through the test launcher: gtest_discover_tests flattens a list-valued ENVIRONMENT
+  # property, so only the first variable would survive.
+  set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR
+    "${CMAKE_COMMAND};-E;env;FS_TEST_DATA=${FS_TEST_DATA};FS_SHARED_DIR=${FS_SHARED_DIR};FS_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES LABELS "${ARG_LABELS}"
-               ENVIRONMENT "FS_TEST_DATA=${FS_TEST_DATA};FS_SHARED_DIR=${FS_SHARED_DIR};FS_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
+    PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
