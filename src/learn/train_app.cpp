@@ -19,13 +19,6 @@ using Json = nlohmann::ordered_json;
 
 Json stats_json(const ErrorStats& s) { return Json::parse(to_json(s)); }
 
-Result<Json> eval_json(const FormationFunction& f, const SnapshotTable& t) {
-  if (t.rows() == 0) return Json(nullptr);
-  auto r = evaluate(f, t);
-  if (!r) return r.error();
-  return stats_json(r->all);
-}
-
 void print_row(const char* part, const char* what, const ErrorStats& s) {
   std::printf("  %-5s %-16s samples %4d  mean %.3f m  std %.3f m  max %.3f m  sse %.1f\n", part, what, s.samples,
               s.mean_error_m, s.std_m, s.max_error_m, s.sse);

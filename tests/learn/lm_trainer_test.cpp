@@ -178,26 +178,26 @@ struct NetFunctor {
 
 TEST(LmTrainer, ReachesTheSameFitAsEigensLevenbergMarquardt) {
   Eigen::MatrixXd x, t;
-  make_data(80, x, t);
+  make_data(60, x, t);
   const Mlp init = make_net(6, Activation::kTanh, 4);
   NetFunctor f(init, x, t);
   Eigen::LevenbergMarquardt<NetFunctor> eig(f);
-  eig.parameters.maxfev = 4000;
+  eig.parameters.maxfev = 1000;
   Eigen::VectorXd p = init.params();
   eig.minimize(p);
-  Eigen::VectorXd fv(160);
+  Eigen::VectorXd fv(120);
   f(p, fv);
-  const double eigen_mse = fv.squaredNorm() / 160.0;
+  const double eigen_mse = fv.squaredNorm() / 120.0;
 
   Mlp net = init;
   LmOptions o;
   o.max_fail = 0;
-  o.max_epochs = 400;
+  o.max_epochs = 200;
   LmTrainer tr(o);
   const LmSummary s = tr.train(net, x, t, Eigen::MatrixXd(2, 0), Eigen::MatrixXd(2, 0));
   EXPECT_LT(s.final_mse, 1e-3);
   EXPECT_LT(eigen_mse, 1e-3);
-  EXPECT_LT(s.final_mse, 10.0 * eigen_mse + 1e-6) << "ours " << s.final_mse << " eigen " << eigen_mse;
+  EXPECT_LT(s.final_mse, eigen_mse + 1e-5) << "ours " << s.final_mse << " eigen " << eigen_mse;
 }
 
 TEST(LmTrainer, EarlyStoppingRestoresTheBestValidationWeights) {
