@@ -27,7 +27,8 @@ int main() {
         for (auto& p : targets) p = {x(rng), y(rng)};
         // Agents near (within a few metres of) the targets, as in play; previous roles from the true scene.
         std::vector<AgentInput> real(10);
-        for (int i = 0; i < 10; ++i) real[i].pos = targets[i] + fs::Vector2D{4.0 * (x(rng) / 40.0), 4.0 * (y(rng) / 30.0)};
+        for (int i = 0; i < 10; ++i)
+          real[i].pos = targets[i] + fs::Vector2D{4.0 * (x(rng) / 40.0), 4.0 * (y(rng) / 30.0)};
         if (!truth.assign(real, targets, rt).ok()) return 1;
         for (int i = 0; i < 10; ++i) real[i].previous_role = rt.role_of_agent[i];
         auto view = [&] {

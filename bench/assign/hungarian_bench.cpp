@@ -19,8 +19,14 @@ WeightMatrix field_weights(int n, int k, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> x(-52.5, 52.5), y(-34.0, 34.0);
   std::vector<double> ax(n), ay(n), px(k), py(k);
-  for (int i = 0; i < n; ++i) { ax[i] = x(rng); ay[i] = y(rng); }
-  for (int j = 0; j < k; ++j) { px[j] = x(rng); py[j] = y(rng); }
+  for (int i = 0; i < n; ++i) {
+    ax[i] = x(rng);
+    ay[i] = y(rng);
+  }
+  for (int j = 0; j < k; ++j) {
+    px[j] = x(rng);
+    py[j] = y(rng);
+  }
   WeightMatrix w(n, k);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < k; ++j) w(i, j) = -std::hypot(ax[i] - px[j], ay[i] - py[j]);

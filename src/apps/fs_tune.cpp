@@ -57,8 +57,8 @@ int run(int argc, char** argv) {
   const auto h = hand.to_array();
   pso.initial.assign(h.begin(), h.end());
 
-  std::printf("fs_tune: %d training scenarios, %d particles x %d iterations, %d threads, seed %llu\n", scenarios,
-              particles, iterations, threads, static_cast<unsigned long long>(seed));
+  std::printf("fs_tune: %d training scenarios, %d particles x %d iterations, %d threads, seed %llu\n",
+              scenarios, particles, iterations, threads, static_cast<unsigned long long>(seed));
   auto f = [&](const std::vector<double>& x) {
     std::array<double, MarkWeights::kSize> a{};
     std::copy(x.begin(), x.end(), a.begin());
@@ -68,7 +68,8 @@ int run(int argc, char** argv) {
   };
   ParticleSwarm swarm(pso);
   auto summary = swarm.minimize(f, [](const PsoProgress& p) {
-    std::printf("  iteration %3d  evaluations %5d  best objective %.4f  [", p.iteration, p.evaluations, p.best_value);
+    std::printf("  iteration %3d  evaluations %5d  best objective %.4f  [", p.iteration, p.evaluations,
+                p.best_value);
     for (std::size_t d = 0; d < p.best_position->size(); ++d)
       std::printf("%s%.3f", d ? ", " : "", (*p.best_position)[d]);
     std::printf("]\n");
@@ -107,8 +108,8 @@ int run(int argc, char** argv) {
   }
   std::printf("Held-out comparison (%d scenarios, seed %llu):\n\n", test_scenarios,
               static_cast<unsigned long long>(seed + 1000003));
-  std::printf("| %-22s | %9s | %15s | %17s | %13s | %14s | %15s |\n", "policy", "objective", "all marked @end",
-              "all marked cycles", "double/cycle", "unmarked dang.", "t mark top (cy)");
+  std::printf("| %-22s | %9s | %15s | %17s | %13s | %14s | %15s |\n", "policy", "objective",
+              "all marked @end", "all marked cycles", "double/cycle", "unmarked dang.", "t mark top (cy)");
   std::printf("|%s|%s|%s|%s|%s|%s|%s|\n", std::string(24, '-').c_str(), std::string(11, '-').c_str(),
               std::string(17, '-').c_str(), std::string(19, '-').c_str(), std::string(15, '-').c_str(),
               std::string(16, '-').c_str(), std::string(17, '-').c_str());

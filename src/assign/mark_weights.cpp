@@ -21,7 +21,8 @@ Status MarkWeights::validate() const {
   const auto a = to_array();
   for (int i = 0; i < kSize; ++i)
     if (!std::isfinite(a[i]))
-      return Error{std::string("MarkWeights.") + kNames[i] + " = " + std::to_string(a[i]) + ": must be finite"};
+      return Error{std::string("MarkWeights.") + kNames[i] + " = " + std::to_string(a[i]) +
+                   ": must be finite"};
   return ok_status();
 }
 
@@ -40,7 +41,8 @@ Result<MarkWeights> parse_mark_weights(const std::string& text, const std::strin
     return Error{source + ": field 'format' must be \"" + kFormat + "\""};
   if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != kVersion)
     return Error{source + ": field 'version' must be " + std::to_string(kVersion)};
-  if (j.contains("comment") && !j["comment"].is_string()) return Error{source + ": field 'comment' must be a string"};
+  if (j.contains("comment") && !j["comment"].is_string())
+    return Error{source + ": field 'comment' must be a string"};
   if (!j.contains("weights") || !j["weights"].is_object())
     return Error{source + ": missing object field 'weights'"};
   const auto& w = j["weights"];

@@ -11,9 +11,11 @@ bool finite(const Vector2D& v) { return std::isfinite(v.x) && std::isfinite(v.y)
 
 Status check_inputs(std::span<const std::optional<Vector2D>> ours, std::span<const Vector2D> opponents) {
   for (std::size_t i = 0; i < ours.size(); ++i)
-    if (ours[i] && !finite(*ours[i])) return Error{"marking: position of our player " + std::to_string(i) + " is not finite"};
+    if (ours[i] && !finite(*ours[i]))
+      return Error{"marking: position of our player " + std::to_string(i) + " is not finite"};
   for (std::size_t j = 0; j < opponents.size(); ++j)
-    if (!finite(opponents[j])) return Error{"marking: position of opponent " + std::to_string(j) + " is not finite"};
+    if (!finite(opponents[j]))
+      return Error{"marking: position of opponent " + std::to_string(j) + " is not finite"};
   return ok_status();
 }
 }  // namespace
@@ -21,9 +23,11 @@ Status check_inputs(std::span<const std::optional<Vector2D>> ours, std::span<con
 Status MarkingGeometry::validate() const {
   if (!finite(our_goal)) return Error{"MarkingGeometry.our_goal: must be finite"};
   if (!(mark_distance >= 0.0) || !std::isfinite(mark_distance))
-    return Error{"MarkingGeometry.mark_distance = " + std::to_string(mark_distance) + ": must be finite and >= 0"};
+    return Error{"MarkingGeometry.mark_distance = " + std::to_string(mark_distance) +
+                 ": must be finite and >= 0"};
   if (!(field_length > 0.0) || !std::isfinite(field_length))
-    return Error{"MarkingGeometry.field_length = " + std::to_string(field_length) + ": must be finite and > 0"};
+    return Error{"MarkingGeometry.field_length = " + std::to_string(field_length) +
+                 ": must be finite and > 0"};
   if (!(half_width > 0.0) || !std::isfinite(half_width))
     return Error{"MarkingGeometry.half_width = " + std::to_string(half_width) + ": must be finite and > 0"};
   return ok_status();
@@ -55,8 +59,9 @@ double mark_weight(const MarkFeatures& f, const MarkWeights& w) {
 
 MarkingAssigner::MarkingAssigner(MarkingGeometry geometry) : geometry_(geometry) {}
 
-Status MarkingAssigner::assign(std::span<const std::optional<Vector2D>> ours, std::span<const Vector2D> opponents,
-                               const Vector2D& ball, const MarkWeights& weights, MarkingResult& out,
+Status MarkingAssigner::assign(std::span<const std::optional<Vector2D>> ours,
+                               std::span<const Vector2D> opponents, const Vector2D& ball,
+                               const MarkWeights& weights, MarkingResult& out,
                                std::span<const int> previous) {
   if (auto s = geometry_.validate(); !s.ok()) return s;
   if (auto s = weights.validate(); !s.ok()) return s;
@@ -84,8 +89,12 @@ Status MarkingAssigner::assign(std::span<const std::optional<Vector2D>> ours, st
   for (int r = 0; r < n; ++r)
     for (int j = 0; j < m; ++j) {
       const bool kept = !previous.empty() && previous[known_[r]] == j;
-      const double value = mark_weight(mark_features(*ours[known_[r]], opponents[j], ball, geometry_, kept), weights);
-      if (transposed) w_(j, r) = value; else w_(r, j) = value;
+      const double value =
+          mark_weight(mark_features(*ours[known_[r]], opponents[j], ball, geometry_, kept), weights);
+      if (transposed)
+        w_(j, r) = value;
+      else
+        w_(r, j) = value;
     }
   if (auto s = solver_.solve(w_, solution_); !s.ok()) return s;
   out.total_weight = solution_.total_weight;
@@ -143,7 +152,8 @@ Result<MarkingResult> greedy_nearest_marking(std::span<const std::optional<Vecto
     }
     int best = 0;
     for (std::size_t j = 1; j < opponents.size(); ++j)
-      if (ours[i]->dist(out.marking_points[j]) < ours[i]->dist(out.marking_points[best])) best = static_cast<int>(j);
+      if (ours[i]->dist(out.marking_points[j]) < ours[i]->dist(out.marking_points[best]))
+        best = static_cast<int>(j);
     out.opponent_of_player[i] = best;
     if (out.player_of_opponent[best] < 0) out.player_of_opponent[best] = static_cast<int>(i);
     out.total_weight -= ours[i]->dist(out.marking_points[best]);

@@ -9,9 +9,11 @@ namespace fs::assign {
 Status MarkingMetricOptions::validate() const {
   if (auto s = geometry.validate(); !s.ok()) return s;
   if (!(mark_radius > 0.0) || !std::isfinite(mark_radius))
-    return Error{"MarkingMetricOptions.mark_radius = " + std::to_string(mark_radius) + ": must be finite and > 0"};
+    return Error{"MarkingMetricOptions.mark_radius = " + std::to_string(mark_radius) +
+                 ": must be finite and > 0"};
   if (!(danger_threshold >= 0.0 && danger_threshold <= 1.0))
-    return Error{"MarkingMetricOptions.danger_threshold = " + std::to_string(danger_threshold) + ": must be in [0, 1]"};
+    return Error{"MarkingMetricOptions.danger_threshold = " + std::to_string(danger_threshold) +
+                 ": must be in [0, 1]"};
   return ok_status();
 }
 
@@ -36,19 +38,22 @@ int most_dangerous_opponent(const MarkingFrame& frame, const MarkingMetricOption
   return best;
 }
 
-std::vector<int> unmarked_dangerous_per_cycle(const std::vector<MarkingFrame>& frames, const MarkingMetricOptions& o) {
+std::vector<int> unmarked_dangerous_per_cycle(const std::vector<MarkingFrame>& frames,
+                                              const MarkingMetricOptions& o) {
   std::vector<int> out;
   out.reserve(frames.size());
   for (const auto& f : frames) {
     int count = 0;
     for (int j = 0; j < static_cast<int>(f.opponents.size()); ++j)
-      if (danger_priority(f.opponents[j], o.geometry) >= o.danger_threshold && marker_count(f, j, o) == 0) ++count;
+      if (danger_priority(f.opponents[j], o.geometry) >= o.danger_threshold && marker_count(f, j, o) == 0)
+        ++count;
     out.push_back(count);
   }
   return out;
 }
 
-std::vector<int> double_marked_per_cycle(const std::vector<MarkingFrame>& frames, const MarkingMetricOptions& o) {
+std::vector<int> double_marked_per_cycle(const std::vector<MarkingFrame>& frames,
+                                         const MarkingMetricOptions& o) {
   std::vector<int> out;
   out.reserve(frames.size());
   for (const auto& f : frames) {
@@ -68,7 +73,8 @@ int time_to_mark_most_dangerous(const std::vector<MarkingFrame>& frames, const M
   return static_cast<int>(frames.size());
 }
 
-MarkingMetrics compute_marking_metrics(const std::vector<MarkingFrame>& frames, const MarkingMetricOptions& o) {
+MarkingMetrics compute_marking_metrics(const std::vector<MarkingFrame>& frames,
+                                       const MarkingMetricOptions& o) {
   MarkingMetrics m;
   m.cycles = static_cast<int>(frames.size());
   m.time_to_mark_most_dangerous = time_to_mark_most_dangerous(frames, o);
@@ -82,7 +88,8 @@ MarkingMetrics compute_marking_metrics(const std::vector<MarkingFrame>& frames, 
     m.mean_double_marked += doubled[t];
     // "All marked" = as many opponents marked as our players can cover.
     int marked = 0;
-    for (int j = 0; j < static_cast<int>(frames[t].opponents.size()); ++j) marked += marker_count(frames[t], j, o) > 0;
+    for (int j = 0; j < static_cast<int>(frames[t].opponents.size()); ++j)
+      marked += marker_count(frames[t], j, o) > 0;
     const bool all = marked >= static_cast<int>(std::min(frames[t].ours.size(), frames[t].opponents.size()));
     all_marked += all ? 1 : 0;
     last_all = all;

@@ -19,8 +19,10 @@ Vector2D step_toward(const Vector2D& from, const Vector2D& to, double max_step) 
 }  // namespace
 
 Status MarkingScenario::validate() const {
-  if (defenders < 0) return Error{"MarkingScenario.defenders = " + std::to_string(defenders) + ": must be >= 0"};
-  if (opponents < 1) return Error{"MarkingScenario.opponents = " + std::to_string(opponents) + ": must be >= 1"};
+  if (defenders < 0)
+    return Error{"MarkingScenario.defenders = " + std::to_string(defenders) + ": must be >= 0"};
+  if (opponents < 1)
+    return Error{"MarkingScenario.opponents = " + std::to_string(opponents) + ": must be >= 1"};
   if (cycles < 1) return Error{"MarkingScenario.cycles = " + std::to_string(cycles) + ": must be >= 1"};
   if (!(opponent_speed >= 0.0) || !std::isfinite(opponent_speed))
     return Error{"MarkingScenario.opponent_speed = " + num(opponent_speed) + ": must be finite and >= 0"};
@@ -30,7 +32,8 @@ Status MarkingScenario::validate() const {
   if (!(defender_speed > 0.0) || !std::isfinite(defender_speed))
     return Error{"MarkingScenario.defender_speed = " + num(defender_speed) + ": must be finite and > 0"};
   if (!(observation_noise >= 0.0) || !std::isfinite(observation_noise))
-    return Error{"MarkingScenario.observation_noise = " + num(observation_noise) + ": must be finite and >= 0"};
+    return Error{"MarkingScenario.observation_noise = " + num(observation_noise) +
+                 ": must be finite and >= 0"};
   return ok_status();
 }
 
@@ -51,8 +54,9 @@ std::vector<MarkingScenario> make_marking_scenarios(int count, std::uint64_t see
   return out;
 }
 
-Result<ScenarioRun> run_marking_scenario(const MarkingScenario& sc, MarkingPolicy policy, const MarkWeights& weights,
-                                         const MarkingMetricOptions& mo, bool keep_frames) {
+Result<ScenarioRun> run_marking_scenario(const MarkingScenario& sc, MarkingPolicy policy,
+                                         const MarkWeights& weights, const MarkingMetricOptions& mo,
+                                         bool keep_frames) {
   if (auto s = sc.validate(); !s.ok()) return s.error();
   if (auto s = weights.validate(); !s.ok()) return s.error();
   if (auto s = mo.validate(); !s.ok()) return s.error();
@@ -71,7 +75,8 @@ Result<ScenarioRun> run_marking_scenario(const MarkingScenario& sc, MarkingPolic
     opp[j] = {-toward_goal * uniform(-15.0, 25.0), uniform(-30.0, 30.0)};
     opp_goal[j] = {g.our_goal.x - toward_goal * uniform(8.0, 20.0), g.our_goal.y + uniform(-16.0, 16.0)};
   }
-  for (int i = 0; i < sc.defenders; ++i) ours[i] = {g.our_goal.x - toward_goal * uniform(3.0, 25.0), uniform(-25.0, 25.0)};
+  for (int i = 0; i < sc.defenders; ++i)
+    ours[i] = {g.our_goal.x - toward_goal * uniform(3.0, 25.0), uniform(-25.0, 25.0)};
   const int carrier = static_cast<int>(unit(rng) * sc.opponents) % sc.opponents;
 
   MarkingAssigner assigner(g);
@@ -126,10 +131,13 @@ Status MarkingObjectiveOptions::validate() const {
   if (!(time_weight >= 0.0) || !std::isfinite(time_weight))
     return Error{"MarkingObjectiveOptions.time_weight = " + num(time_weight) + ": must be finite and >= 0"};
   if (!(unmarked_weight >= 0.0) || !std::isfinite(unmarked_weight))
-    return Error{"MarkingObjectiveOptions.unmarked_weight = " + num(unmarked_weight) + ": must be finite and >= 0"};
+    return Error{"MarkingObjectiveOptions.unmarked_weight = " + num(unmarked_weight) +
+                 ": must be finite and >= 0"};
   if (!(double_weight >= 0.0) || !std::isfinite(double_weight))
-    return Error{"MarkingObjectiveOptions.double_weight = " + num(double_weight) + ": must be finite and >= 0"};
-  if (threads < 1) return Error{"MarkingObjectiveOptions.threads = " + std::to_string(threads) + ": must be >= 1"};
+    return Error{"MarkingObjectiveOptions.double_weight = " + num(double_weight) +
+                 ": must be finite and >= 0"};
+  if (threads < 1)
+    return Error{"MarkingObjectiveOptions.threads = " + std::to_string(threads) + ": must be >= 1"};
   return ok_status();
 }
 
@@ -140,7 +148,8 @@ Result<MarkingEvaluation> evaluate(const MarkWeights& weights, std::span<const M
   if (n == 0) return Error{"marking evaluation: no scenarios"};
   std::vector<Result<ScenarioRun>> runs(static_cast<std::size_t>(n), Error{"not run"});
   auto work = [&](int t, int stride) {
-    for (int i = t; i < n; i += stride) runs[i] = run_marking_scenario(scenarios[i], policy, weights, options.metrics);
+    for (int i = t; i < n; i += stride)
+      runs[i] = run_marking_scenario(scenarios[i], policy, weights, options.metrics);
   };
   const int threads = std::min(options.threads, n);
   if (threads <= 1) {
@@ -161,7 +170,8 @@ Result<MarkingEvaluation> evaluate(const MarkWeights& weights, std::span<const M
     e.all_marked_fraction += m.all_marked_fraction;
     e.all_marked_at_end += m.all_marked_at_end ? 1.0 : 0.0;
     e.objective += options.time_weight * m.time_to_mark_most_dangerous / m.cycles +
-                   options.unmarked_weight * m.mean_unmarked_dangerous + options.double_weight * m.mean_double_marked;
+                   options.unmarked_weight * m.mean_unmarked_dangerous +
+                   options.double_weight * m.mean_double_marked;
   }
   e.mean_time_to_mark /= n;
   e.mean_unmarked_dangerous /= n;

@@ -15,8 +15,8 @@ std::string num(double v) { return std::to_string(v); }
 
 // Evaluates f at every position, `threads` at a time; each result goes to its own slot so the outcome does
 // not depend on scheduling. Returns the first exception's message, if any.
-std::string evaluate_all(const PsoObjective& f, const std::vector<std::vector<double>>& x, std::vector<double>& fx,
-                         int threads) {
+std::string evaluate_all(const PsoObjective& f, const std::vector<std::vector<double>>& x,
+                         std::vector<double>& fx, int threads) {
   const int n = static_cast<int>(x.size());
   std::string error;
   std::mutex error_mutex;
@@ -59,11 +59,14 @@ Status PsoOptions::validate() const {
                    std::to_string(lower.size())};
     for (std::size_t d = 0; d < lower.size(); ++d)
       if (!(initial[d] >= lower[d] && initial[d] <= upper[d]))
-        return Error{"PsoOptions.initial[" + std::to_string(d) + "] = " + num(initial[d]) + ": outside the bounds"};
+        return Error{"PsoOptions.initial[" + std::to_string(d) + "] = " + num(initial[d]) +
+                     ": outside the bounds"};
   }
   if (particles < 1) return Error{"PsoOptions.particles = " + std::to_string(particles) + ": must be >= 1"};
-  if (iterations < 0) return Error{"PsoOptions.iterations = " + std::to_string(iterations) + ": must be >= 0"};
-  if (!(inertia >= 0.0 && inertia < 1.0)) return Error{"PsoOptions.inertia = " + num(inertia) + ": must be in [0, 1)"};
+  if (iterations < 0)
+    return Error{"PsoOptions.iterations = " + std::to_string(iterations) + ": must be >= 0"};
+  if (!(inertia >= 0.0 && inertia < 1.0))
+    return Error{"PsoOptions.inertia = " + num(inertia) + ": must be in [0, 1)"};
   if (!(cognitive >= 0.0) || !std::isfinite(cognitive))
     return Error{"PsoOptions.cognitive = " + num(cognitive) + ": must be finite and >= 0"};
   if (!(social >= 0.0) || !std::isfinite(social))
@@ -91,7 +94,8 @@ Result<PsoSummary> ParticleSwarm::minimize(const PsoObjective& f, const PsoCallb
   std::vector<std::vector<double>> x(n, std::vector<double>(dims)), v = x, best_x;
   for (int i = 0; i < n; ++i)
     for (std::size_t d = 0; d < dims; ++d) {
-      x[i][d] = (i == 0 && !o.initial.empty()) ? o.initial[d] : o.lower[d] + unit(rng) * (o.upper[d] - o.lower[d]);
+      x[i][d] =
+          (i == 0 && !o.initial.empty()) ? o.initial[d] : o.lower[d] + unit(rng) * (o.upper[d] - o.lower[d]);
       v[i][d] = (2.0 * unit(rng) - 1.0) * vmax[d];
     }
 

@@ -7,7 +7,8 @@ namespace fs::assign {
 
 Status PositionAssignerOptions::validate() const {
   if (!(quantum >= 0.0) || !std::isfinite(quantum))
-    return Error{"PositionAssignerOptions.quantum = " + std::to_string(quantum) + ": must be finite and >= 0"};
+    return Error{"PositionAssignerOptions.quantum = " + std::to_string(quantum) +
+                 ": must be finite and >= 0"};
   if (!(keep_bonus >= 0.0) || !std::isfinite(keep_bonus))
     return Error{"PositionAssignerOptions.keep_bonus = " + std::to_string(keep_bonus) +
                  ": must be finite and >= 0"};
@@ -70,12 +71,14 @@ Status PositionAssigner::assign(std::span<const AgentInput> agents, std::span<co
     out.agent_of_role[j] = rows_[r];
     out.role_of_agent[rows_[r]] = j;
   }
-  out.total_weight = options_.quantum > 0.0 ? solution_.total_weight * options_.quantum : solution_.total_weight;
+  out.total_weight =
+      options_.quantum > 0.0 ? solution_.total_weight * options_.quantum : solution_.total_weight;
   return ok_status();
 }
 
 Result<RoleAssignment> assign_positions(std::span<const AgentInput> agents, std::span<const Vector2D> targets,
-                                        const PositionAssignerOptions& options, const WeightFunction& weight) {
+                                        const PositionAssignerOptions& options,
+                                        const WeightFunction& weight) {
   PositionAssigner assigner(options);
   RoleAssignment out;
   if (auto s = assigner.assign(agents, targets, out, weight); !s.ok()) return s.error();

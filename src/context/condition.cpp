@@ -75,7 +75,8 @@ Condition Condition::broke_through(bool value) {
 
 bool Condition::holds(const GameState& s) const {
   switch (kind_) {
-    case Kind::Always: return true;
+    case Kind::Always:
+      return true;
     case Kind::All:
       for (const auto& c : children_)
         if (!c.holds(s)) return false;
@@ -84,27 +85,40 @@ bool Condition::holds(const GameState& s) const {
       for (const auto& c : children_)
         if (c.holds(s)) return true;
       return false;
-    case Kind::Not: return !children_.front().holds(s);
+    case Kind::Not:
+      return !children_.front().holds(s);
     case Kind::PlayMode: {
       const auto m = static_cast<std::size_t>(s.play_mode);
       if (m >= when_left_.size()) return false;
       return s.our_side == rcss::Side::Right ? when_right_.test(m) : when_left_.test(m);
     }
-    case Kind::BallControl: return (mask_ >> static_cast<unsigned>(s.ball_control)) & 1u;
+    case Kind::BallControl:
+      return (mask_ >> static_cast<unsigned>(s.ball_control)) & 1u;
     case Kind::Number: {
       double v = 0.0;
       switch (field_) {
-        case NumberField::BallX: v = s.ball.x; break;
-        case NumberField::BallY: v = s.ball.y; break;
-        case NumberField::BallAbsY: v = std::abs(s.ball.y); break;
-        case NumberField::ScoreDiff: v = s.score_diff; break;
-        case NumberField::Time: v = s.time; break;
+        case NumberField::BallX:
+          v = s.ball.x;
+          break;
+        case NumberField::BallY:
+          v = s.ball.y;
+          break;
+        case NumberField::BallAbsY:
+          v = std::abs(s.ball.y);
+          break;
+        case NumberField::ScoreDiff:
+          v = s.score_diff;
+          break;
+        case NumberField::Time:
+          v = s.time;
+          break;
       }
       const bool lo_ok = lo_inclusive_ ? v >= lo_ : v > lo_;
       const bool hi_ok = hi_inclusive_ ? v <= hi_ : v < hi_;
       return lo_ok && hi_ok;
     }
-    case Kind::BrokeThrough: return s.opponent_broke_through == flag_;
+    case Kind::BrokeThrough:
+      return s.opponent_broke_through == flag_;
   }
   return false;
 }
@@ -116,19 +130,22 @@ bool Condition::mentions_play_mode() const {
   return false;
 }
 
-bool resolve_play_mode_name(const std::string& name, Condition::ModeSet& when_left, Condition::ModeSet& when_right) {
+bool resolve_play_mode_name(const std::string& name, Condition::ModeSet& when_left,
+                            Condition::ModeSet& when_right) {
   if (auto m = rcss::play_mode_from_string(name)) {
     when_left.set(static_cast<std::size_t>(*m));
     when_right.set(static_cast<std::size_t>(*m));
     return true;
   }
   auto ends_with = [&](std::string_view suffix) {
-    return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return name.size() > suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   const bool ours = ends_with("_ours"), theirs = ends_with("_theirs");
   if (!ours && !theirs) return false;
   const std::string base = name.substr(0, name.size() - (ours ? 5 : 7));
-  const auto left = rcss::play_mode_from_string(base + "_l"), right = rcss::play_mode_from_string(base + "_r");
+  const auto left = rcss::play_mode_from_string(base + "_l"),
+             right = rcss::play_mode_from_string(base + "_r");
   if (!left || !right) return false;
   // We are left: "_ours" is the _l mode; we are right: it is the _r mode.
   when_left.set(static_cast<std::size_t>(ours ? *left : *right));
@@ -139,7 +156,8 @@ bool resolve_play_mode_name(const std::string& name, Condition::ModeSet& when_le
 namespace detail {
 
 namespace {
-const char* const kKeys = "all, any, not, playmode, ball_control, ball_x, ball_y, ball_abs_y, score_diff, time, broke_through";
+const char* const kKeys =
+    "all, any, not, playmode, ball_control, ball_x, ball_y, ball_abs_y, score_diff, time, broke_through";
 
 Result<NumberField> number_field(const std::string& key) {
   if (key == "ball_x") return NumberField::BallX;
@@ -157,7 +175,8 @@ Result<Condition> parse_condition(const nlohmann::json& j, const std::string& pa
     return Condition::negate(Condition::always());
   }
   if (!j.is_object() || j.size() != 1)
-    return Error{path + ": a condition must be true, false or an object with exactly one key (" + kKeys + ")"};
+    return Error{path + ": a condition must be true, false or an object with exactly one key (" + kKeys +
+                 ")"};
   const std::string key = j.begin().key();
   const nlohmann::json& v = j.begin().value();
   const std::string here = path + "." + key;
@@ -184,19 +203,24 @@ Result<Condition> parse_condition(const nlohmann::json& j, const std::string& pa
       if (!v[i].is_string()) return Error{here + "[" + std::to_string(i) + "]: must be a string"};
       const std::string name = v[i].get<std::string>();
       if (!resolve_play_mode_name(name, left, right))
-        return Error{here + "[" + std::to_string(i) + "]: unknown play mode '" + name +
-                     "' (an rcssserver name such as play_on or kick_in_l, or one with _ours/_theirs for _l/_r)"};
+        return Error{
+            here + "[" + std::to_string(i) + "]: unknown play mode '" + name +
+            "' (an rcssserver name such as play_on or kick_in_l, or one with _ours/_theirs for _l/_r)"};
     }
     return Condition::play_mode(left, right);
   }
   if (key == "ball_control") {
-    if (!v.is_array() || v.empty()) return Error{here + ": must be a non-empty array of ours, theirs, contested"};
+    if (!v.is_array() || v.empty())
+      return Error{here + ": must be a non-empty array of ours, theirs, contested"};
     unsigned mask = 0;
     for (std::size_t i = 0; i < v.size(); ++i) {
       const std::string name = v[i].is_string() ? v[i].get<std::string>() : std::string();
-      if (name == "ours") mask |= 1u << static_cast<unsigned>(BallControl::Ours);
-      else if (name == "theirs") mask |= 1u << static_cast<unsigned>(BallControl::Theirs);
-      else if (name == "contested") mask |= 1u << static_cast<unsigned>(BallControl::Contested);
+      if (name == "ours")
+        mask |= 1u << static_cast<unsigned>(BallControl::Ours);
+      else if (name == "theirs")
+        mask |= 1u << static_cast<unsigned>(BallControl::Theirs);
+      else if (name == "contested")
+        mask |= 1u << static_cast<unsigned>(BallControl::Contested);
       else
         return Error{here + "[" + std::to_string(i) + "]: unknown ball control " + v[i].dump() +
                      " (expected ours, theirs, contested)"};
@@ -208,17 +232,27 @@ Result<Condition> parse_condition(const nlohmann::json& j, const std::string& pa
     return Condition::broke_through(v.get<bool>());
   }
   if (auto field = number_field(key); field.ok()) {
-    if (!v.is_object() || v.empty()) return Error{here + ": must be an object of comparisons (gt, ge, lt, le)"};
+    if (!v.is_object() || v.empty())
+      return Error{here + ": must be an object of comparisons (gt, ge, lt, le)"};
     double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
     bool lo_inc = false, hi_inc = false;
     for (const auto& [op, bound] : v.items()) {
       if (!bound.is_number()) return Error{here + "." + op + ": must be a number"};
       const double b = bound.get<double>();
-      if (op == "gt") { lo = b; lo_inc = false; }
-      else if (op == "ge") { lo = b; lo_inc = true; }
-      else if (op == "lt") { hi = b; hi_inc = false; }
-      else if (op == "le") { hi = b; hi_inc = true; }
-      else return Error{here + ": unknown comparison '" + op + "' (expected gt, ge, lt, le)"};
+      if (op == "gt") {
+        lo = b;
+        lo_inc = false;
+      } else if (op == "ge") {
+        lo = b;
+        lo_inc = true;
+      } else if (op == "lt") {
+        hi = b;
+        hi_inc = false;
+      } else if (op == "le") {
+        hi = b;
+        hi_inc = true;
+      } else
+        return Error{here + ": unknown comparison '" + op + "' (expected gt, ge, lt, le)"};
     }
     if (v.contains("gt") && v.contains("ge")) return Error{here + ": both gt and ge given"};
     if (v.contains("lt") && v.contains("le")) return Error{here + ": both lt and le given"};

@@ -66,7 +66,8 @@ Status parse_contexts(const json& j, const std::string& src, ContextConfig& cfg)
     Context ctx;
     ctx.name = c["name"].get<std::string>();
     where += " (" + ctx.name + ")";
-    if (auto s = check_fields(c, {"name", "scheme", "weights", "dead_ball", "comment"}, where); !s.ok()) return s;
+    if (auto s = check_fields(c, {"name", "scheme", "weights", "dead_ball", "comment"}, where); !s.ok())
+      return s;
     if (cfg.find(ctx.name) >= 0) return Error{where + ": duplicate context name '" + ctx.name + "'"};
     for (const char* field : {"scheme", "weights"})
       if (!c.contains(field) || !c[field].is_string() || c[field].get<std::string>().empty())
@@ -94,15 +95,18 @@ Status parse_transitions(const json& j, const std::string& src, ContextConfig& c
     Transition tr;
     tr.label = "transitions[" + std::to_string(i) + "] (" + from_text(t) + " -> " + to_name + ")";
     where = src + ": " + tr.label;
-    if (auto s = check_fields(t, {"from", "to", "when", "priority", "min_cycles", "immediate", "comment"}, where);
+    if (auto s =
+            check_fields(t, {"from", "to", "when", "priority", "min_cycles", "immediate", "comment"}, where);
         !s.ok())
       return s;
 
-    if (!t.contains("to") || !t["to"].is_string()) return Error{where + ": field 'to' must be a context name"};
+    if (!t.contains("to") || !t["to"].is_string())
+      return Error{where + ": field 'to' must be a context name"};
     tr.to = cfg.find(to_name);
     if (tr.to < 0) return Error{where + ": field 'to': unknown context '" + to_name + "'"};
 
-    if (!t.contains("from")) return Error{where + ": field 'from' is missing (a context name, a list, or \"*\")"};
+    if (!t.contains("from"))
+      return Error{where + ": field 'from' is missing (a context name, a list, or \"*\")"};
     std::vector<std::string> names;
     if (t["from"].is_string()) {
       if (t["from"].get<std::string>() != "*") names.push_back(t["from"].get<std::string>());
@@ -166,8 +170,9 @@ void warn_unreachable(const std::string& src, ContextConfig& cfg) {
   }
   for (std::size_t c = 0; c < cfg.contexts.size(); ++c)
     if (!reached[c])
-      cfg.warnings.push_back(src + ": context '" + cfg.contexts[c].name + "' is unreachable from the initial context '" +
-                             cfg.contexts[cfg.initial].name + "'");
+      cfg.warnings.push_back(src + ": context '" + cfg.contexts[c].name +
+                             "' is unreachable from the initial context '" + cfg.contexts[cfg.initial].name +
+                             "'");
 }
 
 }  // namespace
@@ -180,12 +185,14 @@ Result<ContextConfig> parse_context_config(const std::string& text, const std::s
     return Error{src + ": not valid JSON: " + e.what(), static_cast<long>(e.byte)};
   }
   if (!j.is_object()) return Error{src + ": top level must be a JSON object"};
-  if (auto s = check_fields(j, {"format", "version", "initial", "min_cycles", "min_dwell_cycles", "contexts",
-                                "transitions", "comment"},
+  if (auto s = check_fields(j,
+                            {"format", "version", "initial", "min_cycles", "min_dwell_cycles", "contexts",
+                             "transitions", "comment"},
                             src);
       !s.ok())
     return s.error();
-  if (!j.contains("format") || j["format"] != "fs-contexts") return Error{src + ": field 'format' must be \"fs-contexts\""};
+  if (!j.contains("format") || j["format"] != "fs-contexts")
+    return Error{src + ": field 'format' must be \"fs-contexts\""};
   if (!j.contains("version") || j["version"] != 1) return Error{src + ": field 'version' must be 1"};
 
   ContextConfig cfg;

@@ -27,8 +27,8 @@ const Context& ContextMachine::update(const GameState& state) {
       continue;
     }
     ++held_[t];
-    const bool ready = tr.immediate ||
-                       (held_[t] >= tr.min_cycles && cycles_in_context_ >= config_.min_dwell_cycles);
+    const bool ready =
+        tr.immediate || (held_[t] >= tr.min_cycles && cycles_in_context_ >= config_.min_dwell_cycles);
     if (ready && (chosen < 0 || tr.priority > config_.transitions[chosen].priority)) chosen = t;
   }
   if (chosen < 0) {

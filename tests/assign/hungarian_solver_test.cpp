@@ -67,8 +67,10 @@ TEST(HungarianSolver, SmallKnownCase) {
 TEST(HungarianSolver, GreedyWouldBeWrong) {
   // Greedy (agent 0 takes its best column 0) gives 10 + 1 = 11; optimum is 9 + 8 = 17.
   WeightMatrix w(2, 2);
-  w(0, 0) = 10; w(0, 1) = 9;
-  w(1, 0) = 8;  w(1, 1) = 1;
+  w(0, 0) = 10;
+  w(0, 1) = 9;
+  w(1, 0) = 8;
+  w(1, 1) = 1;
   auto a = solve_max_weight(w);
   ASSERT_TRUE(a.ok());
   EXPECT_EQ(a->position_of_agent, (std::vector<int>{1, 0}));
@@ -104,8 +106,12 @@ TEST(HungarianSolver, NonFiniteWeightsAreErrorsNamingTheCell) {
 
 TEST(HungarianSolver, NegativeWeights) {
   WeightMatrix w(2, 3);
-  w(0, 0) = -1; w(0, 1) = -5; w(0, 2) = -0.5;
-  w(1, 0) = -2; w(1, 1) = -9; w(1, 2) = -0.1;
+  w(0, 0) = -1;
+  w(0, 1) = -5;
+  w(0, 2) = -0.5;
+  w(1, 0) = -2;
+  w(1, 1) = -9;
+  w(1, 2) = -0.1;
   auto a = solve_max_weight(w);
   ASSERT_TRUE(a.ok());
   EXPECT_EQ(a->position_of_agent, (std::vector<int>{0, 2}));
@@ -176,8 +182,8 @@ TEST(HungarianSolver, WorkspaceReuseAcrossShapes) {
 RC_GTEST_PROP(HungarianProperty, OptimalInjectiveAndShiftInvariant, ()) {
   const int n = *rc::gen::inRange(0, 7);
   const int k = n + *rc::gen::inRange(0, 3);
-  const auto cells = *rc::gen::container<std::vector<int>>(static_cast<std::size_t>(n * k),
-                                                           rc::gen::inRange(-1000, 1000));
+  const auto cells =
+      *rc::gen::container<std::vector<int>>(static_cast<std::size_t>(n * k), rc::gen::inRange(-1000, 1000));
   WeightMatrix w(n, k);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < k; ++j) w(i, j) = cells[static_cast<std::size_t>(i * k + j)] / 10.0;
@@ -200,8 +206,8 @@ RC_GTEST_PROP(HungarianProperty, OptimalInjectiveAndShiftInvariant, ()) {
 RC_GTEST_PROP(HungarianProperty, NoSwapImprovesTheSolution, ()) {
   const int n = *rc::gen::inRange(2, 12);
   const int k = n + *rc::gen::inRange(0, 12);
-  const auto cells = *rc::gen::container<std::vector<int>>(static_cast<std::size_t>(n * k),
-                                                           rc::gen::inRange(-500, 500));
+  const auto cells =
+      *rc::gen::container<std::vector<int>>(static_cast<std::size_t>(n * k), rc::gen::inRange(-500, 500));
   WeightMatrix w(n, k);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < k; ++j) w(i, j) = cells[static_cast<std::size_t>(i * k + j)];

@@ -63,24 +63,31 @@ TEST(MarkWeights, LoadErrorsNameFileAndField) {
 
   auto r = load_mark_weights((dir / "missing.json").string());
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().message, "mark weights '" + (dir / "missing.json").string() + "': cannot open: No such file or directory");
+  EXPECT_EQ(r.error().message,
+            "mark weights '" + (dir / "missing.json").string() + "': cannot open: No such file or directory");
 
   write(path, "{\"format\": \"fs-mark-weights\", ");
   r = load_mark_weights(path);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message.rfind(src + "not valid JSON", 0), 0u) << r.error().message;
 
-  write(path, R"({"format":"fs-mark-weights","version":1,"weights":{"agent_to_opponent":-1,"opponent_to_goal":0,"opponent_to_ball":0}})");
+  write(
+      path,
+      R"({"format":"fs-mark-weights","version":1,"weights":{"agent_to_opponent":-1,"opponent_to_goal":0,"opponent_to_ball":0}})");
   r = load_mark_weights(path);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, src + "missing field 'weights.danger'");
 
-  write(path, R"({"format":"fs-mark-weights","version":1,"weights":{"agent_to_opponent":-1,"opponent_to_goal":0,"opponent_to_ball":0,"danger":"high"}})");
+  write(
+      path,
+      R"({"format":"fs-mark-weights","version":1,"weights":{"agent_to_opponent":-1,"opponent_to_goal":0,"opponent_to_ball":0,"danger":"high"}})");
   r = load_mark_weights(path);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, src + "field 'weights.danger' must be a number");
 
-  write(path, R"({"format":"fs-mark-weights","version":1,"weights":{"agent_to_opponent":-1,"opponent_to_goal":0,"opponent_to_ball":0,"danger":1,"dangr":2}})");
+  write(
+      path,
+      R"({"format":"fs-mark-weights","version":1,"weights":{"agent_to_opponent":-1,"opponent_to_goal":0,"opponent_to_ball":0,"danger":1,"dangr":2}})");
   r = load_mark_weights(path);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, src + "unknown field 'weights.dangr'");

@@ -25,10 +25,10 @@ TEST(MarkingMetrics, TimeToMarkUnmarkedAndDoubleMarking) {
   MarkingMetricOptions o;
   const Vector2D b_mark = marking_point({-10, 30}, o.geometry);
   std::vector<MarkingFrame> frames = {
-      frame({{-30, 0}, {0, 0}}),                  // t0: nobody marked
-      frame({{-36, 0}, {0, 0}}),                  // t1: still not
-      frame({{-41, 0}, {-41.5, 0.5}}),            // t2: A marked twice
-      frame({{-41, 0}, b_mark}),                  // t3: A and B marked once each
+      frame({{-30, 0}, {0, 0}}),        // t0: nobody marked
+      frame({{-36, 0}, {0, 0}}),        // t1: still not
+      frame({{-41, 0}, {-41.5, 0.5}}),  // t2: A marked twice
+      frame({{-41, 0}, b_mark}),        // t3: A and B marked once each
   };
   EXPECT_EQ(time_to_mark_most_dangerous(frames, o), 2);
   EXPECT_EQ(unmarked_dangerous_per_cycle(frames, o), (std::vector<int>{1, 1, 0, 0}));
@@ -56,10 +56,12 @@ TEST(MarkingMetrics, ValidateNamesTheField) {
   MarkingMetricOptions o;
   o.mark_radius = 0;
   ASSERT_FALSE(o.validate().ok());
-  EXPECT_EQ(o.validate().error().message, "MarkingMetricOptions.mark_radius = 0.000000: must be finite and > 0");
+  EXPECT_EQ(o.validate().error().message,
+            "MarkingMetricOptions.mark_radius = 0.000000: must be finite and > 0");
   o = {};
   o.danger_threshold = 1.5;
-  EXPECT_EQ(o.validate().error().message, "MarkingMetricOptions.danger_threshold = 1.500000: must be in [0, 1]");
+  EXPECT_EQ(o.validate().error().message,
+            "MarkingMetricOptions.danger_threshold = 1.500000: must be in [0, 1]");
 }
 
 }  // namespace

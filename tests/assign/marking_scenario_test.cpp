@@ -70,7 +70,8 @@ TEST(MarkingScenario, Errors) {
   std::vector<MarkingScenario> bad = {MarkingScenario{}, s};
   auto e = evaluate(MarkWeights{}, bad, {});
   ASSERT_FALSE(e.ok());
-  EXPECT_EQ(e.error().message, "scenario 1: MarkingScenario.defender_speed = 0.000000: must be finite and > 0");
+  EXPECT_EQ(e.error().message,
+            "scenario 1: MarkingScenario.defender_speed = 0.000000: must be finite and > 0");
   e = evaluate(MarkWeights{}, std::span<const MarkingScenario>{}, {});
   ASSERT_FALSE(e.ok());
   EXPECT_EQ(e.error().message, "marking evaluation: no scenarios");

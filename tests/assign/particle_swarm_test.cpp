@@ -130,7 +130,8 @@ TEST(ParticleSwarm, CallbackStopsAndSeesProgress) {
 TEST(ParticleSwarm, ObjectiveFailuresAndNonFiniteValues) {
   PsoOptions o = box(1, -1, 1);
   o.threads = 2;
-  auto r = ParticleSwarm(o).minimize([](const std::vector<double>&) -> double { throw std::runtime_error("boom"); });
+  auto r = ParticleSwarm(o).minimize(
+      [](const std::vector<double>&) -> double { throw std::runtime_error("boom"); });
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, "PSO objective failed: boom");
   o.threads = 1;
@@ -143,7 +144,9 @@ TEST(ParticleSwarm, ObjectiveFailuresAndNonFiniteValues) {
 }
 
 TEST(ParticleSwarm, ValidateNamesTheField) {
-  auto err = [](const PsoOptions& o) { return o.validate().ok() ? std::string("ok") : o.validate().error().message; };
+  auto err = [](const PsoOptions& o) {
+    return o.validate().ok() ? std::string("ok") : o.validate().error().message;
+  };
   PsoOptions o;
   EXPECT_EQ(err(o), "PsoOptions.lower: must have at least one dimension");
   o = box(2, 0, 1);

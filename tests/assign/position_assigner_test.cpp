@@ -40,9 +40,9 @@ TEST(PositionAssigner, ExcludedAgentLeavesItsRoleToAnother) {
 
 TEST(PositionAssigner, UnknownPositionUsesPreviousRoleOrTakesTheLeftover) {
   std::vector<AgentInput> agents(3);
-  agents[0].previous_role = 2;             // unknown, was going to role 2
+  agents[0].previous_role = 2;  // unknown, was going to role 2
   agents[1].pos = Vector2D{-20, 0};
-  agents[2] = AgentInput{};                // unknown, no history
+  agents[2] = AgentInput{};  // unknown, no history
   const std::vector<Vector2D> targets = {{-20, 1}, {0, 0}, {20, 0}};
   auto r = assign_positions(agents, targets);
   ASSERT_TRUE(r.ok());
@@ -83,8 +83,9 @@ TEST(PositionAssigner, CustomWeightFunction) {
   agents[1].pos = Vector2D{1, 0};
   const std::vector<Vector2D> targets = {{0, 0}, {1, 0}};
   // A weight that ignores geometry and wants agent i in role 1 - i.
-  auto r = assign_positions(agents, targets, {},
-                            [](int i, const Vector2D&, int j, const Vector2D&) { return i + j == 1 ? 5.0 : 0.0; });
+  auto r = assign_positions(agents, targets, {}, [](int i, const Vector2D&, int j, const Vector2D&) {
+    return i + j == 1 ? 5.0 : 0.0;
+  });
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->role_of_agent, (std::vector<int>{1, 0}));
 }

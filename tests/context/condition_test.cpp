@@ -43,7 +43,8 @@ TEST(Condition, OursAndTheirsResolveByOurSide) {
 }
 
 TEST(Condition, NumbersBooleansAndBallControl) {
-  const Condition c = parse(R"({"all": [{"ball_x": {"gt": 10, "le": 30}}, {"ball_control": ["ours", "contested"]},
+  const Condition c =
+      parse(R"({"all": [{"ball_x": {"gt": 10, "le": 30}}, {"ball_control": ["ours", "contested"]},
                                         {"not": {"broke_through": true}}]})");
   GameState s;
   s.ball = {20, 0};
@@ -60,7 +61,8 @@ TEST(Condition, NumbersBooleansAndBallControl) {
   EXPECT_FALSE(c.holds(s));
   EXPECT_FALSE(c.mentions_play_mode());
 
-  const Condition any = parse(R"({"any": [{"score_diff": {"lt": 0}}, {"time": {"ge": 5000}}, {"ball_abs_y": {"gt": 20}}]})");
+  const Condition any =
+      parse(R"({"any": [{"score_diff": {"lt": 0}}, {"time": {"ge": 5000}}, {"ball_abs_y": {"gt": 20}}]})");
   GameState g;
   EXPECT_FALSE(any.holds(g));
   g.ball.y = -25;
@@ -84,24 +86,29 @@ TEST(Condition, BallControlFromInterceptTimes) {
 }
 
 TEST(Condition, ErrorsNameThePlace) {
-  EXPECT_EQ(error_of(R"({"playmode": ["kick_in_ourz"]})"),
-            "when.playmode[0]: unknown play mode 'kick_in_ourz' (an rcssserver name such as play_on or kick_in_l, "
-            "or one with _ours/_theirs for _l/_r)");
+  EXPECT_EQ(
+      error_of(R"({"playmode": ["kick_in_ourz"]})"),
+      "when.playmode[0]: unknown play mode 'kick_in_ourz' (an rcssserver name such as play_on or kick_in_l, "
+      "or one with _ours/_theirs for _l/_r)");
   EXPECT_EQ(error_of(R"({"all": [{"ball_x": {"gt": 1}}, {"ball_x": {"gte": 1}}]})"),
             "when.all[1].ball_x: unknown comparison 'gte' (expected gt, ge, lt, le)");
   EXPECT_EQ(error_of(R"({"ball_z": {"gt": 1}})"),
-            "when: unknown condition 'ball_z' (expected one of all, any, not, playmode, ball_control, ball_x, ball_y, "
+            "when: unknown condition 'ball_z' (expected one of all, any, not, playmode, ball_control, "
+            "ball_x, ball_y, "
             "ball_abs_y, score_diff, time, broke_through)");
-  EXPECT_EQ(error_of(R"({"ball_x": {"gt": 1}, "ball_y": {"gt": 1}})"),
-            "when: a condition must be true, false or an object with exactly one key (all, any, not, playmode, "
-            "ball_control, ball_x, ball_y, ball_abs_y, score_diff, time, broke_through)");
+  EXPECT_EQ(
+      error_of(R"({"ball_x": {"gt": 1}, "ball_y": {"gt": 1}})"),
+      "when: a condition must be true, false or an object with exactly one key (all, any, not, playmode, "
+      "ball_control, ball_x, ball_y, ball_abs_y, score_diff, time, broke_through)");
   EXPECT_EQ(error_of(R"({"any": []})"), "when.any: must be a non-empty array of conditions");
   EXPECT_EQ(error_of(R"({"ball_control": ["mine"]})"),
             "when.ball_control[0]: unknown ball control \"mine\" (expected ours, theirs, contested)");
-  EXPECT_EQ(error_of(R"({"ball_x": {"gt": 5, "lt": 1}})"), "when.ball_x: empty range (lower bound above upper bound)");
+  EXPECT_EQ(error_of(R"({"ball_x": {"gt": 5, "lt": 1}})"),
+            "when.ball_x: empty range (lower bound above upper bound)");
   EXPECT_EQ(error_of(R"({"ball_x": {"gt": "5"}})"), "when.ball_x.gt: must be a number");
   EXPECT_EQ(error_of(R"({"broke_through": 1})"), "when.broke_through: must be true or false");
-  EXPECT_EQ(error_of(R"({"not": {"playmode": "play_on"}})"), "when.not.playmode: must be a non-empty array of play-mode names");
+  EXPECT_EQ(error_of(R"({"not": {"playmode": "play_on"}})"),
+            "when.not.playmode: must be a non-empty array of play-mode names");
 }
 
 }  // namespace

@@ -39,8 +39,9 @@ TEST(ContextConfig, ValidModelAndDefaults) {
 TEST(ContextConfig, UnknownContextsAreNamed) {
   EXPECT_EQ(error_of(model("", R"(, {"from": "normal", "to": "attak", "when": true})")),
             "contexts.json: transitions[1] (normal -> attak): field 'to': unknown context 'attak'");
-  EXPECT_EQ(error_of(model("", R"(, {"from": ["attack", "nromal"], "to": "normal", "when": true})")),
-            "contexts.json: transitions[1] ([attack,nromal] -> normal): field 'from': unknown context 'nromal'");
+  EXPECT_EQ(
+      error_of(model("", R"(, {"from": ["attack", "nromal"], "to": "normal", "when": true})")),
+      "contexts.json: transitions[1] ([attack,nromal] -> normal): field 'from': unknown context 'nromal'");
   EXPECT_EQ(error_of(model("", "", "\"initial\": \"kickoff\",")),
             "contexts.json: field 'initial': unknown context 'kickoff'");
 }
@@ -52,7 +53,8 @@ TEST(ContextConfig, NoInitialContext) {
 TEST(ContextConfig, UnknownPlayModeNamesTheTransitionAndField) {
   EXPECT_EQ(error_of(model("", R"(, {"from": "*", "to": "normal",
                                "when": {"all": [{"playmode": ["play_on", "kick_in_mine"]}]}})")),
-            "contexts.json: transitions[1] (* -> normal): when.all[0].playmode[1]: unknown play mode 'kick_in_mine' "
+            "contexts.json: transitions[1] (* -> normal): when.all[0].playmode[1]: unknown play mode "
+            "'kick_in_mine' "
             "(an rcssserver name such as play_on or kick_in_l, or one with _ours/_theirs for _l/_r)");
 }
 
@@ -70,10 +72,12 @@ TEST(ContextConfig, FieldErrors) {
   EXPECT_EQ(error_of(model("", R"(, {"from": "attack", "to": "normal"})")),
             "contexts.json: transitions[1] (attack -> normal): field 'when' (the condition) is missing");
   EXPECT_EQ(error_of(model("", R"(, {"to": "normal", "when": true})")),
-            "contexts.json: transitions[1] (? -> normal): field 'from' is missing (a context name, a list, or \"*\")");
+            "contexts.json: transitions[1] (? -> normal): field 'from' is missing (a context name, a list, "
+            "or \"*\")");
   EXPECT_EQ(error_of(R"({"format": "fs-contexts", "version": 1, "initial": "a", "contexts": []})"),
             "contexts.json: field 'contexts' must be a non-empty array");
-  EXPECT_EQ(error_of(R"({"format": "fs-contexts", "version": 2})"), "contexts.json: field 'version' must be 1");
+  EXPECT_EQ(error_of(R"({"format": "fs-contexts", "version": 2})"),
+            "contexts.json: field 'version' must be 1");
   EXPECT_EQ(error_of(R"({"format": "fs-contexts", "version": 1, "contxts": []})"),
             "contexts.json: unknown field 'contxts'");
   EXPECT_EQ(error_of("{\"format\": ").rfind("contexts.json: not valid JSON", 0), 0u);
@@ -83,7 +87,8 @@ TEST(ContextConfig, FieldErrors) {
 }
 
 TEST(ContextConfig, UnreachableContextIsAWarning) {
-  auto r = parse_context_config(model(R"(, {"name": "mark", "scheme": "a", "weights": "b"})"), "contexts.json");
+  auto r =
+      parse_context_config(model(R"(, {"name": "mark", "scheme": "a", "weights": "b"})"), "contexts.json");
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r->warnings.size(), 1u);
   EXPECT_EQ(r->warnings[0], "contexts.json: context 'mark' is unreachable from the initial context 'normal'");

@@ -157,8 +157,8 @@ TEST(ShippedContexts, LoadsCleanlyWithTheRequiredContexts) {
   const ContextConfig cfg = shipped();
   EXPECT_TRUE(cfg.warnings.empty()) << cfg.warnings.front();
   for (const char* name : {"kick_off", "normal", "attack", "defense", "mark", "run_away", "kick_in_ours",
-                           "kick_in_theirs", "corner_ours", "corner_theirs", "free_kick_ours", "free_kick_theirs",
-                           "goal_kick_ours", "goal_kick_theirs"}) {
+                           "kick_in_theirs", "corner_ours", "corner_theirs", "free_kick_ours",
+                           "free_kick_theirs", "goal_kick_ours", "goal_kick_theirs"}) {
     const int i = cfg.find(name);
     ASSERT_GE(i, 0) << name;
     EXPECT_EQ(cfg.contexts[i].weights, std::string("weights/") + name + ".fsw");

@@ -34,7 +34,7 @@ struct MarkWeights {
   static MarkWeights from_array(const std::array<double, kSize>& a) { return {a[0], a[1], a[2], a[3], a[4]}; }
   /// Field names in the order of `to_array`.
   static constexpr std::array<const char*, kSize> kNames = {"agent_to_opponent", "opponent_to_goal",
-                                                           "opponent_to_ball", "danger", "keep"};
+                                                            "opponent_to_ball", "danger", "keep"};
 
   /// Every coefficient must be finite; names the first that is not.
   Status validate() const;

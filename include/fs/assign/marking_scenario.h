@@ -18,14 +18,14 @@ namespace fs::assign {
 
 /// One episode; all randomness comes from `seed`.
 struct MarkingScenario {
-  std::uint64_t seed = 1;               ///< episode RNG seed
-  int defenders = 5;                    ///< our markers (>= 0)
-  int opponents = 5;                    ///< attackers (>= 1)
-  int cycles = 100;                     ///< simulated cycles (>= 1)
-  double opponent_speed = 0.5;          ///< attackers' speed (m/cycle, >= 0)
+  std::uint64_t seed = 1;                    ///< episode RNG seed
+  int defenders = 5;                         ///< our markers (>= 0)
+  int opponents = 5;                         ///< attackers (>= 1)
+  int cycles = 100;                          ///< simulated cycles (>= 1)
+  double opponent_speed = 0.5;               ///< attackers' speed (m/cycle, >= 0)
   double opponent_heading_noise_deg = 25.0;  ///< s.d. of the attackers' heading noise per cycle (deg, >= 0)
-  double defender_speed = 0.75;         ///< defenders' maximum speed (m/cycle, > 0; the brief's 0.5..1.0)
-  double observation_noise = 0.3;       ///< s.d. per coordinate of each defender's view of the others (m, >= 0)
+  double defender_speed = 0.75;    ///< defenders' maximum speed (m/cycle, > 0; the brief's 0.5..1.0)
+  double observation_noise = 0.3;  ///< s.d. per coordinate of each defender's view of the others (m, >= 0)
 
   Status validate() const;
 };
@@ -48,14 +48,17 @@ struct ScenarioRun {
 
 /// Runs one episode. Errors: invalid scenario, weights or metric options.
 Result<ScenarioRun> run_marking_scenario(const MarkingScenario& scenario, MarkingPolicy policy,
-                                         const MarkWeights& weights, const MarkingMetricOptions& metric_options,
+                                         const MarkWeights& weights,
+                                         const MarkingMetricOptions& metric_options,
                                          bool keep_frames = false);
 
 /// Objective = time_weight * mean(time to mark the most dangerous / cycles)
-///           + unmarked_weight * mean(unmarked dangerous per cycle) + double_weight * mean(double marked per cycle).
+///           + unmarked_weight * mean(unmarked dangerous per cycle) + double_weight * mean(double marked per
+///           cycle).
 struct MarkingObjectiveOptions {
   MarkingMetricOptions metrics;  ///< marked/dangerous definitions
-  double time_weight = 1.0;      ///< per fraction of the episode until the most dangerous opponent is marked (>= 0)
+  double time_weight =
+      1.0;  ///< per fraction of the episode until the most dangerous opponent is marked (>= 0)
   double unmarked_weight = 1.0;  ///< per unmarked dangerous opponent per cycle (>= 0)
   double double_weight = 1.0;    ///< per double-marked opponent per cycle (>= 0)
   int threads = 1;               ///< scenarios run in parallel (>= 1); the result does not depend on it

@@ -42,9 +42,9 @@ struct PositionAssignerOptions {
 /// One agent as seen by the player doing the assignment. Agents are given in a fixed order that every
 /// player shares (by uniform number); that order is the tie-break order.
 struct AgentInput {
-  std::optional<Vector2D> pos;        ///< global position (m); nullopt = unknown
-  bool excluded = false;              ///< not available for a role (chasing the ball, missing, goalie, ...)
-  std::optional<int> previous_role;   ///< role index the agent had last cycle, if any
+  std::optional<Vector2D> pos;       ///< global position (m); nullopt = unknown
+  bool excluded = false;             ///< not available for a role (chasing the ball, missing, goalie, ...)
+  std::optional<int> previous_role;  ///< role index the agent had last cycle, if any
 };
 
 /// Result: `agent_of_role[j]` is the agent (index into the input) given role j, or -1 when no agent took
@@ -56,7 +56,8 @@ struct RoleAssignment {
 };
 
 /// Custom weight of agent i at `agent_pos` taking role j at `target` (larger is better, finite).
-using WeightFunction = std::function<double(int agent, const Vector2D& agent_pos, int role, const Vector2D& target)>;
+using WeightFunction =
+    std::function<double(int agent, const Vector2D& agent_pos, int role, const Vector2D& target)>;
 
 /// Solves role -> agent every cycle, allocation-free after the first call for the same shape.
 ///

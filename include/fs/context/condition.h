@@ -51,7 +51,8 @@ class Condition {
 /// whatever our side; a relative name, a side-suffixed wire name with `_ours`/`_theirs` instead of `_l`/`_r`
 /// ("kick_in_ours", "corner_kick_theirs", "foul_charge_theirs" = they fouled), resolves by our side.
 /// Returns false for an unknown name.
-bool resolve_play_mode_name(const std::string& name, Condition::ModeSet& when_left, Condition::ModeSet& when_right);
+bool resolve_play_mode_name(const std::string& name, Condition::ModeSet& when_left,
+                            Condition::ModeSet& when_right);
 
 /// Parses a condition from JSON text (used by the config loader and tests). `path` names the place in the
 /// file for error messages, e.g. "transitions[3] (normal -> attack): when".

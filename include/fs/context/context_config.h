@@ -15,8 +15,8 @@ namespace fs::context {
 /// One context: a name and the behaviour (formation) used while it is active.
 struct Context {
   std::string name;
-  std::string scheme;    ///< modular-scheme file of this context, relative to the formations directory
-  std::string weights;   ///< learned weight file, relative to the formations directory
+  std::string scheme;      ///< modular-scheme file of this context, relative to the formations directory
+  std::string weights;     ///< learned weight file, relative to the formations directory
   bool dead_ball = false;  ///< a set-play context: transitions into and out of it are immediate by default
 };
 
@@ -25,10 +25,10 @@ struct Transition {
   std::vector<int> from;  ///< context indices; empty = "*" (any context other than `to`)
   int to = 0;
   Condition when;
-  int priority = 0;       ///< the highest-priority ready transition wins; ties: earlier in the file
-  int min_cycles = 1;     ///< consecutive cycles `when` must hold (resolved: per transition or global)
-  bool immediate = false; ///< switch on the first cycle `when` holds, ignoring min_cycles and dwell
-  std::string label;      ///< "transitions[3] (normal -> attack)" for messages
+  int priority = 0;        ///< the highest-priority ready transition wins; ties: earlier in the file
+  int min_cycles = 1;      ///< consecutive cycles `when` must hold (resolved: per transition or global)
+  bool immediate = false;  ///< switch on the first cycle `when` holds, ignoring min_cycles and dwell
+  std::string label;       ///< "transitions[3] (normal -> attack)" for messages
 
   bool applies_from(int context) const;
 };
@@ -37,9 +37,9 @@ struct Transition {
 struct ContextConfig {
   std::vector<Context> contexts;
   std::vector<Transition> transitions;
-  int initial = 0;            ///< index of the initial context
-  int min_cycles = 3;         ///< default consecutive cycles a transition condition must hold
-  int min_dwell_cycles = 0;   ///< cycles a context stays active before a non-immediate transition may leave
+  int initial = 0;           ///< index of the initial context
+  int min_cycles = 3;        ///< default consecutive cycles a transition condition must hold
+  int min_dwell_cycles = 0;  ///< cycles a context stays active before a non-immediate transition may leave
   std::vector<std::string> warnings;  ///< e.g. unreachable contexts; the model is usable
 
   /// Index of the context named `name`, or -1.
