@@ -4,3 +4,4 @@ fs_gtest(assign_test
           particle_swarm_test.cpp marking_metrics_test.cpp marking_scenario_test.cpp
   DEPS fs_assign rapidcheck rapidcheck_gtest)
 fs_gtest(assign_allocation_test SOURCES allocation_test.cpp DEPS fs_assign)
+fs_gtest(fs_tune_tool_test SOURCES fs_tune_tool_test.cpp DEPS fs_assign LABELS tool)

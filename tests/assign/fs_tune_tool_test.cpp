@@ -1,0 +1,54 @@
+// Runs the fs_tune binary on a tiny problem: it must write a loadable weight file and print the table.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fs/assign/mark_weights.h"
+
+namespace fs::assign {
+namespace {
+
+namespace stdfs = std::filesystem;
+
+// FS_BIN_DIR when set, else the directory of this test binary (build/bin, where fs_tune is built too).
+std::string bin_dir() {
+  if (const char* d = std::getenv("FS_BIN_DIR"); d && *d) return d;
+  std::error_code ec;
+  const auto self = stdfs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("build/bin") : self.parent_path().string();
+}
+
+TEST(FsTuneTool, WritesLoadableWeightsAndPrintsTheComparison) {
+  const std::string bin = bin_dir();
+  if (!stdfs::exists(stdfs::path(bin) / "fs_tune")) GTEST_SKIP() << "fs_tune not built in " << bin;
+  const char* bin_dir = bin.c_str();
+  const stdfs::path dir = stdfs::path(testing::TempDir()) / "fs_tune_tool";
+  stdfs::remove_all(dir);
+  stdfs::create_directories(dir);
+  const std::string out = (dir / "w.json").string(), log = (dir / "log.txt").string();
+  const std::string cmd =
+      (stdfs::path(bin_dir) / "fs_tune").string() +
+      " --scenarios 4 --particles 3 --iterations 2 --test-scenarios 4 --threads 2 --seed 3 --out " + out +
+      " > " + log + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  auto w = load_mark_weights(out);
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  for (const char* needle :
+       {"iteration   2", "| PSO weights", "| hand weights", "| greedy nearest", "wrote "})
+    EXPECT_NE(text.str().find(needle), std::string::npos) << needle << "\n" << text.str();
+  // Bad arguments: clear error, non-zero exit, no output file.
+  const std::string bad = (stdfs::path(bin_dir) / "fs_tune").string() + " --particles 0 --out " +
+                          (dir / "never.json").string() + " > " + log + " 2>&1";
+  EXPECT_NE(std::system(bad.c_str()), 0);
+  EXPECT_FALSE(stdfs::exists(dir / "never.json"));
+}
+
+}  // namespace
+}  // namespace fs::assign
