@@ -174,7 +174,7 @@ TEST_F(Browser, ScreenshotShowsBallAndPlayersAndMatchesTheReference) {
   EXPECT_GT(int(ball[0]), 230);
   EXPECT_GT(int(ball[1]), 230);
   EXPECT_GT(int(ball[2]), 230);
-  const double radius = std::max(6.0, 1.1 * s["scale"].get<double>());
+  const double radius = std::min(16.0, std::max(6.0, 1.1 * s["scale"].get<double>()));  // viewer.js playerRadius
   for (const auto& p : s["players"]) {
     const std::string id = p["id"];
     // Left of the centre, inside the circle, clear of the number.

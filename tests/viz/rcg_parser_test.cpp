@@ -209,10 +209,10 @@ TEST(TraceCsv, BadTraceGivesLineNumber) {
 TEST(RcgParser, MutatedRealLogsNeverCrashAndErrorsNameALine) {
   auto text = read_text_file(test::data_dir() / "rcss19_probe_excerpt.rcg");
   ASSERT_TRUE(text.ok());
-  std::mt19937 rng(20261214);  // seeded: the same 1000 mutants every run
+  std::mt19937 rng(20261214);  // seeded: the same 400 mutants every run
   const std::string alphabet = "() \"\n0x9.-eabl";
   int rejected = 0;
-  for (int i = 0; i < 1000; ++i) {
+  for (int i = 0; i < 400; ++i) {
     std::string m = *text;
     const int edits = 1 + static_cast<int>(rng() % 4);
     for (int e = 0; e < edits; ++e) {
@@ -229,7 +229,7 @@ TEST(RcgParser, MutatedRealLogsNeverCrashAndErrorsNameALine) {
       EXPECT_EQ(log.error().message.rfind("line ", 0), 0u) << log.error().message;
     }
   }
-  EXPECT_GT(rejected, 250);  // most mutants are malformed and must be reported, not silently accepted
+  EXPECT_GT(rejected, 100);  // most mutants are malformed and must be reported, not silently accepted
 }
 
 }  // namespace

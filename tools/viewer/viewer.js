@@ -1,7 +1,8 @@
 // formation-strategy replay viewer: draws an rcssserver game (fs_view's JSON, format "fs_view/1") on a canvas.
 // Coordinates are rcssserver's global frame: metres, origin at the centre, +x to the right goal, +y down.
-// URL hash options: #cycle=N (show cycle N, paused), &follow=1, &play=1, &speed=S, &canvas=WxH (fixed canvas
-// size in CSS pixels instead of filling the window, for reproducible screenshots).
+// URL hash options: #cycle=N (show cycle N, paused), &play=1, &speed=S, &canvas=WxH (fixed canvas size in CSS
+// pixels instead of filling the window, for reproducible screenshots), and the toggles &follow= &targets=
+// &contexts= &marking= &leaders= &trail= (1 on, 0 off).
 // The page writes what it drew into <pre id="fs-state"> (JSON) and document.title, for tests.
 "use strict";
 (function () {
@@ -56,6 +57,8 @@
     }
     view = { scale, ox: canvas.width / 2 - cx * scale, oy: canvas.height / 2 - cy * scale };
   }
+  // Drawn radius in pixels: 1.1 m, but at least 6 px to be seen and at most 16 px when zoomed in.
+  const playerRadius = () => Math.min(16, Math.max(6, PLAYER_RADIUS * view.scale));
   const px = (x) => view.ox + x * view.scale;
   const py = (y) => view.oy + y * view.scale;
 
@@ -114,7 +117,7 @@
     const [sideIdx, unum, x, y, body, flags] = p;
     const side = sideIdx === 0 ? "l" : "r";
     const goalie = (flags & 0x8) !== 0, kicking = (flags & 0x2) !== 0;
-    const r = Math.max(6, PLAYER_RADIUS * view.scale);
+    const r = playerRadius();
     ctx.fillStyle = goalie ? COLORS[side + "Goalie"] : COLORS[side];
     ctx.beginPath(); ctx.arc(px(x), py(y), r, 0, 2 * Math.PI); ctx.fill();
     ctx.strokeStyle = kicking ? "#ffffff" : "#141414";
@@ -173,7 +176,7 @@
       if (opts.contexts && context) {
         ctx.font = "11px DejaVu Sans, Arial, sans-serif"; ctx.textAlign = "center"; ctx.textBaseline = "bottom";
         ctx.fillStyle = "rgba(0,0,0,0.6)";
-        const w = ctx.measureText(context).width + 6, r = Math.max(6, PLAYER_RADIUS * view.scale);
+        const w = ctx.measureText(context).width + 6, r = playerRadius();
         ctx.fillRect(px(me[0]) - w / 2, py(me[1]) - r - 16, w, 14);
         ctx.fillStyle = "#ffd9a0";
         ctx.fillText(context, px(me[0]), py(me[1]) - r - 3);
@@ -277,7 +280,9 @@
 
   function applyHash() {
     const params = new URLSearchParams(window.location.hash.replace(/^#/, ""));
-    if (params.has("follow")) { opts.follow = params.get("follow") === "1"; $("opt-follow").checked = opts.follow; }
+    for (const key of Object.keys(opts)) {  // &follow=1, &targets=0, &contexts=1, &marking=0, &leaders=1, &trail=0
+      if (params.has(key)) { opts[key] = params.get(key) === "1"; $("opt-" + key).checked = opts[key]; }
+    }
     const size = /^(\d+)x(\d+)$/.exec(params.get("canvas") || "");
     if (size) { fixedSize = [Math.max(100, +size[1]), Math.max(100, +size[2])]; resize(); }
     if (params.has("speed")) { speed = parseFloat(params.get("speed")) || 1; }
