@@ -49,7 +49,9 @@ Result<GameLog> parse_trace_csv(std::string_view text) {
     if (cells.size() != n_cols)
       return Error{where + "expected " + std::to_string(n_cols) + " cells, got " + std::to_string(cells.size())};
     ShowFrame f;
-    auto cyc = parse_csv_int(cells[col["cycle"]], "cycle");
+    // Frames are keyed by game time, like .rcg show lines and overlay rows; `cycle` counts steps (stoppages too).
+    const char* key = col.count("time") ? "time" : "cycle";
+    auto cyc = parse_csv_int(cells[col[key]], key);
     if (!cyc) return Error{where + cyc.error().message};
     f.cycle = *cyc;
     auto bx = parse_csv_double(cells[col["ball_x"]], "ball_x");

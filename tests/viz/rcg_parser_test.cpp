@@ -194,6 +194,17 @@ TEST(TraceCsv, AgreesWithTheRcgOfTheSameGame) {
   }
 }
 
+TEST(TraceCsv, FramesTakeTheGameTimeNotTheStepCounter) {
+  auto log = parse_trace_csv("cycle,time,ball_x,ball_y\n1,0,0,0\n2,0,0,0\n3,1,0.5,0\n");
+  ASSERT_TRUE(log.ok()) << log.error().message;
+  ASSERT_EQ(log->frames.size(), 3u);
+  EXPECT_EQ(log->frames[1].cycle, 0);  // a stoppage step: same game time
+  EXPECT_EQ(log->frames[2].cycle, 1);
+  auto no_time = parse_trace_csv("cycle,ball_x,ball_y\n7,0,0\n");
+  ASSERT_TRUE(no_time.ok());
+  EXPECT_EQ(no_time->frames[0].cycle, 7);
+}
+
 TEST(TraceCsv, BadTraceGivesLineNumber) {
   EXPECT_NE(parse_trace_csv("cycle,ball_y\n").error().message.find("lacks the column 'ball_x'"), std::string::npos);
   auto r = parse_trace_csv("cycle,ball_x,ball_y,l1_x,l1_y\n0,1,2,3,4\n1,1,2,3\n");

@@ -3,7 +3,8 @@
 /// Reader of the simulator's CSV trace (fs_sim): header
 /// `cycle,time,playmode,score_l,score_r,ball_x,ball_y,l1_x,l1_y,...,l11_x,l11_y,r1_x,...,r11_y`, one row per
 /// cycle, empty cells for absent players. Columns are found by name, so extra or reordered columns are fine;
-/// `time`, `playmode` and the scores are optional. The trace has no body directions (PlayerState::has_body =
+/// `time`, `playmode` and the scores are optional. Frames take the game time (`time`, as the .rcg's show time
+/// and the overlay's cycle) when the column exists, else `cycle` (fs_sim's step counter, stoppages included). The trace has no body directions (PlayerState::has_body =
 /// false) and no goalie flag.
 
 #include <filesystem>
