@@ -4,6 +4,11 @@
 // FS_UPDATE_REFERENCE=1 rewrites tests/data/viz/browser_reference_c45.png from this run.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -43,7 +48,7 @@ std::string unescape_html(std::string s) {
   return s;
 }
 
-// One page per test process; the tests read the DOM at cycles 45 and 100 and take a screenshot.
+// One page per test process; the tests read the DOM at cycle 45 (file and served page at 100) and take a screenshot.
 class Browser : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -68,9 +73,6 @@ class Browser : public ::testing::Test {
     if (state_at_cycle_.is_null()) state_at_cycle_ = drawn_state(kHash);
     return state_at_cycle_;
   }
-  static nlohmann::json state_at_100() {
-    return drawn_state("#cycle=100&canvas=" + std::to_string(kWidth) + "x" + std::to_string(kCanvasHeight));
-  }
   static std::filesystem::path screenshot() {
     const auto shot = dir_ / "shot.png";
     chromium("--screenshot=" + shell_quote(shot.string()), kHash);
@@ -87,14 +89,16 @@ class Browser : public ::testing::Test {
 
   // Runs headless Chromium on the page with `mode` (--dump-dom or --screenshot=...); returns stdout.
   static test::RunResult chromium(const std::string& mode, const std::string& hash) {
+    return chromium_url(mode, "file://" + page_.string() + hash);
+  }
+  static test::RunResult chromium_url(const std::string& mode, const std::string& url) {
     const auto profile = test::scratch_dir("chromium_profile");
     const std::string cmd = "timeout 60 " + shell_quote(chromium_) +
                             " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
                             " --disable-background-networking --disable-component-update --disable-sync"
                             " --hide-scrollbars --force-device-scale-factor=1 --window-size=" +
                             std::to_string(kWidth) + "," + std::to_string(kHeight) + " --user-data-dir=" +
-                            shell_quote(profile.string()) + " " + mode + " " +
-                            shell_quote("file://" + page_.string() + hash) + " 2>/dev/null";
+                            shell_quote(profile.string()) + " " + mode + " " + shell_quote(url) + " 2>/dev/null";
     auto r = run(cmd);
     std::filesystem::remove_all(profile);
     return r;
@@ -102,7 +106,9 @@ class Browser : public ::testing::Test {
 
   // The page's report of what it drew, or null (with the reason in setup_error_).
   static nlohmann::json drawn_state(const std::string& hash) {
-    const auto r = chromium("--dump-dom", hash);
+    return parse_state(chromium("--dump-dom", hash));
+  }
+  static nlohmann::json parse_state(const test::RunResult& r) {
     const std::string open = "<pre id=\"fs-state\" style=\"display:none\">";
     const auto a = r.out.find(open);
     const auto b = r.out.find("</pre>", a);
@@ -150,11 +156,6 @@ TEST_F(Browser, PageDrawsTheLoggedPositionsAtTheRequestedCycle) {
   }
   EXPECT_EQ(s["playmode"], log->playmode_at(kCycle));
   EXPECT_EQ(s["teams"][0], "SynthL");
-  // Another cycle, after the goal: the score changed.
-  const nlohmann::json later = state_at_100();
-  ASSERT_TRUE(later.is_object());
-  EXPECT_EQ(later["cycle"], 100);
-  EXPECT_EQ(later["score"][0], 1);
 }
 
 TEST_F(Browser, ScreenshotShowsBallAndPlayersAndMatchesTheReference) {
@@ -213,6 +214,49 @@ TEST_F(Browser, ScreenshotShowsBallAndPlayersAndMatchesTheReference) {
       if (f > worst) worst = f, worst_at = {x, y};
     }
   EXPECT_LT(worst, 0.35) << "12x12 tile at " << worst_at << " differs in " << worst * 100 << " % of its pixels";
+}
+
+TEST_F(Browser, ServedPageFetchesTheGameFromTheLocalServer) {
+  // fs_view serve on a free port, started here (and stopped here, by its pid, with SIGINT).
+  int out[2];
+  ASSERT_EQ(pipe(out), 0);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, out[1], 1);
+  posix_spawn_file_actions_addclose(&fa, out[0]);
+  const std::string exe = (test::bin_dir() / "fs_view").string();
+  const std::string game = (test::data_dir() / "synthetic_game.rcg.gz").string();
+  std::vector<std::string> args = {exe, "serve", game, "--port", "0"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  close(out[1]);
+  std::string line;
+  char c = 0;
+  while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
+  close(out[0]);
+  const auto at = line.find("http://127.0.0.1:");
+  if (at == std::string::npos) {
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+    FAIL() << "fs_view serve printed no URL: " << line;
+  }
+  const std::string url = line.substr(at, line.find(' ', at) - at);
+  // The page loads data.json after its load event: give headless Chromium virtual time for the fetch.
+  const nlohmann::json s = parse_state(chromium_url("--virtual-time-budget=3000 --dump-dom", url + "#cycle=100"));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "fs_view serve did not stop cleanly on SIGINT";
+  ASSERT_TRUE(s.is_object()) << setup_error_;
+  EXPECT_EQ(s["cycle"], 100);
+  EXPECT_EQ(s["players"].size(), 22u);
+  EXPECT_NEAR(s["ball"]["x"].get<double>(), 80.0 * 100 / 120 - 40, 1e-3);
+  EXPECT_EQ(s["score"][0], 1);  // after the goal at cycle 80
+  EXPECT_EQ(s["playmode"], "play_on");
 }
 
 }  // namespace
