@@ -131,6 +131,10 @@
       ctx.lineTo(px(x) + 1.9 * r * Math.cos(a), py(y) + 1.9 * r * Math.sin(a));
       ctx.stroke();
     }
+    if (flags & 0xC0000) {  // rcssserver YELLOW_CARD 0x40000, RED_CARD 0x80000: a card at the upper right
+      ctx.fillStyle = (flags & 0x80000) ? "#ff2020" : "#ffe000";
+      ctx.fillRect(px(x) + 0.6 * r, py(y) - 1.3 * r, 0.5 * r, 0.7 * r);
+    }
     ctx.fillStyle = side === "r" && !goalie ? "#ffffff" : "#000000";
     ctx.font = "bold " + Math.round(r * 1.1) + "px DejaVu Sans, Arial, sans-serif";
     ctx.textAlign = "center"; ctx.textBaseline = "middle";
