@@ -1,6 +1,6 @@
 // fs_view: look at games. Converts rcssserver / fs_server game logs (.rcg text ULG4-6, .rcg.gz) and fs_sim CSV
 // traces into a self-contained HTML replay page, field pictures (PNG) and path pictures, or serves the replay
-// page on 127.0.0.1. Thin main: the work is in fs_viz.
+// page on 127.0.0.1; also plots CSV tables. Thin main: the work is in fs_viz.
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fs/viz/field_scenes.h"
+#include "fs/viz/plot_table.h"
 #include "fs/viz/file_io.h"
 #include "fs/viz/replay_page.h"
 #include "fs/viz/replay_server.h"
@@ -91,6 +92,22 @@ int main(int argc, char** argv) {
   serve->add_option("--overlay", overlays, "player overlay CSV(s)");
   serve->add_option("-p,--port", port, "TCP port (0 = any free port)")->capture_default_str()->check(CLI::Range(0, 65535));
 
+  PlotTableSpec plot_spec;
+  std::string table, err_col, group_col;
+  auto* plot = app.add_subcommand("plot", "line plot of a CSV table (experiment results) to PNG");
+  plot->add_option("table", table, "CSV file with a header line")->required();
+  plot->add_option("--x", plot_spec.x, "x column")->required();
+  plot->add_option("--y", plot_spec.ys, "y column(s): one series each")->required();
+  plot->add_option("--err", err_col, "error-bar column (half-widths; single --y only)");
+  plot->add_option("--group", group_col, "one series per distinct value of this column (single --y only)");
+  plot->add_option("--title", plot_spec.plot.title, "title");
+  plot->add_option("--xlabel", plot_spec.plot.x_label, "x axis label (default: the x column)");
+  plot->add_option("--ylabel", plot_spec.plot.y_label, "y axis label (default: the y column)");
+  plot->add_flag("--log-y", plot_spec.plot.log_y, "logarithmic y axis");
+  plot->add_option("--width", plot_spec.plot.width_px, "image width, pixels")->capture_default_str();
+  plot->add_option("--height", plot_spec.plot.height_px, "image height, pixels")->capture_default_str();
+  plot->add_option("-o,--output", out, "output .png")->required();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*html) {
@@ -113,6 +130,15 @@ int main(int argc, char** argv) {
       if (!canvas) fail(canvas.error().message);
       if (auto st = canvas->save_png(out); !st) fail(st.error().message);
       spdlog::info("wrote {} ({}x{})", out, canvas->width_px(), canvas->height_px());
+    } else if (*plot) {
+      if (!err_col.empty()) plot_spec.err = err_col;
+      if (!group_col.empty()) plot_spec.group = group_col;
+      auto text = read_text_file(table);
+      if (!text) fail(text.error().message);
+      auto lp = plot_csv_table(*text, plot_spec);
+      if (!lp) fail(table + ": " + lp.error().message);
+      if (auto st = lp->save_png(out); !st) fail(st.error().message);
+      spdlog::info("wrote {} ({} series)", out, lp->series().size());
     } else if (*serve) {
       const GameLog log = load_or_fail(game);
       const OverlayTable ov = overlays_or_fail(overlays);

@@ -14,6 +14,6 @@ add_custom_command(
 
 fs_library(fs_viz
   SOURCES sexpr.cpp game_log.cpp rcg_parser.cpp csv.cpp trace_csv.cpp overlay.cpp file_io.cpp
-          field_canvas.cpp field_scenes.cpp line_plot.cpp replay_page.cpp replay_server.cpp ${viewer_header}
+          field_canvas.cpp field_scenes.cpp line_plot.cpp plot_table.cpp replay_page.cpp replay_server.cpp ${viewer_header}
   DEPS opencv::core opencv::imgproc opencv::imgcodecs ZLIB::ZLIB nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(fs_viz PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

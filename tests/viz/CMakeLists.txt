@@ -1,5 +1,5 @@
 fs_gtest(viz_test
-  SOURCES rcg_parser_test.cpp overlay_test.cpp field_canvas_test.cpp replay_page_test.cpp
+  SOURCES rcg_parser_test.cpp overlay_test.cpp field_canvas_test.cpp replay_page_test.cpp plot_table_test.cpp
   DEPS fs_viz opencv::imgcodecs
   LABELS unit)
 # Opens TCP sockets on 127.0.0.1.

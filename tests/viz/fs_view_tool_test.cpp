@@ -59,6 +59,19 @@ TEST_F(FsViewTool, HtmlEmbedsTheGame) {
   EXPECT_NE(page.find("BenchL"), std::string::npos);
 }
 
+TEST_F(FsViewTool, PlotsACsvTable) {
+  const auto table = dir_ / "results.csv";
+  std::ofstream(table) << "activation,hidden,mse,std\ntanh,2,0.9,0.05\ntanh,4,0.5,0.04\nlogistic,2,1.0,0.04\n";
+  const auto out = dir_ / "plot.png";
+  auto r = fs_view("plot " + shell_quote(table.string()) + " --x hidden --y mse --err std --group activation" +
+                   " --title 'MSE vs hidden units' --width 640 --height 400 -o " + shell_quote(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(cv::imread(out.string()).cols, 640);
+  r = fs_view("plot " + shell_quote(table.string()) + " --x hidden --y nope -o " + shell_quote(out.string()));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.out.find("no column 'nope'"), std::string::npos) << r.out;
+}
+
 TEST_F(FsViewTool, BadInputFailsClearlyAndWritesNothing) {
   const auto bad = dir_ / "bad.rcg";
   std::ofstream(bad) << "ULG6\n(playmode 1 play_on)\n(show 2 ((b) 0 zz 0 0))\n";
