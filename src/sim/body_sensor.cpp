@@ -184,7 +184,12 @@ rcss::Hear Sensors::player_hear(const HeardMessage& m) {
   h.time = m.time;
   h.message = m.text;
   h.form = rcss::Hear::Form::Quoted;
-  if (m.self) {
+  if (m.coach) {
+    h.sender = *m.coach == CoachId::OnlineLeft    ? rcss::Hear::Sender::OnlineCoachLeft
+               : *m.coach == CoachId::OnlineRight ? rcss::Hear::Sender::OnlineCoachRight
+                                                  : rcss::Hear::Sender::Trainer;
+    h.form = !m.text.empty() && m.text.front() == '(' ? rcss::Hear::Form::List : rcss::Hear::Form::Quoted;
+  } else if (m.self) {
     h.sender = rcss::Hear::Sender::Self;
   } else if (m.teammate) {
     h.sender = rcss::Hear::Sender::Our;
@@ -194,6 +199,19 @@ rcss::Hear Sensors::player_hear(const HeardMessage& m) {
     h.sender = rcss::Hear::Sender::Opp;
     h.dir = trunc_deg(m.dir);
   }
+  return h;
+}
+
+rcss::Hear Sensors::coach_hear(const Engine& e, const SayMessage& m) {
+  rcss::Hear h;
+  h.time = m.time;
+  h.sender = rcss::Hear::Sender::Player;
+  const PlayerState& p = e.players()[static_cast<std::size_t>(m.speaker)];
+  h.team = e.team_name(p.side);
+  h.unum = p.unum;
+  h.goalie = p.goalie;
+  h.message = m.text;
+  h.form = rcss::Hear::Form::Quoted;
   return h;
 }
 

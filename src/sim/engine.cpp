@@ -183,6 +183,16 @@ void Engine::announce(std::string_view text) {
   referee_msgs_.push_back(std::move(m));
 }
 
+void Engine::coach_say(CoachId from, std::string text) { coach_now_.emplace_back(from, std::move(text)); }
+
+Status Engine::set_synch_see(Side side, int unum, bool on) {
+  if (!find_player(side, unum)) return Error{"set_synch_see: no such player"};
+  PlayerState& p = players_[index(side, unum)];
+  p.synch_see = on;
+  if (on) p.view_quality = ViewQuality::High;
+  return ok_status();
+}
+
 void Engine::take_referee_messages(std::vector<RefereeMessage>& out) {
   out.clear();
   out.swap(referee_msgs_);
@@ -335,6 +345,8 @@ void Engine::step() {
 
   says_deliver_.swap(says_now_);
   says_now_.clear();
+  coach_deliver_.swap(coach_now_);
+  coach_now_.clear();
 
   // rcssserver Stadium::checkAutoMode (kick-off part)
   if (opt_.auto_kick_off_wait >= 0) {

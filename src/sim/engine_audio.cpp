@@ -15,7 +15,9 @@ void Engine::hear(Side side, int unum, std::vector<HeardMessage>& out) {
   const int my = index(side, unum);
   // self first
   for (const SayMessage& s : says_deliver_)
-    if (s.speaker == my) out.push_back(HeardMessage{time_, true, true, unum, 0.0, s.text});
+    if (s.speaker == my) out.push_back(HeardMessage{time_, std::nullopt, true, true, unum, 0.0, s.text});
+  for (const auto& [from, text] : coach_deliver_)
+    out.push_back(HeardMessage{time_, from, false, false, 0, 0.0, text});
   for (int team = 0; team < 2; ++team) {
     const bool mates = (team == 0) == (side == Side::Left);
     int& cap = mates ? me.hear_capacity_mate : me.hear_capacity_opp;
@@ -37,7 +39,7 @@ void Engine::hear(Side side, int unum, std::vector<HeardMessage>& out) {
     cap -= sp_.hear_decay;
     const PlayerState& sp = players_[chosen->speaker];
     const double dir = normalize_deg((chosen->pos - me.pos).dir_deg() - me.body);
-    out.push_back(HeardMessage{time_, false, mates, sp.unum, dir, chosen->text});
+    out.push_back(HeardMessage{time_, std::nullopt, false, mates, sp.unum, dir, chosen->text});
   }
 }
 

@@ -245,5 +245,24 @@ TEST(SimSensor, HearDeliversSaysNextCycleWithinFiftyMetresOnePerTeam) {
   EXPECT_EQ(Sensors::referee_hear(RefereeMessage{0, "kick_off_l"}).to_string(), "(hear 0 referee kick_off_l)");
 }
 
+TEST(SimSensor, CoachMessagesReachEveryPlayerAndTheCoachHearsSays) {
+  Engine e(quiet());
+  e.set_team_name(Side::Left, "TestTeam");
+  ASSERT_TRUE(e.add_player(Side::Left, true).ok());
+  ASSERT_TRUE(e.add_player(Side::Right).ok());
+  e.kick_off();
+  e.coach_say(CoachId::OnlineLeft, "(freeform \"go\")");
+  e.queue(Side::Left, 1, cmd::Say{"hi_from_1"});
+  ASSERT_EQ(e.says_this_cycle().size(), 1u);
+  EXPECT_EQ(Sensors::coach_hear(e, e.says_this_cycle()[0]).to_string(),
+            "(hear 0 (p \"TestTeam\" 1 goalie) \"hi_from_1\")");  // capture section 9
+  e.step();
+  std::vector<HeardMessage> heard;
+  e.hear(Side::Right, 1, heard);
+  ASSERT_EQ(heard.size(), 2u);  // the coach and the opponent 6 m away
+  EXPECT_EQ(Sensors::player_hear(heard[0]).to_string(), "(hear 1 online_coach_left (freeform \"go\"))");
+  EXPECT_EQ(Sensors::player_hear(heard[1]).to_string(), "(hear 1 180 opp \"hi_from_1\")");
+}
+
 }  // namespace
 }  // namespace fs::sim

@@ -55,9 +55,13 @@ struct SayMessage {
   std::string text;
 };
 
+/// Who sent a coach message.
+enum class CoachId { OnlineLeft, OnlineRight, Trainer };
+
 /// One message a player hears this cycle (v8+ semantics; direction relative to the listener's body).
 struct HeardMessage {
   int time = 0;
+  std::optional<CoachId> coach;  ///< set for coach messages (then `text` is the message as the coach gave it)
   bool self = false;      ///< the listener's own message
   bool teammate = false;
   int unum = 0;           ///< speaker unum (teammates only on the wire)
@@ -128,11 +132,19 @@ class Engine {
   void set_referee_listener(std::function<void(const RefereeMessage&)> f) { referee_listener_ = std::move(f); }
   /// Referee messages since the last call, in order (moved into `out`, which is cleared first).
   void take_referee_messages(std::vector<RefereeMessage>& out);
+  /// Says executed in the current (open) cycle: what an online coach hears at once.
+  const std::vector<SayMessage>& says_this_cycle() const { return says_now_; }
   /// Says executed in the previous cycle, delivered with the current time.
   const std::vector<SayMessage>& says_for_delivery() const { return says_deliver_; }
   /// What player (side, unum) hears this cycle from other players (audio_cut_dist, hear capacity per team,
   /// attentionto first), plus its own say. Consumes hear capacity, so call it once per player per cycle.
   void hear(Side side, int unum, std::vector<HeardMessage>& out);
+
+  /// A coach message (online coach freeform/clang text such as `(freeform "hi")`, or the trainer's): heard by
+  /// every player in the next cycle, not limited by distance or hear capacity.
+  void coach_say(CoachId from, std::string text);
+  /// v18+ clients use synch_see (the default); a client of an older version sees on the 150 ms grid.
+  Status set_synch_see(Side side, int unum, bool on);
 
   /// Index 0..21 of a player slot.
   static int index(Side side, int unum) { return (side == Side::Left ? 0 : kMaxPlayers) + unum - 1; }
@@ -192,6 +204,7 @@ class Engine {
   std::vector<RefereeMessage> referee_msgs_;
   std::function<void(const RefereeMessage&)> referee_listener_;
   std::vector<SayMessage> says_now_, says_deliver_;
+  std::vector<std::pair<CoachId, std::string>> coach_now_, coach_deliver_;
 };
 
 }  // namespace fs::sim

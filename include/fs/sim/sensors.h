@@ -51,6 +51,9 @@ class Sensors {
   static rcss::Hear referee_hear(const RefereeMessage& m);
   /// `(hear T self "MSG")` / `(hear T DIR our UNUM "MSG")` / `(hear T DIR opp "MSG")`.
   static rcss::Hear player_hear(const HeardMessage& m);
+  /// What an online coach hears of a player's say: `(hear T (p "TEAM" N [goalie]) "MSG")` (same cycle).
+  /// `m` from Engine::says_for_delivery() (previous cycle) or as recorded when said.
+  static rcss::Hear coach_hear(const Engine& e, const SayMessage& m);
 
  private:
   bool decide(double prob);
