@@ -232,6 +232,19 @@ void Sensors::see(const Engine& e, Side side, int unum, rcss::See& out) {
     out.objects.push_back(std::move(o));
     ++lines;
   }
+
+  // Low quality (only without synch_see): names and directions only (sendLow* in rcssserver).
+  if (me.view_quality == ViewQuality::Low && !me.synch_see) {
+    for (rcss::SeenObject& o : out.objects) {
+      o.dist.reset();
+      o.dist_chg.reset();
+      o.dir_chg.reset();
+      o.body_dir.reset();
+      o.head_dir.reset();
+      o.point_dir.reset();
+      o.action = rcss::ActionFlag::None;
+    }
+  }
 }
 
 }  // namespace fs::sim

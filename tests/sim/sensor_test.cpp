@@ -122,6 +122,21 @@ TEST(SimSensor, CloseObjectsBehindAreUpperCase) {
   EXPECT_NE(see.to_string().find("((G) 2.5 180)"), std::string::npos) << see.to_string();
 }
 
+TEST(SimSensor, LowQualityWithoutSynchSeeGivesDirectionsOnly) {
+  Engine e(quiet());
+  ASSERT_TRUE(e.add_player(Side::Left).ok());
+  ASSERT_TRUE(e.set_synch_see(Side::Left, 1, false).ok());
+  ASSERT_EQ(e.queue(Side::Left, 1, cmd::Move{-10, 0}), CommandResult::Executed);
+  EXPECT_EQ(e.queue(Side::Left, 1, cmd::ChangeView{ViewWidth::Normal, ViewQuality::Low}), CommandResult::Executed);
+  EXPECT_EQ(Sensors::see_interval_ms(*e.find_player(Side::Left, 1), e.server_param()), 75);
+  Sensors s;
+  rcss::See see;
+  s.see(e, Side::Left, 1, see);
+  const std::string t = see.to_string();
+  EXPECT_EQ(t.rfind("(see 0 ((f c) 0) ((f r t) -29) ((f r b) 29)", 0), 0u) << t;  // 90 deg cone, no distances
+  for (const rcss::SeenObject& o : see.objects) EXPECT_FALSE(o.dist.has_value());
+}
+
 TEST(SimSensor, UnumIsDroppedBeyondFortyMetres) {
   Engine e(quiet());
   e.set_team_name(Side::Left, "A");
