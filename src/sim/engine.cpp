@@ -124,8 +124,12 @@ Status Engine::change_player_type(Side side, int unum, int type) {
   const PlayerState* cp = find_player(side, unum);
   if (!cp) return Error{"change_player_type: no such player"};
   PlayerState& p = players_[index(side, unum)];
+  // a substitute enters fresh (rcssserver Player::substitute)
   p.type = type;
-  p.effort = std::min(p.effort, types_[type].effort_max);
+  p.stamina = sp_.stamina_max;
+  p.recovery = 1.0;
+  p.effort = types_[type].effort_max;
+  p.capacity = sp_.stamina_capacity;
   return ok_status();
 }
 
@@ -244,6 +248,13 @@ void Engine::recover_all() {
     p.capacity = sp_.stamina_capacity;
     p.hear_capacity_mate = p.hear_capacity_opp = sp_.hear_max;
   }
+}
+
+void Engine::drop_ball(Vector2D pos) { referee_->award_drop_ball(pos); }
+
+void Engine::award_free_kick(Side side, Vector2D pos) {
+  catcher_ = -1;
+  referee_->award_free_kick(side, pos);
 }
 
 void Engine::kick_off() {

@@ -29,6 +29,12 @@ Status MatchOptions::validate() const {
     return Error{"MatchOptions.players_r = " + std::to_string(players_r) + ": must be in 1..11"};
   if (kick_off_wait < 0) return Error{"MatchOptions.kick_off_wait = " + std::to_string(kick_off_wait) + ": must be >= 0"};
   if (max_cycles < -1) return Error{"MatchOptions.max_cycles = " + std::to_string(max_cycles) + ": must be >= -1"};
+  const int ntypes = player_types.empty() ? 1 : static_cast<int>(player_types.size());
+  for (int u = 0; u < kMaxPlayers; ++u)
+    for (const auto* t : {&types_l, &types_r})
+      if ((*t)[u] < 0 || (*t)[u] >= ntypes)
+        return Error{std::string("MatchOptions.") + (t == &types_l ? "types_l" : "types_r") + "[" +
+                     std::to_string(u) + "] = " + std::to_string((*t)[u]) + ": no such player type"};
   return ok_status();
 }
 
@@ -45,6 +51,7 @@ EngineOptions engine_options(const MatchOptions& o) {
   EngineOptions eo;
   eo.seed = o.seed;
   eo.auto_kick_off_wait = o.kick_off_wait;
+  eo.player_types = o.player_types;
   return eo;
 }
 }  // namespace
@@ -66,10 +73,14 @@ Result<std::unique_ptr<Match>> Match::create(const rcss::ServerParam& sp, const 
   Engine& e = m->engine_;
   e.set_team_name(Side::Left, opt.team_l);
   e.set_team_name(Side::Right, opt.team_r);
-  for (int u = 1; u <= opt.players_l; ++u)
+  for (int u = 1; u <= opt.players_l; ++u) {
     if (Result<int> r = e.add_player(Side::Left, opt.goalie_l && u == 1, u); !r.ok()) return r.error();
-  for (int u = 1; u <= opt.players_r; ++u)
+    if (Status st = e.change_player_type(Side::Left, u, opt.types_l[u - 1]); !st.ok()) return st.error();
+  }
+  for (int u = 1; u <= opt.players_r; ++u) {
     if (Result<int> r = e.add_player(Side::Right, opt.goalie_r && u == 1, u); !r.ok()) return r.error();
+    if (Status st = e.change_player_type(Side::Right, u, opt.types_r[u - 1]); !st.ok()) return st.error();
+  }
   if (!opt.rcg_path.empty()) {
     Result<RcgWriter> w = RcgWriter::open(opt.rcg_path, rcg_header(e));
     if (!w.ok()) return w.error();

@@ -324,6 +324,41 @@ TEST(SimPhysics, TackleBehindThePlayerAlwaysFails) {
   EXPECT_EQ(f.p().tackle_cycles, 10);
 }
 
+TEST(SimPhysics, HeterogeneousTypeChangesKickableAreaAndTopSpeed) {
+  rcss::ServerParam sp = noiseless();
+  EngineOptions o;
+  o.player_types = make_player_types(sp, rcss::PlayerParam{}, 42);
+  ASSERT_EQ(o.player_types.size(), 18u);
+  int wide = -1;
+  for (const PlayerType& t : o.player_types)
+    if (t.kickable_margin > 0.75) { wide = t.id; break; }
+  ASSERT_GE(wide, 1);
+  Engine e(sp, o);
+  ASSERT_TRUE(e.add_player(Side::Left).ok());
+  ASSERT_TRUE(e.add_player(Side::Left).ok());
+  ASSERT_TRUE(e.change_player_type(Side::Left, 2, wide).ok());
+  EXPECT_FALSE(e.change_player_type(Side::Left, 2, 18).ok());
+  EXPECT_DOUBLE_EQ(e.find_player(Side::Left, 2)->effort, o.player_types[wide].effort_max);
+  e.change_play_mode(PlayMode::PlayOn);
+  const double d = 0.3 + 0.085 + 0.72;  // beyond type 0's 1.085
+  ASSERT_TRUE(e.place_player(Side::Left, 1, {0, 0}, 0.0).ok());
+  ASSERT_TRUE(e.place_player(Side::Left, 2, {0, 20}, 0.0).ok());
+  e.place_ball({d, 0});
+  EXPECT_EQ(e.queue(Side::Left, 1, cmd::Kick{50, 0}), CommandResult::Failed);
+  e.place_ball({d, 20});
+  EXPECT_EQ(e.queue(Side::Left, 2, cmd::Kick{50, 0}), CommandResult::Executed);
+}
+
+TEST(SimPhysics, TrainerDropBallAndFreeKick) {
+  Fixture f(noiseless());
+  f.e.drop_ball({-50, 0});  // inside the left penalty area: moved out of it
+  EXPECT_EQ(f.e.play_mode(), PlayMode::PlayOn);
+  EXPECT_GT(f.e.ball().pos.x, -36.5);
+  f.e.award_free_kick(Side::Left, {10, 10});
+  EXPECT_EQ(f.e.play_mode(), PlayMode::FreeKick_Left);
+  EXPECT_EQ(f.e.ball().pos, (Vector2D{10, 10}));
+}
+
 TEST(SimPhysics, Determinism) {
   auto run = [](std::uint64_t seed) {
     Engine e(rcss::ServerParam{}, seeded(seed));

@@ -101,6 +101,13 @@ class Engine {
   /// Changes the play mode as the referee would (announces it, runs the mode-change rules).
   void change_play_mode(PlayMode pm);
 
+  /// Trainer `(recover)`: stamina, effort, recovery, capacity and hear capacity of every player to their maxima.
+  void recover() { recover_all(); }
+  /// Drops the ball at `pos` (truncated to the pitch, moved out of the penalty areas) and continues in play_on.
+  void drop_ball(Vector2D pos);
+  /// Monitor `(dispfoul X Y SIDE)`: free kick for `side` at `pos`.
+  void award_free_kick(Side side, Vector2D pos);
+
   // ---- scenario helpers --------------------------------------------------------------------------------
   /// Moves the ball (no referee reaction until the next step).
   void place_ball(Vector2D pos, Vector2D vel = {});

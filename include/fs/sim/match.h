@@ -50,6 +50,9 @@ struct MatchOptions {
   bool sensors = false;            ///< build sense_body/see/hear for every player each cycle (noisy mode)
   long max_cycles = -1;            ///< stop after this many steps; -1 = play until time_over
   int kick_off_wait = 1;           ///< before_kick_off cycles (for move commands) before each kick-off
+  std::vector<PlayerType> player_types;  ///< empty = type 0 only (else e.g. make_player_types(...))
+  std::array<int, kMaxPlayers> types_l{};  ///< player type per unum (index into player_types)
+  std::array<int, kMaxPlayers> types_r{};
   std::string rcg_path;            ///< write a .rcg game log there (empty = none)
   std::string trace_path;          ///< write the CSV trace there (empty = none)
 

@@ -36,11 +36,12 @@ class Referee {
   static Vector2D move_out_of_goal_area(Side side, Vector2D p);
   static bool in_penalty_area(Side side, const Vector2D& p, double ball_size);
 
- private:
-  // awards
+  // awards (rcssserver Referee::award*)
   void award_free_kick(Side side, Vector2D pos);
-  void award_goal_kick(Side side, Vector2D pos);
   void award_drop_ball(Vector2D pos);
+
+ private:
+  void award_goal_kick(Side side, Vector2D pos);
   void award_kick_in(Side side, Vector2D pos);
   void award_corner_kick(Side side, Vector2D pos);
   // sub-referees
