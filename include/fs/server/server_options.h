@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// fs_server's command line: rcssserver's `server::NAME=VALUE` items (also `-server::NAME=VALUE`,
+/// `--server::NAME = VALUE`; rcss/conf/parser.cpp joins argv with spaces and needs the `=`), plus the
+/// project's own switches (`--help`, `--version`, `--bind ADDR`, `--pre-kick-off-sleep MS`).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fs/common/result.h"
+#include "fs/rcss/server_param.h"
+
+namespace fs::server {
+
+/// Everything fs_server is started with. Defaults are rcssserver 19's, except the bind address (loopback).
+struct ServerOptions {
+  /// Every `server::NAME` parameter (rcssserver 19 defaults; sent to clients in `(server_param ...)`).
+  rcss::ServerParam param;
+  /// Local IPv4 address the three listening sockets and the per-client sockets bind to. rcssserver binds
+  /// 0.0.0.0; we default to loopback so a test run never listens on the network (`--bind 0.0.0.0` for that).
+  std::string bind_address = "127.0.0.1";
+  /// `server::random_seed=N`: seed of the engine's RNG (noise, random shuffles). Unset = from the clock, as
+  /// rcssserver does ("Simulator Random Seed" printed at start).
+  std::optional<std::uint64_t> random_seed;
+  /// `player::random_seed=N`: seed of the heterogeneous player types (rcssserver's PlayerParam); unset = clock.
+  std::optional<std::uint64_t> player_random_seed;
+  /// Synch mode only: wall-clock sleep per cycle (ms) while T == 0 and fewer than 22 players are connected.
+  /// rcssserver sleeps 50 ms per cycle whenever T == 0 (stadium.cpp doSendThink), which is what makes
+  /// `connect_wait` (40 cycles) mean ~2 s; we keep that pacing only while players are still missing, so a
+  /// full 22-player game reaches kick-off at full speed. 0 = never sleep.
+  int pre_kick_off_sleep_ms = 50;
+  bool help = false;     ///< `--help` / `-h` / `help`: print usage and exit 0
+  bool version = false;  ///< `--version` / `-v`: print the version and exit 0
+
+  /// Refuses values that fs_server parses but cannot honour (message names the parameter, the value and why).
+  Status validate() const;
+};
+
+/// Parses argv[1..argc-1]. Errors name the offending item: unknown parameter, bad value, missing '='.
+Result<ServerOptions> parse_server_options(int argc, const char* const* argv);
+/// Same, from already split arguments (tests).
+Result<ServerOptions> parse_server_options(const std::vector<std::string>& args);
+
+/// The `--help` text (one line per switch, then the parameter syntax).
+std::string server_usage();
+
+}  // namespace fs::server

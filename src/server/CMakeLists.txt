@@ -1,0 +1,22 @@
+# fs_server_lib: the bundled rcssserver-compatible server (protocol layer over fs::sim::Engine, Asio UDP).
+set(FS_SERVER_SOURCES
+  server_options.cpp
+  handshake.cpp
+  log_names.cpp
+  udp_socket.cpp
+)
+if(TARGET fs_sim)
+  list(APPEND FS_SERVER_SOURCES
+    text_log.cpp
+    game_log.cpp
+    stadium.cpp
+    stadium_commands.cpp
+    stadium_cycle.cpp
+    stadium_sensors.cpp
+    game_loop.cpp
+    engine_setup.cpp
+  )
+  set(FS_SERVER_SIM_DEP fs_sim)
+endif()
+fs_library(fs_server_lib SOURCES ${FS_SERVER_SOURCES}
+  DEPS fs_rcss ${FS_SERVER_SIM_DEP} Boost::boost Threads::Threads spdlog::spdlog)

@@ -1,0 +1,105 @@
+#include "fs/server/game_loop.h"
+
+#include <thread>
+
+#include <boost/asio/steady_timer.hpp>
+
+namespace fs::server {
+
+using Clock = std::chrono::steady_clock;
+
+GameLoop::GameLoop(boost::asio::io_context& io, Stadium& stadium, const ServerOptions& opt)
+    : io_(io), stadium_(stadium), opt_(opt) {
+  next_visual_ms_ = opt_.param.send_step * 0.25;
+}
+
+LoopSummary GameLoop::run() {
+  const auto start = Clock::now();
+  if (opt_.param.synch_mode) run_synch();
+  else run_real_time();
+  LoopSummary s;
+  s.cycles = cycles_;
+  s.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return s;
+}
+
+void GameLoop::cycle_sends() {
+  stadium_.send_sense_body();
+  // The see grid runs in simulated time: every send_step/4 ms that has passed since the last cycle is one tick.
+  const double tick = opt_.param.send_step * 0.25;
+  while (next_visual_ms_ <= virtual_ms_) {
+    stadium_.send_visuals();
+    next_visual_ms_ += tick;
+  }
+  stadium_.send_synch_visuals();
+  stadium_.send_coach_visuals();
+}
+
+void GameLoop::run_synch() {
+  const auto pre_sleep = std::chrono::milliseconds(opt_.pre_kick_off_sleep_ms);
+  while (stadium_.alive() && !stop_) {
+    io_.poll();
+    if (!stadium_.alive() || stop_) break;
+    stadium_.simulation_step();
+    ++cycles_;
+    virtual_ms_ += opt_.param.simulator_step;
+    if (!stadium_.alive()) break;
+    cycle_sends();
+    // rcssserver sleeps 50 ms per cycle while T == 0; we only do so while players are still missing, so
+    // connect_wait keeps its meaning in auto mode while a full game reaches kick-off at full speed.
+    if (pre_sleep.count() > 0 && stadium_.cycle() == 0 && stadium_.connected_players() < 22) {
+      const auto until = Clock::now() + pre_sleep;
+      while (Clock::now() < until && !stop_) io_.run_one_until(until);
+      io_.restart();
+    }
+    stadium_.send_think();
+    const auto deadline = Clock::now() + kThinkTimeout;
+    while (!stadium_.all_done() && !stop_ && stadium_.alive()) {
+      // Drain whatever is ready first (cheap), block only when nothing is pending.
+      if (io_.poll() == 0) {
+        io_.restart();
+        if (Clock::now() >= deadline) break;
+        io_.run_one_until(deadline);
+      }
+      io_.restart();
+    }
+    if (stadium_.all_done()) stadium_.cycle_completed();
+    else if (!stop_ && stadium_.alive()) stadium_.think_timed_out();
+  }
+}
+
+void GameLoop::run_real_time() {
+  const double step_ms = double(opt_.param.simulator_step) * opt_.param.slow_down_factor;
+  const double tick_ms = opt_.param.send_step * 0.25 * opt_.param.slow_down_factor;
+  const auto start = Clock::now();
+  auto at = [&](double ms) { return start + std::chrono::microseconds(static_cast<long long>(ms * 1000.0)); };
+  double next_step = step_ms;
+  double next_tick = tick_ms;
+  while (stadium_.alive() && !stop_) {
+    const auto until = at(std::min(next_step, next_tick));
+    while (Clock::now() < until && !stop_ && stadium_.alive()) {
+      io_.run_one_until(until);
+      io_.restart();
+    }
+    if (stop_ || !stadium_.alive()) break;
+    const double now_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    if (now_ms + 1e-6 >= next_step) {
+      stadium_.simulation_step();
+      ++cycles_;
+      if (!stadium_.alive()) break;
+      stadium_.send_sense_body();
+      stadium_.send_synch_visuals();
+      stadium_.send_coach_visuals();
+      next_step += step_ms;
+      // A slow step does not cause catch-up bursts (rcssserver StandardTimer resynchronises the same way).
+      if (next_step < now_ms) next_step = now_ms + step_ms;
+    }
+    if (now_ms + 1e-6 >= next_tick) {
+      stadium_.send_visuals();
+      next_tick += tick_ms;
+      if (next_tick < now_ms) next_tick = now_ms + tick_ms;
+    }
+  }
+}
+
+}  // namespace fs::server

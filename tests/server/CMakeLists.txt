@@ -1,0 +1,2 @@
+fs_gtest(server_options_test SOURCES server_options_test.cpp DEPS fs_server_lib)
+fs_gtest(server_handshake_test SOURCES handshake_test.cpp DEPS fs_server_lib)
