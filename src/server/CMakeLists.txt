@@ -17,6 +17,13 @@ if(TARGET fs_sim)
     engine_setup.cpp
   )
   set(FS_SERVER_SIM_DEP fs_sim)
+  # The .rcg writer of fs_sim (until it has landed on this branch the server runs without a game log).
+  if(EXISTS ${PROJECT_SOURCE_DIR}/include/fs/sim/rcg_writer.h)
+    set(FS_SERVER_HAVE_RCG ON)
+  endif()
 endif()
 fs_library(fs_server_lib SOURCES ${FS_SERVER_SOURCES}
   DEPS fs_rcss ${FS_SERVER_SIM_DEP} Boost::boost Threads::Threads spdlog::spdlog)
+if(FS_SERVER_HAVE_RCG)
+  target_compile_definitions(fs_server_lib PUBLIC FS_SERVER_HAVE_RCG)
+endif()

@@ -5,7 +5,11 @@
 #include <spdlog/spdlog.h>
 
 #include "fs/rcss/simple_messages.h"
+#include "fs/server/game_log.h"
 #include "fs/server/text_log.h"
+#ifdef FS_SERVER_HAVE_RCG
+#include "fs/sim/rcg_writer.h"
+#endif
 
 namespace fs::server {
 
@@ -44,7 +48,18 @@ Stadium::Stadium(const ServerOptions& opt, Transport& transport, sim::Engine& en
   kick_off_wait_ = std::max(0, sp_.kick_off_wait);
   game_over_wait_ = sp_.game_over_wait;
   engine_.set_referee_listener([this](const sim::RefereeMessage& m) { on_referee(m); });
+  const std::time_t now = std::time(nullptr);
+  if (const std::tm* lt = std::localtime(&now)) start_time_ = *lt;
   if (sp_.text_logging) text_log_ = std::make_unique<TextLog>(sp_);
+#ifdef FS_SERVER_HAVE_RCG
+  if (sp_.game_logging) {
+    sim::RcgHeader header;
+    header.server_param = param_messages_[0];
+    header.player_param = param_messages_[1];
+    header.player_types.assign(param_messages_.begin() + 2, param_messages_.end());
+    game_log_ = std::make_unique<GameLog>(sp_, engine_, header);
+  }
+#endif
 }
 
 Stadium::~Stadium() = default;
@@ -219,10 +234,10 @@ void Stadium::init_player(const PlayerInitRequest& req, const Endpoint& from, st
   // v18+ players get synch_see at init (rcssserver Player::init); the reply follows the parameter messages.
   if (req.version >= 18.0) {
     p.synch_see = true;
-    engine_.set_synch_see(side, unum, true);
+    set_engine_synch_see(side, unum, true);
     send_to_player(s, "(ok synch_see)");
   } else {
-    engine_.set_synch_see(side, unum, false);
+    set_engine_synch_see(side, unum, false);
   }
   if (text_log_) text_log_->received(engine_, req.team + "_" + std::to_string(unum), text);
   spdlog::info("A new (v{}) player ({} {}) connected.", static_cast<int>(req.version), req.team, unum);

@@ -140,7 +140,7 @@ void Stadium::execute(int s, const rcss::PlayerCommand& command) {
           [&](const rcss::SenseBodyCommand&) { send_sense_body_to(s); },
           [&](const rcss::SynchSeeCommand&) {
             p.synch_see = true;
-            engine_.set_synch_see(side, unum, true);
+            set_engine_synch_see(side, unum, true);
             send_to_player(s, "(ok synch_see)");
           },
           [&](const rcss::GaussianSeeCommand&) {

@@ -6,7 +6,11 @@
 
 #include "fs/rcss/hear.h"
 #include "fs/server/stadium.h"
+#include "fs/server/game_log.h"
 #include "fs/server/text_log.h"
+#ifdef FS_SERVER_HAVE_RCG
+#include "fs/sim/rcg_writer.h"
+#endif
 
 namespace fs::server {
 
@@ -184,6 +188,37 @@ void Stadium::think_timed_out() {
 }
 
 void Stadium::cycle_completed() { missed_in_a_row_ = 0; }
+
+void Stadium::write_game_log() {
+#ifdef FS_SERVER_HAVE_RCG
+  if (game_log_) game_log_->write_cycle(engine_);
+  bool any_monitor = false;
+  for (const MonitorClient& m : monitors_) any_monitor |= m.socket >= 0;
+  if (any_monitor && engine_.play_mode() != PlayMode::BeforeKickOff) {
+    show_buffer_.clear();
+    sim::RcgWriter::format_show(engine_, show_buffer_);
+    for (const MonitorClient& m : monitors_)
+      if (m.socket >= 0) send(m.socket, m.peer, show_buffer_);
+  }
+#endif
+}
+
+void Stadium::close_logs() {
+#ifdef FS_SERVER_HAVE_RCG
+  if (game_log_) {
+    const std::string path = game_log_->finish(engine_, start_time_);
+    if (!path.empty()) print("Game log: " + path);
+    game_log_.reset();
+  }
+#endif
+  if (text_log_) {
+    const std::string path =
+        text_log_->finish(start_time_, engine_.team_name(Side::Left), engine_.score(Side::Left),
+                          engine_.team_name(Side::Right), engine_.score(Side::Right));
+    if (!path.empty()) print("Text log: " + path);
+    text_log_.reset();
+  }
+}
 
 std::string Stadium::result_line() const {
   auto name = [&](Side s) {

@@ -147,6 +147,7 @@ class Stadium {
   void init_coach(const OnlineCoachInitRequest& req, const Endpoint& from);
   void send_parameters(SocketId socket, const Endpoint& to);
   void disconnect_player(int slot);
+  void set_engine_synch_see(rcss::Side side, int unum, bool on);
 
   // commands (stadium_commands.cpp)
   void on_player_datagram(int slot, std::string_view bytes);
@@ -201,6 +202,7 @@ class Stadium {
   std::tm start_time_{};                        // local time at start, for the dated log names
   StadiumStats stats_;
   std::string out_buffer_;                      // reused for NUL-terminated sends
+  std::string show_buffer_;                     // reused (show ...) line for monitors
   std::vector<sim::HeardMessage> heard_;        // reused per player per cycle
   std::function<void(const std::string&)> out_;
 };
