@@ -1,0 +1,261 @@
+// A short synch-mode game over real UDP: fs_server with 22 scripted clients started the way librcsc starts
+// (init with version and goalie, synch_see, clang, several commands per datagram), to time_over.
+#include <gtest/gtest.h>
+
+#include <poll.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "fs/rcss/fullstate.h"
+#include "fs/rcss/player_param.h"
+#include "fs/rcss/player_type.h"
+#include "fs/rcss/server_param.h"
+#include "fs/rcss/simple_messages.h"
+#include "server_process.h"
+#include "udp_test_client.h"
+
+namespace fs::server {
+namespace {
+
+namespace fsys = std::filesystem;
+using testing::ServerProcess;
+using testing::UdpTestClient;
+
+std::string read_file(const fsys::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  return s;
+}
+
+// Names of the server parameters whose values differ between two server_param messages.
+std::set<std::string> differing_keys(const rcss::ServerParam& a, const rcss::ServerParam& b) {
+  std::map<std::string, std::string> va, vb;
+  auto collect = [](const rcss::ServerParam& p, std::map<std::string, std::string>& out) {
+    p.visit([&](const char* name, const auto& v) {
+      std::ostringstream s;
+      s << v;
+      out[name] = s.str();
+    });
+  };
+  collect(a, va);
+  collect(b, vb);
+  std::set<std::string> diff;
+  for (const auto& [k, v] : va)
+    if (vb[k] != v) diff.insert(k);
+  return diff;
+}
+
+struct Client {
+  std::unique_ptr<UdpTestClient> udp;
+  std::string team;
+  bool goalie = false;
+  int unum = 0;
+  char side = '?';
+  std::vector<std::string> handshake;   // everything up to the first sense_body
+  bool in_game = false;
+  std::optional<rcss::FullState> last_fullstate;
+  std::vector<std::string> referee;     // (hear T referee MSG) texts
+  int thinks = 0;
+  std::optional<std::string> score_reply;
+};
+
+// Simple behaviour from fullstate: the left team chases the ball and kicks it at the right goal; the right team
+// stands at its own goal line. Several commands per datagram, as librcsc sends them.
+std::string decide(const Client& c) {
+  if (!c.last_fullstate) return "(done)";
+  const rcss::FullState& fs = *c.last_fullstate;
+  if (fs.play_mode == "before_kick_off") {
+    const double x = c.side == 'l' ? -5.0 - 3.0 * c.unum : -30.0 - c.unum;
+    return "(move " + std::to_string(x) + " " + std::to_string(-20 + 4 * c.unum) + ")(done)";
+  }
+  if (c.side == 'r') return "(turn_neck 0)(done)";
+  const rcss::FullState::Player* me = nullptr;
+  for (const auto& p : fs.players)
+    if (p.side == rcss::Side::Left && p.unum == c.unum) me = &p;
+  if (!me) return "(done)";
+  const double dx = fs.ball_x - me->x, dy = fs.ball_y - me->y;
+  const double dist = std::hypot(dx, dy);
+  const double to_ball = std::atan2(dy, dx) * 180.0 / M_PI;
+  auto rel = [&](double a) {
+    a -= me->body;
+    while (a > 180) a -= 360;
+    while (a < -180) a += 360;
+    return a;
+  };
+  if (dist < 1.0) {
+    const double to_goal = std::atan2(0.0 - fs.ball_y, 52.5 - fs.ball_x) * 180.0 / M_PI;
+    return "(kick 100 " + std::to_string(rel(to_goal)) + ")(turn_neck 0)(done)";
+  }
+  if (std::abs(rel(to_ball)) > 15) return "(turn " + std::to_string(rel(to_ball)) + ")(done)";
+  return "(dash 100)(done)";
+}
+
+TEST(MatchTest, ShortSynchGameOverUdpToTimeOver) {
+  const fsys::path dir = fsys::temp_directory_path() / ("fs_match_" + std::to_string(::getpid()));
+  fsys::create_directories(dir);
+  const int port = testing::free_udp_port();
+  const int coach_port = testing::free_udp_port();
+  const int olcoach_port = testing::free_udp_port();
+  ServerProcess server({"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(coach_port),
+                        "server::olcoach_port=" + std::to_string(olcoach_port), "server::synch_mode=true",
+                        "server::auto_mode=true", "server::fullstate_l=true", "server::fullstate_r=true",
+                        "server::half_time=15", "server::nr_normal_halfs=2", "server::game_over_wait=5",
+                        "server::kick_off_wait=5", "server::game_log_dir=" + dir.string(),
+                        "server::text_log_dir=" + dir.string(), "server::game_log_fixed=true",
+                        "server::game_log_fixed_name=match", "server::random_seed=5", "player::random_seed=3"},
+                       (dir / "server.out").string());
+  ASSERT_TRUE(server.started());
+  ASSERT_TRUE(server.wait_ready(std::chrono::seconds(10))) << server.output();
+
+  std::vector<Client> clients(22);
+  for (int i = 0; i < 22; ++i) {
+    Client& c = clients[i];
+    c.udp = std::make_unique<UdpTestClient>(port);
+    c.team = i < 11 ? "MatchL" : "MatchR";
+    c.goalie = i == 0 || i == 11;
+    c.udp->send("(init " + c.team + " (version 18)" + (c.goalie ? " (goalie)" : "") + ")");
+    // librcsc waits for the init reply before the next client connects.
+    auto reply = c.udp->receive(2000);
+    ASSERT_TRUE(reply.has_value()) << "no init reply for client " << i;
+    c.handshake.push_back(*reply);
+    auto init = rcss::InitReply::parse(*reply);
+    ASSERT_TRUE(init.ok()) << *reply;
+    c.side = init->side == rcss::Side::Left ? 'l' : 'r';
+    c.unum = init->unum;
+    EXPECT_EQ(init->play_mode, rcss::PlayMode::BeforeKickOff);
+    EXPECT_NE(c.udp->reply_port(), port);
+    c.udp->send("(synch_see)");
+    c.udp->send("(clang (ver 8 8))");
+  }
+
+  std::vector<pollfd> fds(22);
+  for (int i = 0; i < 22; ++i) fds[i] = pollfd{clients[i].udp->fd(), POLLIN, 0};
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  bool quiet = false;
+  while (!quiet && std::chrono::steady_clock::now() < until) {
+    if (::poll(fds.data(), fds.size(), 1500) <= 0) {
+      quiet = true;  // the server has gone (auto mode exit)
+      break;
+    }
+    for (int i = 0; i < 22; ++i) {
+      Client& c = clients[i];
+      while (auto m = c.udp->try_receive()) {
+        if (m->rfind("(sense_body", 0) == 0) c.in_game = true;
+        if (!c.in_game) c.handshake.push_back(*m);
+        if (m->rfind("(fullstate", 0) == 0) {
+          auto fs = rcss::FullState::parse(*m);
+          EXPECT_TRUE(fs.ok()) << *m;
+          if (fs.ok()) c.last_fullstate = *fs;
+        } else if (m->rfind("(hear ", 0) == 0 && m->find(" referee ") != std::string::npos) {
+          c.referee.push_back(m->substr(m->find(" referee ") + 9, m->size() - m->find(" referee ") - 10));
+        } else if (m->rfind("(score ", 0) == 0) {
+          c.score_reply = *m;
+        } else if (*m == "(think)") {
+          ++c.thinks;
+          std::string cmd = decide(c);
+          if (c.last_fullstate && c.last_fullstate->play_mode == "time_over" && !c.score_reply) cmd = "(score)" + cmd;
+          c.udp->send(cmd);
+        }
+      }
+    }
+  }
+  const int rc = server.wait(std::chrono::seconds(10));
+  const std::string out = server.output();
+  ASSERT_EQ(rc, 0) << out;
+
+  // Handshake, field by field against the captured rcssserver 19 forms (tests/data/server).
+  const fsys::path data = fsys::path(std::getenv("FS_TEST_DATA")) / "server";
+  auto captured_sp = rcss::ServerParam::parse(read_file(data / "captured_server_param.txt"));
+  auto captured_pp = rcss::PlayerParam::parse(read_file(data / "captured_player_param.txt"));
+  ASSERT_TRUE(captured_sp.ok());
+  ASSERT_TRUE(captured_pp.ok());
+  for (const Client& c : clients) {
+    const auto& h = c.handshake;
+    ASSERT_GE(h.size(), 24u) << c.team << " " << c.unum;
+    EXPECT_EQ(h[0], std::string("(init ") + c.side + " " + std::to_string(c.unum) + " before_kick_off)");
+    auto sp = rcss::ServerParam::parse(h[1]);
+    ASSERT_TRUE(sp.ok()) << h[1].substr(0, 80);
+    // Exactly the parameters given on the command line (or by the capture's own flags) differ.
+    const std::set<std::string> expected = {"port",         "coach_port",   "olcoach_port",  "game_log_dir",
+                                            "text_log_dir", "half_time",    "nr_normal_halfs", "game_over_wait",
+                                            "kick_off_wait", "game_log_fixed", "game_log_fixed_name",
+                                            // the capture's own log flags
+                                            "game_log_dated", "text_log_dated", "text_log_fixed"};
+    for (const std::string& k : differing_keys(*sp, *captured_sp))
+      EXPECT_TRUE(expected.count(k)) << "server_param differs from the capture in " << k;
+    auto pp = rcss::PlayerParam::parse(h[2]);
+    ASSERT_TRUE(pp.ok());
+    rcss::PlayerParam a = *pp, b = *captured_pp;
+    a.random_seed = b.random_seed = 0;
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(h[3], read_file(data / "captured_player_type_0.txt"));
+    for (int t = 0; t < 18; ++t) EXPECT_TRUE(rcss::PlayerType::parse(h[3 + t]).ok());
+    // v18: synch_see at init, then the replies to (synch_see) and (clang (ver 8 8)).
+    EXPECT_EQ(h[21], "(ok synch_see)");
+    EXPECT_NE(std::find(h.begin() + 22, h.end(), "(ok synch_see)"), h.end());
+    EXPECT_NE(std::find(h.begin() + 22, h.end(), "(ok clang (ver 8 8))"), h.end());
+    EXPECT_TRUE(c.udp->all_nul_terminated());
+    EXPECT_GT(c.thinks, 300);
+  }
+
+  // Play modes as the referee announced them.
+  const auto& ref = clients[0].referee;
+  ASSERT_FALSE(ref.empty());
+  EXPECT_EQ(ref.front(), "kick_off_l");
+  EXPECT_NE(std::find(ref.begin(), ref.end(), "play_on"), ref.end());
+  EXPECT_NE(std::find(ref.begin(), ref.end(), "kick_off_r"), ref.end()) << "second half kick-off";
+  EXPECT_EQ(ref.back(), "time_over");
+  int goals_l = 0, goals_r = 0;
+  for (const auto& r : ref) {
+    goals_l += r.rfind("goal_l_", 0) == 0;
+    goals_r += r.rfind("goal_r_", 0) == 0;
+  }
+
+  // Score: the result line, the last fullstate and the (score) reply agree with the referee's goal calls.
+  const std::string result = "MatchL " + std::to_string(goals_l) + " - " + std::to_string(goals_r) + " MatchR";
+  EXPECT_NE(out.find("Game Over. Exiting..."), std::string::npos) << out;
+  EXPECT_NE(out.find("\n" + result + "\n"), std::string::npos) << out;
+  ASSERT_TRUE(clients[1].last_fullstate.has_value());
+  EXPECT_EQ(clients[1].last_fullstate->score_our, goals_l);
+  EXPECT_EQ(clients[1].last_fullstate->score_their, goals_r);
+  ASSERT_TRUE(clients[12].score_reply.has_value());
+  auto score = rcss::ScoreMessage::parse(*clients[12].score_reply);
+  ASSERT_TRUE(score.ok());
+  EXPECT_EQ(score->our, goals_r);
+  EXPECT_EQ(score->their, goals_l);
+
+  // The game log: ULG6 with the parameter lines, play modes and one show line per played cycle.
+  const fsys::path rcg = dir / "match.rcg";
+  ASSERT_TRUE(fsys::exists(rcg)) << out;
+  std::ifstream in(rcg);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "ULG6");
+  std::getline(in, line);
+  EXPECT_EQ(line, clients[0].handshake[1]);
+  int shows = 0, playmodes = 0;
+  std::string last_playmode;
+  while (std::getline(in, line)) {
+    if (line.rfind("(show ", 0) == 0) ++shows;
+    if (line.rfind("(playmode ", 0) == 0) {
+      ++playmodes;
+      last_playmode = line;
+    }
+  }
+  EXPECT_GE(shows, 300);
+  EXPECT_GE(playmodes, 3);
+  EXPECT_NE(last_playmode.find("time_over"), std::string::npos);
+  EXPECT_TRUE(fsys::exists(dir / "match.csv"));
+  fsys::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fs::server
