@@ -4,7 +4,10 @@ fs_library(fs_sim
     engine_commands.cpp
     engine_physics.cpp
     engine_audio.cpp
-    player_type.cpp
+    format.cpp
+    rcg_reader.cpp
+    rcg_writer.cpp
+    trace_writer.cpp
     referee.cpp
     referee_setplay.cpp
-  DEPS)
+  DEPS fs_rcss)
