@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
     const Seeds seeds = choose_seeds(opt);
     std::cout << "Simulator Random Seed: " << seeds.simulator << "\n"
               << "Player Types Random Seed: " << seeds.player_types << std::endl;
+    opt.random_seed = seeds.simulator;
+    opt.player_random_seed = seeds.player_types;
     fs::sim::Engine engine(opt.param, make_engine_options(opt, seeds));
     boost::asio::io_context io;
     Stadium* stadium_ptr = nullptr;

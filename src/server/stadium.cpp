@@ -20,26 +20,8 @@ Stadium::Stadium(const ServerOptions& opt, Transport& transport, sim::Engine& en
   // Parameter messages: server_param, player_param, then one player_type per engine type (the engine's types
   // are the ones simulated, so the messages are built from them).
   player_param_.player_types = static_cast<int>(engine_.player_types().size());
-  if (opt_.player_random_seed) player_param_.random_seed = static_cast<int>(*opt_.player_random_seed);
-  for (const sim::PlayerType& t : engine_.player_types()) {
-    rcss::PlayerType m = rcss::PlayerType::default_type(sp_);
-    m.id = t.id;
-    m.player_speed_max = t.player_speed_max;
-    m.stamina_inc_max = t.stamina_inc_max;
-    m.player_decay = t.player_decay;
-    m.inertia_moment = t.inertia_moment;
-    m.dash_power_rate = t.dash_power_rate;
-    m.player_size = t.player_size;
-    m.kickable_margin = t.kickable_margin;
-    m.kick_rand = t.kick_rand;
-    m.extra_stamina = t.extra_stamina;
-    m.effort_max = t.effort_max;
-    m.effort_min = t.effort_min;
-    m.kick_power_rate = t.kick_power_rate;
-    m.foul_detect_probability = t.foul_detect_probability;
-    m.catchable_area_l_stretch = t.catchable_area_l_stretch;
-    player_types_.push_back(m);
-  }
+  if (opt_.player_random_seed) player_param_.random_seed = static_cast<int>(*opt_.player_random_seed & 0x7fffffff);
+  player_types_ = engine_.player_types();
   param_messages_.push_back(sp_.to_string());
   param_messages_.push_back(player_param_.to_string());
   for (const auto& t : player_types_) param_messages_.push_back(t.to_string());

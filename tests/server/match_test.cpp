@@ -16,6 +16,7 @@
 #include "fs/rcss/player_type.h"
 #include "fs/rcss/server_param.h"
 #include "fs/rcss/simple_messages.h"
+#include "fs/sim/rcg_reader.h"
 #include "server_process.h"
 #include "udp_test_client.h"
 
@@ -232,27 +233,32 @@ TEST(MatchTest, ShortSynchGameOverUdpToTimeOver) {
   EXPECT_EQ(score->our, goals_r);
   EXPECT_EQ(score->their, goals_l);
 
-  // The game log: ULG6 with the parameter lines, play modes and one show line per played cycle.
+  // The game log parses with the sim's reader: ULG6, the parameter lines as sent, the play modes, the final
+  // score and the result message, one show per played cycle.
   const fsys::path rcg = dir / "match.rcg";
   ASSERT_TRUE(fsys::exists(rcg)) << out;
-  std::ifstream in(rcg);
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "ULG6");
-  std::getline(in, line);
-  EXPECT_EQ(line, clients[0].handshake[1]);
-  int shows = 0, playmodes = 0;
-  std::string last_playmode;
-  while (std::getline(in, line)) {
-    if (line.rfind("(show ", 0) == 0) ++shows;
-    if (line.rfind("(playmode ", 0) == 0) {
-      ++playmodes;
-      last_playmode = line;
-    }
-  }
-  EXPECT_GE(shows, 300);
-  EXPECT_GE(playmodes, 3);
-  EXPECT_NE(last_playmode.find("time_over"), std::string::npos);
+  auto log = sim::read_rcg_file(rcg.string());
+  ASSERT_TRUE(log.ok()) << log.error().to_string();
+  EXPECT_EQ(log->version, 6);
+  EXPECT_EQ(log->server_param, clients[0].handshake[1]);
+  EXPECT_EQ(log->player_param, clients[0].handshake[2]);
+  EXPECT_EQ(log->player_types.size(), 18u);
+  EXPECT_EQ(log->team_l, "MatchL");
+  EXPECT_EQ(log->team_r, "MatchR");
+  ASSERT_FALSE(log->play_modes.empty());
+  EXPECT_EQ(log->play_modes.front().second, rcss::PlayMode::KickOff_Left);
+  EXPECT_EQ(log->play_modes.back().second, rcss::PlayMode::TimeOver);
+  EXPECT_GE(log->shows.size(), 300u);
+  ASSERT_FALSE(log->shows.empty());
+  EXPECT_EQ(log->shows.back().score_l, goals_l);
+  EXPECT_EQ(log->shows.back().score_r, goals_r);
+  EXPECT_EQ(log->shows.back().players.size(), 22u);
+  bool result_msg = false;
+  for (const auto& [t, text] : log->messages)
+    result_msg |= text.find("(result ") == 0 &&
+                  text.find("MatchL_" + std::to_string(goals_l) + "-vs-MatchR_" + std::to_string(goals_r)) !=
+                      std::string::npos;
+  EXPECT_TRUE(result_msg);
   EXPECT_TRUE(fsys::exists(dir / "match.csv"));
   fsys::remove_all(dir);
 }

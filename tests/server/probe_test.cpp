@@ -27,8 +27,8 @@ std::string run(const std::string& cmd) {
 }
 
 TEST(ProbeTest, HandshakeFactsEqualRcssserver19) {
-  const char* shared = std::getenv("FS_SHARED_DIR");
-  if (!shared || !fsys::exists(fsys::path(shared) / "tools" / "rcss_probe.py"))
+  const std::string shared = testing::shared_dir();
+  if (shared.empty() || !fsys::exists(fsys::path(shared) / "tools" / "rcss_probe.py"))
     GTEST_SKIP() << "FS_SHARED_DIR with tools/rcss_probe.py not available";
   const fsys::path dir = fsys::temp_directory_path() / ("fs_probe_" + std::to_string(::getpid()));
   fsys::create_directories(dir);

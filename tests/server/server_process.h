@@ -15,6 +15,8 @@
 #include <thread>
 #include <vector>
 
+#include "test_paths.h"
+
 extern char** environ;
 
 namespace fs::server::testing {
@@ -23,8 +25,7 @@ class ServerProcess {
  public:
   /// `args` are fs_server's arguments; stdout and stderr go to `log_path`.
   ServerProcess(const std::vector<std::string>& args, const std::string& log_path) : log_path_(log_path) {
-    const char* bin_dir = std::getenv("FS_BIN_DIR");
-    const std::string exe = std::string(bin_dir ? bin_dir : "bin") + "/fs_server";
+    const std::string exe = bin_dir() + "/fs_server";
     std::vector<std::string> all = {exe};
     all.insert(all.end(), args.begin(), args.end());
     std::vector<char*> argv;

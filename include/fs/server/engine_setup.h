@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "fs/rcss/player_param.h"
 #include "fs/server/server_options.h"
 #include "fs/sim/engine.h"
 
@@ -17,6 +18,9 @@ struct Seeds {
 
 /// Seeds from the options, or from the clock where unset (rcssserver's behaviour).
 Seeds choose_seeds(const ServerOptions& opt);
+
+/// player_param defaults with `random_seed` = the type seed (what `(player_param ...)` reports).
+rcss::PlayerParam player_param(const ServerOptions& opt, const Seeds& seeds);
 
 /// Engine options: the simulator seed, the heterogeneous player types (player_param defaults with the type seed),
 /// and no engine-side automatic kick-off (fs_server implements auto_mode itself).
