@@ -54,14 +54,23 @@ void GameLoop::run_synch() {
     }
     stadium_.send_think();
     const auto deadline = Clock::now() + kThinkTimeout;
+    auto last_activity = Clock::now();
     while (!stadium_.all_done() && !stop_ && stadium_.alive()) {
-      // Drain whatever is ready first (cheap), block only when nothing is pending.
-      if (io_.poll() == 0) {
-        io_.restart();
-        if (Clock::now() >= deadline) break;
-        io_.run_one_until(deadline);
-      }
+      // Drain whatever is ready (cheap). While answers keep coming, spin briefly instead of blocking: with a
+      // burst of 22 (done)s a sleep/wake per datagram costs more than the work (context switches dominated
+      // the profile). After kSpin without a datagram we block, so slow clients get the CPU.
+      const std::size_t n = io_.poll();
       io_.restart();
+      const auto now = Clock::now();
+      if (n > 0) {
+        last_activity = now;
+        continue;
+      }
+      if (now >= deadline) break;
+      if (now - last_activity < kSpin) continue;
+      io_.run_one_until(deadline);
+      io_.restart();
+      last_activity = Clock::now();
     }
     if (stadium_.all_done()) stadium_.cycle_completed();
     else if (!stop_ && stadium_.alive()) stadium_.think_timed_out();

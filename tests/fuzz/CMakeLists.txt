@@ -17,3 +17,13 @@ endfunction()
 
 fs_fuzz(fuzz_sexp)
 fs_fuzz(fuzz_messages)
+
+# fuzz_server (server module): Stadium::on_datagram without sockets; corpus tests/fuzz/server/.
+if(TARGET fs_server_lib AND TARGET fs_sim)
+  target_compile_options(fs_server_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  target_compile_options(fs_sim PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_executable(fuzz_server fuzz_server.cpp)
+  target_link_libraries(fuzz_server PRIVATE fs_server_lib)
+  target_compile_options(fuzz_server PRIVATE ${FS_FUZZ_FLAGS})
+  target_link_options(fuzz_server PRIVATE ${FS_FUZZ_FLAGS})
+endif()
