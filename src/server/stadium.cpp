@@ -16,7 +16,8 @@ namespace fs::server {
 using rcss::Side;
 
 Stadium::Stadium(const ServerOptions& opt, Transport& transport, sim::Engine& engine)
-    : opt_(opt), sp_(opt_.param), transport_(transport), engine_(engine) {
+    : opt_(opt), sp_(opt_.param), transport_(transport), engine_(engine),
+      sensors_(opt.random_seed.value_or(1) ^ 0x5e5e5e5eULL) {
   // Parameter messages: server_param, player_param, then one player_type per engine type (the engine's types
   // are the ones simulated, so the messages are built from them).
   player_param_.player_types = static_cast<int>(engine_.player_types().size());

@@ -206,9 +206,8 @@ void Stadium::on_coach_datagram(int i, std::string_view bytes) {
             },
             [&](const rcss::LookCommand&) { send_to_coach(i, look_message()); },
             [&](const rcss::CoachSayCommand& say) {
-              std::string msg = say.form == rcss::CoachSayCommand::Form::Quoted ? "\"" + say.message + "\""
-                                                                                : say.message;
-              pending_coach_say_[i].push_back(std::move(msg));
+              // Heard by every player in the next cycle (engine audio); clang/freeform lists stay verbatim.
+              engine_.coach_say(i == 0 ? sim::CoachId::OnlineLeft : sim::CoachId::OnlineRight, say.message);
               send_to_coach(i, "(ok say)");
             },
             [&](const rcss::CoachChangePlayerTypeCommand& cpt) {

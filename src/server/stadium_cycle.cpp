@@ -72,16 +72,6 @@ void Stadium::send_sense_body() {
   }
   for (int s = 0; s < 22; ++s)
     if (players_[s].connected) deliver_hear(s);
-  // Online coach messages of the last cycle, to every player (rcssserver sends coach audio to both teams).
-  for (int i = 0; i < 2; ++i) {
-    if (pending_coach_say_[i].empty()) continue;
-    for (const std::string& text : pending_coach_say_[i]) {
-      const std::string msg = "(hear " + std::to_string(engine_.time()) +
-                              (i == 0 ? " online_coach_left " : " online_coach_right ") + text + ")";
-      for (int s = 0; s < 22; ++s) send_to_player(s, msg);
-    }
-    pending_coach_say_[i].clear();
-  }
 }
 
 void Stadium::send_sense_body_to(int s) { send_to_player(s, sense_body_message(s)); }
@@ -92,26 +82,18 @@ void Stadium::deliver_hear(int s) {
   heard_.clear();
   engine_.hear(side, unum_of(s), heard_);
   for (const sim::HeardMessage& m : heard_) {
-    rcss::Hear h;
-    h.time = m.time;
-    if (m.self) {
-      h.sender = rcss::Hear::Sender::Self;
-    } else {
+    if (!m.coach && !m.self) {
+      // (ear ...) filter: complete = with the message text, partial = without it.
       const Side from = m.teammate ? side : (side == Side::Left ? Side::Right : Side::Left);
       const bool complete = from == Side::Left ? p.ear.left_complete : p.ear.right_complete;
       const bool partial = from == Side::Left ? p.ear.left_partial : p.ear.right_partial;
       if (!complete && !partial) continue;
-      h.sender = m.teammate ? rcss::Hear::Sender::Our : rcss::Hear::Sender::Opp;
-      h.dir = std::trunc(m.dir);
-      if (m.teammate) h.unum = m.unum;
-      if (!complete) {
-        send_to_player(s, h.to_string());
-        continue;
-      }
+      rcss::Hear h = sim::Sensors::player_hear(m);
+      if (!complete) h.message.reset();
+      send_to_player(s, h.to_string());
+      continue;
     }
-    h.message = m.text;
-    h.form = rcss::Hear::Form::Quoted;
-    send_to_player(s, h.to_string());
+    send_to_player(s, sim::Sensors::player_hear(m).to_string());
   }
 }
 

@@ -24,7 +24,9 @@
 #include "fs/server/handshake.h"
 #include "fs/server/server_options.h"
 #include "fs/server/transport.h"
+#include "fs/rcss/see.h"
 #include "fs/sim/engine.h"
+#include "fs/sim/sensors.h"
 
 namespace fs::server {
 
@@ -191,7 +193,6 @@ class Stadium {
   std::vector<MonitorClient> monitors_;
   std::unordered_map<Endpoint, ClientRef, EndpointHash> by_peer_;      // datagrams on the listening ports
   std::unordered_map<SocketId, ClientRef> by_socket_;                  // datagrams on client sockets
-  std::array<std::vector<std::string>, 2> pending_coach_say_;          // delivered with the next sense_body
 
   int connect_wait_ = 0, kick_off_wait_ = 0, game_over_wait_ = 0;
   int missed_in_a_row_ = 0;
@@ -204,6 +205,9 @@ class Stadium {
   std::string out_buffer_;                      // reused for NUL-terminated sends
   std::string show_buffer_;                     // reused (show ...) line for monitors
   std::vector<sim::HeardMessage> heard_;        // reused per player per cycle
+  mutable sim::Sensors sensors_;                // the engine's sensor model (own RNG)
+  rcss::See see_;                               // reused see message
+  std::string see_text_;                        // ... and its text
   std::function<void(const std::string&)> out_;
 };
 
