@@ -271,6 +271,10 @@ void Stadium::disconnect_player(int s) {
 }
 
 void Stadium::init_monitor(const MonitorInitRequest& req, const Endpoint& from) {
+  // rcssserver has no limit by default (max_monitors -1); a cap keeps a (dispinit) flood from using up sockets.
+  int open_monitors = 0;
+  for (const MonitorClient& m : monitors_) open_monitors += m.socket >= 0 ? 1 : 0;
+  if (open_monitors >= kMaxMonitors) return reply_error(kPlayerSocket, from, "no_more_monitor");
   const std::optional<SocketId> socket = transport_.open_socket();
   if (!socket) return reply_error(kPlayerSocket, from, "connection_failed");
   const int index = static_cast<int>(monitors_.size());

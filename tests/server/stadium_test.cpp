@@ -312,6 +312,21 @@ TEST_F(StadiumFixture, GarbageNeverCrashesAndKeepsTheServerServing) {
   EXPECT_EQ(first(1), "(score 0 0 0)");
 }
 
+TEST_F(StadiumFixture, MonitorsGetParametersAndShowsAndAreCapped) {
+  send(1, "(dispinit version 5)");
+  auto r = net.take(client(1));
+  ASSERT_EQ(r.size(), 1u + 1u + 18u);
+  EXPECT_EQ(r[0].rfind("(server_param ", 0), 0u);
+  init(2, "TestTeam");
+  engine.kick_off();
+  stadium.simulation_step();
+  auto shows = net.take(client(1));
+  ASSERT_EQ(shows.size(), 1u);
+  EXPECT_EQ(shows[0].rfind("(show 1 ((b) 0 0 0 0) ((l 1)", 0), 0u) << shows[0];
+  for (int i = 0; i < Stadium::kMaxMonitors + 3; ++i) send(100 + i, "(dispinit)");
+  EXPECT_EQ(first(100 + Stadium::kMaxMonitors + 2), "(error no_more_monitor)");
+}
+
 TEST_F(StadiumFixture, SocketShortageIsConnectionFailed) {
   net.refuse_sockets = true;
   send(1, "(init TestTeam (version 19))");

@@ -82,6 +82,9 @@ struct StadiumStats {
 
 class Stadium {
  public:
+  /// Monitors served at once (further `(dispinit)`s get `(error no_more_monitor)`).
+  static constexpr int kMaxMonitors = 16;
+
   /// `opt.param` must be valid (ServerOptions::validate()). `engine` is driven only through this object.
   Stadium(const ServerOptions& opt, Transport& transport, sim::Engine& engine);
   ~Stadium();
