@@ -1,5 +1,6 @@
 fs_gtest(server_options_test SOURCES server_options_test.cpp DEPS fs_server_lib)
 fs_gtest(server_handshake_test SOURCES handshake_test.cpp DEPS fs_server_lib)
+fs_gtest(server_log_names_test SOURCES log_names_test.cpp DEPS fs_server_lib)
 if(TARGET fs_sim)
   fs_gtest(server_stadium_test SOURCES stadium_test.cpp DEPS fs_server_lib)
 endif()
