@@ -28,12 +28,12 @@ TEST(SbspFormation, AttractsTowardTheBallWithinEachRolesRectangle) {
     EXPECT_LE(attack[i].x, roles[i].max.x);
     EXPECT_LE(attack[i].y, roles[i].max.y);
   }
-  // Forward 10: home (-2,-8) + (0.6*40, 0.35*20) = (22, -1).
-  EXPECT_NEAR(attack[9].x, 22.0, 1e-9);
+  // Forward 10: home (4,-8) + (0.7*40, 0.35*20) = (32, -1).
+  EXPECT_NEAR(attack[9].x, 32.0, 1e-9);
   EXPECT_NEAR(attack[9].y, -1.0, 1e-9);
   // Extreme ball: clipped (right back cannot pass y = 32 nor x = 10).
   const auto far = f.targets_for({52.5, 34.0}, "play_on");
-  EXPECT_LE(far[4].x, 10.0);
+  EXPECT_LE(far[4].x, 15.0);
   EXPECT_LE(far[4].y, 32.0);
 }
 

@@ -17,7 +17,7 @@ struct PassCandidate {
 };
 
 struct BallHandlerOptions {
-  double shoot_dist = 22.0;       ///< shoot when the goal centre is closer than this (m)
+  double shoot_dist = 30.0;       ///< shoot when the goal centre is closer than this (m)
   double pass_min_dist = 4.0;     ///< m
   double pass_max_dist = 32.0;    ///< m
   double pass_end_speed = 0.9;    ///< ball speed at the receiver (m/cycle)

@@ -43,8 +43,10 @@ struct RoleSpec {
   Vector2D min, max;   ///< SBSP: rectangle the target is clipped to
 };
 
-/// The built-in 4-4-2 (unum 1 goalie, 2-5 defenders, 6-9 midfielders, 10-11 forwards).
+/// The built-in SBSP 4-4-2 (unum 1 goalie, 2-5 defenders, 6-9 midfielders, 10-11 forwards).
 const std::array<RoleSpec, 11>& default_roles();
+/// The static formation's fixed positions (a 4-4-2 over the whole pitch, own frame).
+const std::array<Vector2D, 11>& static_positions();
 
 class StaticFormation final : public Formation {
  public:
