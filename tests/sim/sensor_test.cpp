@@ -122,6 +122,21 @@ TEST(SimSensor, CloseObjectsBehindAreUpperCase) {
   EXPECT_NE(see.to_string().find("((G) 2.5 180)"), std::string::npos) << see.to_string();
 }
 
+TEST(SimSensor, LowQualityWithoutSynchSeeGivesDirectionsOnly) {
+  Engine e(quiet());
+  ASSERT_TRUE(e.add_player(Side::Left).ok());
+  ASSERT_TRUE(e.set_synch_see(Side::Left, 1, false).ok());
+  ASSERT_EQ(e.queue(Side::Left, 1, cmd::Move{-10, 0}), CommandResult::Executed);
+  EXPECT_EQ(e.queue(Side::Left, 1, cmd::ChangeView{ViewWidth::Normal, ViewQuality::Low}), CommandResult::Executed);
+  EXPECT_EQ(Sensors::see_interval_ms(*e.find_player(Side::Left, 1), e.server_param()), 75);
+  Sensors s;
+  rcss::See see;
+  s.see(e, Side::Left, 1, see);
+  const std::string t = see.to_string();
+  EXPECT_EQ(t.rfind("(see 0 ((f c) 0) ((f r t) -29) ((f r b) 29)", 0), 0u) << t;  // 90 deg cone, no distances
+  for (const rcss::SeenObject& o : see.objects) EXPECT_FALSE(o.dist.has_value());
+}
+
 TEST(SimSensor, UnumIsDroppedBeyondFortyMetres) {
   Engine e(quiet());
   e.set_team_name(Side::Left, "A");
@@ -243,6 +258,25 @@ TEST(SimSensor, HearDeliversSaysNextCycleWithinFiftyMetresOnePerTeam) {
   e.hear(Side::Right, 1, heard);
   EXPECT_TRUE(heard.empty());  // out of audio_cut_dist
   EXPECT_EQ(Sensors::referee_hear(RefereeMessage{0, "kick_off_l"}).to_string(), "(hear 0 referee kick_off_l)");
+}
+
+TEST(SimSensor, CoachMessagesReachEveryPlayerAndTheCoachHearsSays) {
+  Engine e(quiet());
+  e.set_team_name(Side::Left, "TestTeam");
+  ASSERT_TRUE(e.add_player(Side::Left, true).ok());
+  ASSERT_TRUE(e.add_player(Side::Right).ok());
+  e.kick_off();
+  e.coach_say(CoachId::OnlineLeft, "(freeform \"go\")");
+  e.queue(Side::Left, 1, cmd::Say{"hi_from_1"});
+  ASSERT_EQ(e.says_this_cycle().size(), 1u);
+  EXPECT_EQ(Sensors::coach_hear(e, e.says_this_cycle()[0]).to_string(),
+            "(hear 0 (p \"TestTeam\" 1 goalie) \"hi_from_1\")");  // capture section 9
+  e.step();
+  std::vector<HeardMessage> heard;
+  e.hear(Side::Right, 1, heard);
+  ASSERT_EQ(heard.size(), 2u);  // the coach and the opponent 6 m away
+  EXPECT_EQ(Sensors::player_hear(heard[0]).to_string(), "(hear 1 online_coach_left (freeform \"go\"))");
+  EXPECT_EQ(Sensors::player_hear(heard[1]).to_string(), "(hear 1 180 opp \"hi_from_1\")");
 }
 
 }  // namespace
