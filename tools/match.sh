@@ -43,12 +43,12 @@ server_pid=$!
 pids+=("$server_pid")
 sleep 0.3
 
-setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_l" --formation "$left" --seed "$seed" \
-  --log-dir "$out/left" >"$out/left.log" 2>&1 &
+setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_l" --formation "$left" \
+  --log-dir "$out/left" --trace-dir "$out/left" -- --seed "$seed" >"$out/left.log" 2>&1 &
 pids+=($!)
 sleep 0.5
-setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_r" --formation "$right" --seed $((seed + 100)) \
-  --log-dir "$out/right" >"$out/right.log" 2>&1 &
+setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_r" --formation "$right" \
+  --log-dir "$out/right" --trace-dir "$out/right" -- --seed $((seed + 100)) >"$out/right.log" 2>&1 &
 pids+=($!)
 
 status=0
