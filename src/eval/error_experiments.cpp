@@ -123,7 +123,10 @@ Result<ExperimentReport> run_hidden(const EvalOptions& o, const ExperimentData& 
         "Averaged over " + std::to_string(o.seeds) + " seeds (+- = sd over seeds).\n";
   r.markdown = md;
   for (size_t i = 0; i < xs.size(); ++i) {
-    check(r, mean[i] > 0 && mean[i] < 5.0, "mean error at " + std::to_string(int(xs[i])) + " hidden out of (0, 5) m");
+    // One or two units cannot fit a formation (errors of metres); from 4 on the error must be small.
+    const double limit = xs[i] >= 4 ? 5.0 : 20.0;
+    check(r, mean[i] > 0 && mean[i] < limit,
+          "mean error at " + std::to_string(int(xs[i])) + " hidden out of (0, " + fmt("%.0f", limit) + ") m");
     check(r, max[i] >= mean[i], "max error below mean at " + std::to_string(int(xs[i])) + " hidden");
   }
   const auto at = [&](int h) {

@@ -40,6 +40,9 @@ Result<std::vector<ExperimentReport>> run_experiments(const std::string& name, c
   const auto& names = experiment_names();
   if (name != "all" && std::find(names.begin(), names.end(), name) == names.end())
     return Error{"unknown experiment '" + name + "' (known: all, fig7, hidden, samples, noise, smooth, update, observe, quality)"};
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) return Error{o.out_dir + ": cannot create the output directory: " + ec.message()};
   auto d = load_experiment_data(o.data, o.seed);
   if (!d) return d.error();
   if (o.progress)

@@ -182,7 +182,7 @@ Result<ExperimentReport> run_smooth(const EvalOptions& o, const ExperimentData& 
   const double noises[] = {0.0, 0.15};
   const double paper[2][4] = {{12.62, 25.37, 0.64, 0.53}, {19.9, 30.0, 0.63, 0.51}};
   CsvTable csv{{"ball_noise_sd_m", "angle_change_mean_deg", "angle_change_sd_deg", "distance_mean_m", "distance_sd_m",
-                "moves_counted"},
+                "moves_counted", "angle_change_mean_deg_moves_over_0.1m", "angle_change_sd_deg_moves_over_0.1m"},
                {}};
   std::string md = "### Fig. 10 - smoothness (`smooth.csv`, `smooth.png`)\n\n" + std::to_string(runs) +
                    " runs of 50 cycles: random ball start (|x| <= 45, |y| <= 28), random direction, speed 1-2.7 "
@@ -196,7 +196,7 @@ Result<ExperimentReport> run_smooth(const EvalOptions& o, const ExperimentData& 
   for (int k = 0; k < 2; ++k) {
     std::mt19937_64 rng(o.seed * 1000 + 7);  // same runs with and without noise
     std::uniform_real_distribution<double> ux(-45, 45), uy(-28, 28), udir(-180, 180), uspeed(1.0, 2.7);
-    std::vector<double> angles, dists;
+    std::vector<double> angles, dists, angles_big, unused;
     for (int run = 0; run < runs; ++run) {
       const Vector2D ball0{ux(rng), uy(rng)};
       const Vector2D vel0 = Vector2D::polar(uspeed(rng), udir(rng));
@@ -207,14 +207,16 @@ Result<ExperimentReport> run_smooth(const EvalOptions& o, const ExperimentData& 
         std::vector<Vector2D> path;
         for (const auto& p : tr.agents) path.push_back(p[u - 1]);
         movement_stats(path, 0.01, angles, dists);
+        movement_stats(path, 0.1, angles_big, unused);
       }
     }
-    const auto a = mean_std(angles), dm = mean_std(dists);
+    const auto a = mean_std(angles), dm = mean_std(dists), ab = mean_std(angles_big);
     angle_stats.push_back(a);
     say(o, "smooth noise " + f2(noises[k]) + ": angle change " + f2(a.mean) + " +- " + f2(a.std) + " deg, distance " +
                f2(dm.mean) + " m");
-    csv.rows.push_back({noises[k], a.mean, a.std, dm.mean, dm.std, double(a.n)});
-    md += "| " + f2(noises[k]) + " | " + f2(a.mean) + " / " + f2(a.std) + " | " + f2(dm.mean) + " / " + f2(dm.std) +
+    csv.rows.push_back({noises[k], a.mean, a.std, dm.mean, dm.std, double(a.n), ab.mean, ab.std});
+    md += "| " + f2(noises[k]) + " | " + f2(a.mean) + " / " + f2(a.std) + " (moves > 0.1 m: " + f2(ab.mean) + " / " +
+          f2(ab.std) + ") | " + f2(dm.mean) + " / " + f2(dm.std) +
           " | " + f2(paper[k][0]) + " / " + f2(paper[k][1]) + " | " + f2(paper[k][2]) + " / " + f2(paper[k][3]) + " |\n";
     std::vector<double> xs, ys;
     for (int b = 0; b < 18; ++b) {
