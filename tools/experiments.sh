@@ -15,7 +15,8 @@ if [[ ! -x $exe ]]; then
 fi
 cd "$root"
 start=$(date +%s)
-"$exe" all --out "$out" --check "$@" || rc=$?
+# SKIP_RUN=1: only reassemble README.md from the files of an earlier run (e.g. after `fs_eval hidden`).
+if [[ ${SKIP_RUN:-0} != 1 ]]; then "$exe" all --out "$out" --check "$@" || rc=$?; fi
 rc=${rc:-0}
 secs=$(( $(date +%s) - start ))
 tmp=$(mktemp "$out/README.md.XXXXXX")
@@ -31,7 +32,10 @@ tmp=$(mktemp "$out/README.md.XXXXXX")
   else
     echo "All sanity checks passed (\`checks.txt\` is empty)."; echo
   fi
-  cat "$out/summary.md"
+  head -n 2 "$out/summary.md"
+  for n in fig7 hidden samples noise smooth update observe quality; do
+    [[ -f $out/$n.md ]] && { cat "$out/$n.md"; echo; }
+  done
   if [[ -f $out/discussion.md ]]; then echo; cat "$out/discussion.md"; fi
 } > "$tmp"
 mv "$tmp" "$out/README.md"

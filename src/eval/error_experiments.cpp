@@ -41,9 +41,12 @@ Result<ErrorStats> train_and_test(const Scheme& scheme, const SnapshotTable& tra
 
 Status save_plot(const std::string& path, const std::string& title, const std::string& xl, const std::vector<double>& xs,
                  const std::vector<std::pair<std::string, std::pair<std::vector<double>, std::vector<double>>>>& series) {
-  viz::LinePlot plot(viz::LinePlotOptions{.title = title, .x_label = xl, .y_label = "test error [m]"});
+  // Log scale: the errors span 0.1 to 10 m.
+  viz::LinePlot plot(viz::LinePlotOptions{.title = title, .x_label = xl, .y_label = "test error [m], log", .log_y = true});
   for (const auto& [name, ys] : series) {
-    auto st = plot.add_series(name, xs, ys.first, ys.second);
+    std::vector<double> err = ys.second;
+    for (size_t i = 0; i < err.size(); ++i) err[i] = std::min(err[i], 0.9 * ys.first[i]);  // bars stay above 0
+    auto st = plot.add_series(name, xs, ys.first, err);
     if (!st) return st;
   }
   return plot.save_png(path);
@@ -105,7 +108,7 @@ Result<ExperimentReport> run_hidden(const EvalOptions& o, const ExperimentData& 
   });
   if (!failed) return failed.error();
   if (auto st = write_csv(path_in(o, "hidden.csv"), csv); !st) return st.error();
-  if (auto st = save_plot(path_in(o, "hidden.png"), "Fig. 8: hidden units vs test error (ball input, early stopping)",
+  if (auto st = save_plot(path_in(o, "hidden.png"), "Fig. 8: hidden units vs test error",
                           "hidden units", xs, {{"mean error", {mean, mean_sd}}, {"max error", {max, max_sd}}});
       !st)
     return st.error();
@@ -170,7 +173,7 @@ Result<ExperimentReport> run_samples(const EvalOptions& o, const ExperimentData&
   if (!failed) return failed.error();
   if (auto st = write_csv(path_in(o, "samples.csv"), csv); !st) return st.error();
   if (auto st = save_plot(path_in(o, "samples.png"),
-                          "Fig. 9: training samples vs test error (" + std::to_string(o.hidden) + " hidden)",
+                          "Fig. 9: training samples vs test error",
                           "training samples", xs, {{"mean error", {mean, mean_sd}}, {"max error", {max, max_sd}}});
       !st)
     return st.error();
