@@ -7,7 +7,8 @@ fs_library(fs_agent SOURCES
   formation.cpp
   learned_formation.cpp
   sbsp_dump.cpp
+  context_source.cpp
   decision.cpp
   player_agent.cpp
   udp_transport.cpp
-  DEPS fs_world)
+  DEPS fs_world fs_learn fs_context)

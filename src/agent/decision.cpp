@@ -38,8 +38,8 @@ std::string TraceRow::to_csv() const {
   return s;
 }
 
-Decision::Decision(std::unique_ptr<Formation> formation, DecisionOptions options)
-    : formation_(std::move(formation)), options_(options) {}
+Decision::Decision(std::unique_ptr<Formation> formation, DecisionOptions options, ContextSource contexts)
+    : formation_(std::move(formation)), options_(options), contexts_(std::move(contexts)) {}
 
 bool Decision::our_kickoff_expected(const world::WorldModel& wm) const {
   const auto& gm = wm.gameMode();
@@ -90,8 +90,8 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
     last_mode_type_ = gm.type;
     mode_start_cycle_ = wm.cycle();
   }
-  const std::string context = Formation::context_of(wm);
-  const Targets targets = formation_->targets(wm);
+  const std::string context = contexts_.update(wm);
+  const Targets targets = formation_->targets_for(Formation::ball_or_centre(wm), context);
   Vector2D target = constrain_target(targets[static_cast<std::size_t>(std::clamp(wm.unum(), 1, 11) - 1)],
                                      wm.offsideLineX());
   if (wm.their_set_play() && wm.ball().pos && target.dist(*wm.ball().pos) < 9.5) {

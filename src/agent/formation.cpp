@@ -71,8 +71,15 @@ Result<std::unique_ptr<Formation>> make_formation(std::string_view kind, const s
   if (kind == "static") return std::unique_ptr<Formation>(std::make_unique<StaticFormation>());
   if (kind == "sbsp") return std::unique_ptr<Formation>(std::make_unique<SbspFormation>());
   if (kind == "learned") {
-    auto learned = LearnedFormation::load(dir);
-    if (learned) return std::unique_ptr<Formation>(std::move(*learned));
+    std::vector<std::string> loaded;
+    auto learned = LearnedFormation::load(dir, &loaded);
+    if (learned) {
+      if (note) {
+        *note = "learned formation: models for";
+        for (const auto& c : loaded) *note += " " + c;
+      }
+      return std::unique_ptr<Formation>(std::move(*learned));
+    }
     if (note) *note = "learned formation unavailable (" + learned.error().message + "), using static";
     return std::unique_ptr<Formation>(std::make_unique<StaticFormation>());
   }

@@ -20,12 +20,13 @@ std::string AgentOptions::validate() const {
 }
 
 PlayerAgent::PlayerAgent(AgentOptions options, Transport& transport, Clock& clock,
-                         std::unique_ptr<Formation> formation, LogFn log, std::ostream* trace)
+                         std::unique_ptr<Formation> formation, LogFn log, std::ostream* trace,
+                         ContextSource contexts)
     : options_(std::move(options)),
       transport_(transport),
       clock_(clock),
       wm_(world::WorldModelOptions{options_.ignore_fullstate}),
-      decision_(std::move(formation)),
+      decision_(std::move(formation), DecisionOptions{}, std::move(contexts)),
       log_(std::move(log)),
       trace_(trace) {
   if (trace_) *trace_ << TraceRow::header() << "\n";

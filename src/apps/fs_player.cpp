@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   std::string formation_kind = "static";
   std::string formations_dir;
   std::uint64_t seed = 1;
-  std::string log_file, trace_file;
+  std::string log_file, trace_file, contexts_file;
   int dump_sbsp = -1;
   app.add_option("-h,--host", host, "Server host")->capture_default_str();
   app.add_option("-p,--port", port, "Server player port")->capture_default_str();
@@ -33,6 +34,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"learned", "static", "sbsp"}));
   app.add_option("--formations", formations_dir, "Directory with the learned formation models (--formation learned)");
+  app.add_option("--contexts", contexts_file,
+                 "Context model (fs_context JSON); default DIR/contexts.json of --formations if present, else "
+                 "a built-in play-mode mapping");
   app.add_option("--seed", seed, "Random seed (used by --dump-sbsp)")->capture_default_str();
   app.add_option("--log", log_file, "Write a log to FILE");
   app.add_option("--trace", trace_file,
@@ -81,6 +85,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fs_player: %s\n", note.c_str());
     if (logger) logger->warn("{}", note);
   }
+  fs::agent::ContextSource contexts;
+  if (contexts_file.empty() && !formations_dir.empty() &&
+      std::filesystem::exists(std::filesystem::path(formations_dir) / "contexts.json"))
+    contexts_file = (std::filesystem::path(formations_dir) / "contexts.json").string();
+  if (!contexts_file.empty()) {
+    auto loaded = fs::agent::ContextSource::load(contexts_file);
+    if (!loaded) {
+      std::fprintf(stderr, "fs_player: %s\n", loaded.error().to_string().c_str());
+      return 1;
+    }
+    contexts = std::move(*loaded);
+  }
   try {
     fs::agent::UdpTransport transport(host, port);
     fs::agent::SteadyClock clock;
@@ -89,7 +105,7 @@ int main(int argc, char** argv) {
         [&](std::string_view s) {
           if (logger) logger->info("{}", s);
         },
-        trace_file.empty() ? nullptr : &trace);
+        trace_file.empty() ? nullptr : &trace, std::move(contexts));
     const auto result = agent.run();
     if (logger) logger->info("exit {}: {}", result.code, result.reason);
     if (result.code != 0) std::fprintf(stderr, "fs_player %s: %s\n", opt.team.c_str(), result.reason.c_str());

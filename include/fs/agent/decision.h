@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fs/agent/body_command.h"
+#include "fs/agent/context_source.h"
 #include "fs/agent/formation.h"
 #include "fs/world/world_model.h"
 
@@ -45,7 +46,8 @@ const char* to_string(Intent i);
 
 class Decision {
  public:
-  Decision(std::unique_ptr<Formation> formation, DecisionOptions options = {});
+  /// `contexts`: the context source (built-in play-mode mapping by default).
+  Decision(std::unique_ptr<Formation> formation, DecisionOptions options = {}, ContextSource contexts = {});
 
   /// Commands for this cycle. Call once per cycle after the world model was updated.
   CycleCommands decide(const world::WorldModel& wm);
@@ -66,6 +68,7 @@ class Decision {
 
   std::unique_ptr<Formation> formation_;
   DecisionOptions options_;
+  ContextSource contexts_;
   TraceRow trace_;
   Intent intent_ = Intent::None;
   world::GameType last_mode_type_ = world::GameType::BeforeKickOff;

@@ -68,9 +68,9 @@ class SbspFormation final : public Formation {
 /// opponent half x <= offside_line - 0.5.
 Vector2D constrain_target(Vector2D target, double offside_line_x);
 
-/// `static` | `sbsp` | `learned` (with `formations_dir`). Learned falls back to static (with a message in the
-/// error text of `fallback_note`) when fs_learn is not available or the directory cannot be loaded.
+/// `static` | `sbsp` | `learned` (with `formations_dir`). Learned falls back to the static formation when the
+/// directory cannot be loaded; `note` then says why (and on success lists the contexts that have a model).
 Result<std::unique_ptr<Formation>> make_formation(std::string_view kind, const std::string& formations_dir,
-                                                  std::string* fallback_note = nullptr);
+                                                  std::string* note = nullptr);
 
 }  // namespace fs::agent

@@ -46,7 +46,7 @@ class PlayerAgent {
   using LogFn = std::function<void(std::string_view)>;
 
   PlayerAgent(AgentOptions options, Transport& transport, Clock& clock, std::unique_ptr<Formation> formation,
-              LogFn log = {}, std::ostream* trace = nullptr);
+              LogFn log = {}, std::ostream* trace = nullptr, ContextSource contexts = {});
 
   /// Runs until time_over plus a short grace period, refusal, or the server disappears.
   AgentExit run();
