@@ -165,6 +165,13 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
     return BodyCommand::catch_ball(normalize_deg((ball - *self.pos).dir_deg() - self.body));
   }
 
+  // After our set-play kick the kicker must not touch the ball before somebody else did (free_kick_fault):
+  // the cooldown ends when another player was seen at the ball, at the latest after kicker_cooldown cycles.
+  if (wm.cycle() < cooldown_until_) {
+    auto at_ball = [&](const world::PlayerObject& p) { return p.known(1) && p.pos->dist(ball) < 1.2; };
+    for (int u = 1; u <= 11; ++u)
+      if ((u != wm.unum() && at_ball(wm.teammates()[u])) || at_ball(wm.opponents()[u])) cooldown_until_ = -1;
+  }
   const bool cooling = wm.cycle() < cooldown_until_;
   if (wm.kickable() && !cooling) {
     if (play_on) {

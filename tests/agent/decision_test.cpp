@@ -77,7 +77,7 @@ TEST(Decision, SetPlayKickerWaitsThenKicksAndDoesNotTouchAgain) {
   auto wm = world_of(world::SideId::Left, 8, rcss::PlayMode::KickIn_Left, ball, ps);
   ASSERT_TRUE(wm.kickable());
   int kicks = 0, first_kick = -1;
-  for (int cycle = 0; cycle < 40; ++cycle) {
+  for (int cycle = 0; cycle < 100; ++cycle) {
     const CycleCommands c = d.decide(wm);
     if (c.body.kind == BodyCommand::Kind::Kick) {
       ++kicks;
@@ -91,7 +91,7 @@ TEST(Decision, SetPlayKickerWaitsThenKicksAndDoesNotTouchAgain) {
     fs.players = ps;
     wm.update_fullstate(fs);
   }
-  EXPECT_EQ(kicks, 2);   // once, then again only after the cooldown
+  EXPECT_EQ(kicks, 2);   // once, then again only after the cooldown (nobody else came to the ball)
   EXPECT_GE(first_kick, 10);
 }
 

@@ -34,7 +34,8 @@ struct TraceRow {
 struct DecisionOptions {
   int set_play_wait = 12;        ///< cycles the set-play kicker waits for teammates before kicking
   int set_play_max_wait = 45;    ///< kick at the latest this long after the mode started (< drop_ball_time 100)
-  int kicker_cooldown = 20;      ///< after a set-play kick, do not touch the ball again for this long (cycles)
+  int kicker_cooldown = 80;      ///< after a set-play kick, leave the ball to others until one of them was at
+                                 ///< the ball, at most this long (cycles)
   double positioning_power = 80.0;  ///< dash power when moving to a formation target
   double tired_stamina = 3200.0;    ///< below this stamina, positioning dashes are weak
   double tired_power = 35.0;
