@@ -89,6 +89,8 @@ BodyCommand handle_ball(const world::WorldModel& wm, bool set_play, const BallHa
   const Vector2D self = wm.self().pos.value_or(Vector2D{});
   const Vector2D goal{52.5, 0.0};
   const double pressure = nearest_opponent_dist(wm, self);
+  // Set plays: exactly one kick, since any second touch by the kicker is a free_kick_fault.
+  const double min_fraction = set_play ? 0.0 : 0.85;
 
   if (!set_play && self.dist(goal) < opt.shoot_dist)
     return kick_to_point(wm, shoot_target(wm), wm.server_param().ball_speed_max).command;
@@ -96,12 +98,12 @@ BodyCommand handle_ball(const world::WorldModel& wm, bool set_play, const BallHa
   if (auto pass = best_pass(wm, opt, set_play || pressure < opt.pressure_dist)) {
     // Pass when under pressure, on set plays, or when it gains ground.
     if (set_play || pressure < opt.pressure_dist || pass->target.x > self.x + 6.0)
-      return kick_to_point(wm, pass->target, opt.pass_end_speed).command;
+      return kick_to_point(wm, pass->target, opt.pass_end_speed, min_fraction).command;
   }
   if (set_play || pressure < 1.5 || self.x < -36.0) {
     // Clear: long ball upfield toward the wing away from the centre of our goal.
     const Vector2D clear{std::min(self.x + 35.0, 45.0), self.y >= 0 ? 20.0 : -20.0};
-    return kick_to_point(wm, clear, 1.2).command;
+    return kick_to_point(wm, clear, 1.2, min_fraction).command;
   }
   // Dribble toward the goal; bend away from the nearest opponent in front.
   Vector2D dir = (goal - self).with_length(1.0);

@@ -51,14 +51,14 @@ KickPlan plan_kick(const rcss::ServerParam& sp, const world::PlayerTypeParams& t
   return plan;
 }
 
-KickPlan kick_to_point(const world::WorldModel& wm, Vector2D target, double end_speed) {
+KickPlan kick_to_point(const world::WorldModel& wm, Vector2D target, double end_speed, double min_fraction) {
   const auto& self = wm.self();
   const Vector2D self_pos = self.pos.value_or(Vector2D{});
   const Vector2D ball_pos = wm.ball().pos.value_or(self_pos);
   const Vector2D to = target - ball_pos;
   const double speed = first_speed_for(wm.server_param(), to.length(), end_speed);
   return plan_kick(wm.server_param(), wm.self_type(), ball_pos - self_pos, wm.ball().vel, self.vel, self.body,
-                   to.with_length(speed));
+                   to.with_length(speed), min_fraction);
 }
 
 }  // namespace fs::agent

@@ -31,7 +31,8 @@ KickPlan plan_kick(const rcss::ServerParam& sp, const world::PlayerTypeParams& t
                    Vector2D ball_vel, Vector2D self_vel, double body, Vector2D target_vel,
                    double min_fraction = 0.85);
 
-/// Kick the ball so that it reaches `target` (own frame) moving at `end_speed` (m/cycle).
-KickPlan kick_to_point(const world::WorldModel& wm, Vector2D target, double end_speed);
+/// Kick the ball so that it reaches `target` (own frame) moving at `end_speed` (m/cycle). `min_fraction` as in
+/// plan_kick; 0 forces a single kick (set plays: a preparing touch would be the restart kick itself).
+KickPlan kick_to_point(const world::WorldModel& wm, Vector2D target, double end_speed, double min_fraction = 0.85);
 
 }  // namespace fs::agent
