@@ -1,5 +1,8 @@
 #include "fs/agent/player_agent.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <ostream>
 #include <type_traits>
 
@@ -76,6 +79,25 @@ void PlayerAgent::handle(std::string_view datagram) {
           wm_.update_see(world::to_percept(m));
           see_this_cycle_ = true;
         } else if constexpr (std::is_same_v<T, rcss::FullState>) {
+          if (options_.ignore_fullstate && wm_.self().pos && wm_.self().pos_count <= 1) {
+            // Measure the see-based estimate against the truth the server sent anyway.
+            for (const auto& p : m.players) {
+              if (world::to_side(p.side) != wm_.side() || p.unum != wm_.unum()) continue;
+              const double err = wm_.self().pos->dist(wm_.to_own({p.x, p.y}));
+              const double derr = std::abs(normalize_deg(wm_.self().body - wm_.dir_to_own(p.body)));
+              ++loc_stats_.samples;
+              loc_stats_.sum_error += err;
+              loc_stats_.max_error = std::max(loc_stats_.max_error, err);
+              loc_stats_.max_dir_error = std::max(loc_stats_.max_dir_error, derr);
+              if (err > 5.0) {
+                char buf[200];
+                std::snprintf(buf, sizeof buf, "localisation off by %.1f m at T=%d: estimate (%.1f, %.1f) age %d, truth (%.1f, %.1f), mode %s",
+                              err, m.time, wm_.self().pos->x, wm_.self().pos->y, wm_.self().pos_count,
+                              wm_.to_own({p.x, p.y}).x, wm_.to_own({p.x, p.y}).y, m.play_mode.c_str());
+                log(buf);
+              }
+            }
+          }
           wm_.update_fullstate(world::to_percept(m));
         } else if constexpr (std::is_same_v<T, rcss::Hear>) {
           if (m.sender == rcss::Hear::Sender::Referee && m.message) {
@@ -173,7 +195,16 @@ AgentExit PlayerAgent::run() {
     if (time_over_) {
       if (time_over_at < 0) time_over_at = now;
       // Keep answering (think) for a moment so a synch-mode server can finish its game_over_wait.
-      if (now - time_over_at > 1000) return {0, "game over (time_over)", acted_};
+      if (now - time_over_at > 1000) {
+        if (loc_stats_.samples > 0) {
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "localisation vs fullstate: %d samples, mean %.3f m, max %.3f m, max body %.2f deg",
+                        loc_stats_.samples, loc_stats_.sum_error / loc_stats_.samples, loc_stats_.max_error,
+                        loc_stats_.max_dir_error);
+          log(buf);
+        }
+        return {0, "game over (time_over)", acted_};
+      }
     }
     const std::int64_t silent = now - last_recv;
     if (silent > options_.server_timeout_ms)

@@ -57,6 +57,15 @@ class PlayerAgent {
   int acted_cycles() const { return acted_; }
   int errors_received() const { return errors_; }
   int malformed_received() const { return malformed_; }
+  /// With `ignore_fullstate` and a server sending fullstate anyway: the see-based self position compared with
+  /// the fullstate truth each cycle (the agent's measured localisation error).
+  struct LocalizationStats {
+    int samples = 0;
+    double sum_error = 0.0;   ///< m
+    double max_error = 0.0;   ///< m
+    double max_dir_error = 0.0;  ///< deg (body direction)
+  };
+  const LocalizationStats& localization_stats() const { return loc_stats_; }
 
  private:
   AgentExit connect();
@@ -84,6 +93,7 @@ class PlayerAgent {
   int errors_ = 0;
   int malformed_ = 0;
   bool time_over_ = false;
+  LocalizationStats loc_stats_;
   bool bye_ = false;
 };
 
