@@ -3,41 +3,47 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
+
+#include "fs/rcss/player_command.h"
 
 namespace fs::agent {
 
 namespace {
 
-// Six significant digits are more than the server resolves (it rounds dash dirs to 1 deg, positions to mm).
-std::string num(double v) {
-  if (!std::isfinite(v)) v = 0.0;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+// The typed fs_rcss command for a body command (values clamped to the server's ranges first).
+std::optional<rcss::PlayerCommand> to_rcss(const BodyCommand& c) {
+  using K = BodyCommand::Kind;
+  auto fin = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  switch (c.kind) {
+    case K::None: return std::nullopt;
+    case K::Turn: return rcss::TurnCommand{std::clamp(fin(c.a), -180.0, 180.0)};
+    case K::Dash: return rcss::DashCommand{std::clamp(fin(c.a), 0.0, 100.0), normalize_deg(fin(c.b))};
+    case K::Kick: return rcss::KickCommand{std::clamp(fin(c.a), 0.0, 100.0), normalize_deg(fin(c.b))};
+    case K::Move: return rcss::MoveCommand{fin(c.a), fin(c.b)};
+    case K::Catch: return rcss::CatchCommand{std::clamp(normalize_deg(fin(c.a)), -90.0, 90.0)};
+    case K::Tackle: return rcss::TackleCommand{normalize_deg(fin(c.a)), std::nullopt};
+  }
+  return std::nullopt;
 }
 
 }  // namespace
 
 std::string BodyCommand::to_string() const {
-  switch (kind) {
-    case Kind::None: return {};
-    case Kind::Turn: return "(turn " + num(std::clamp(a, -180.0, 180.0)) + ")";
-    case Kind::Dash: return "(dash " + num(std::clamp(a, 0.0, 100.0)) + " " + num(normalize_deg(b)) + ")";
-    case Kind::Kick: return "(kick " + num(std::clamp(a, 0.0, 100.0)) + " " + num(normalize_deg(b)) + ")";
-    case Kind::Move: return "(move " + num(a) + " " + num(b) + ")";
-    case Kind::Catch: return "(catch " + num(std::clamp(normalize_deg(a), -90.0, 90.0)) + ")";
-    case Kind::Tackle: return "(tackle " + num(normalize_deg(a)) + ")";
-  }
-  return {};
+  auto c = to_rcss(*this);
+  return c ? rcss::to_string(*c) : std::string{};
 }
 
 std::string CycleCommands::to_string() const {
-  std::string s = body.to_string();
-  if (turn_neck) s += "(turn_neck " + num(std::clamp(*turn_neck, -180.0, 180.0)) + ")";
-  if (change_view) s += "(change_view " + *change_view + ")";
-  if (say) s += "(say " + *say + ")";
-  if (done) s += "(done)";
-  return s;
+  std::vector<rcss::PlayerCommand> cmds;
+  if (auto b = to_rcss(body)) cmds.push_back(*b);
+  if (turn_neck) cmds.push_back(rcss::TurnNeckCommand{std::clamp(*turn_neck, -180.0, 180.0)});
+  if (change_view) {
+    if (auto w = rcss::view_width_from_string(*change_view)) cmds.push_back(rcss::ChangeViewCommand{*w, std::nullopt});
+  }
+  if (say) cmds.push_back(rcss::SayCommand{*say, false});
+  if (done) cmds.push_back(rcss::DoneCommand{});
+  return rcss::to_string(cmds);
 }
 
 }  // namespace fs::agent
