@@ -178,7 +178,12 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
       intent_ = Intent::Kick;
       return handle_ball(wm, false);
     }
-    if (wm.our_set_play()) {
+    // Only the restart modes themselves accept a kick; offender modes (offside_X, foul_*, back_pass_X, ...)
+    // are stoppages the referee turns into a free kick after a while.
+    const bool restart_mode = gm.type == GameType::KickOff || gm.type == GameType::KickIn ||
+                              gm.type == GameType::FreeKick || gm.type == GameType::CornerKick ||
+                              gm.type == GameType::GoalKick || gm.type == GameType::IndirectFreeKick;
+    if (wm.our_set_play() && restart_mode) {
       const int waited = wm.cycle() - mode_start_cycle_;
       const bool kick_off = gm.type == GameType::KickOff;
       if ((kick_off && waited >= 2) || waited >= options_.set_play_wait || waited >= options_.set_play_max_wait) {

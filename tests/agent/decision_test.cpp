@@ -95,6 +95,21 @@ TEST(Decision, SetPlayKickerWaitsThenKicksAndDoesNotTouchAgain) {
   EXPECT_GE(first_kick, 10);
 }
 
+TEST(Decision, NoKickDuringAStoppageBeforeOurFreeKick) {
+  // offside_r: the right team offended, our free kick follows after the stoppage; kicking now would fail and
+  // start the kicker's cooldown.
+  const Vector2D ball{-5.0, 3.0};
+  std::vector<world::FullstatePlayer> ps = {player(world::SideId::Left, 8, {-5.5, 3.0}, 0.0)};
+  Decision d(std::make_unique<StaticFormation>());
+  auto wm = world_of(world::SideId::Left, 8, rcss::PlayMode::OffSide_Right, ball, ps);
+  ASSERT_TRUE(wm.kickable());
+  ASSERT_TRUE(wm.our_set_play());
+  for (int i = 0; i < 30; ++i) {
+    EXPECT_NE(d.decide(wm).body.kind, BodyCommand::Kind::Kick);
+    wm.update_body({});
+  }
+}
+
 TEST(Decision, GoalieCatchesAnIncomingBallInThePenaltyArea) {
   std::vector<world::FullstatePlayer> ps = {player(world::SideId::Left, 1, {-48.0, 0.0}, 0.0)};
   Decision d(std::make_unique<StaticFormation>());
