@@ -5,6 +5,8 @@
 #
 #   tools/start.sh -h HOST -p PORT -t TEAM [-n N] [--formation learned|static|sbsp] [--formations DIR]
 #                  [--player PATH] [--log-dir DIR] [--trace-dir DIR] [-- extra fs_player options]
+# Logs go to LOG_DIR/TEAM_UNUM.log, overlay traces to TRACE_DIR/TEAM_UNUM.trace.csv; --formation learned
+# defaults --formations to the repository's formations/.
 set -euo pipefail
 
 host=127.0.0.1
@@ -20,7 +22,7 @@ player="${FS_PLAYER:-$here/build/bin/fs_player}"
 extra=()
 
 usage() {
-  sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
 }
 
 while [ $# -gt 0 ]; do
@@ -58,6 +60,11 @@ stop() {
 }
 trap stop INT TERM
 
+# The learned formation reads the repository's formations/ unless told otherwise.
+if [ "$formation" = learned ] && [ -z "$formations" ]; then formations="$here/formations"; fi
+[ -n "$log_dir" ] && mkdir -p "$log_dir"
+[ -n "$trace_dir" ] && mkdir -p "$trace_dir"
+
 common=(-h "$host" -p "$port" -t "$team" --formation "$formation")
 [ -n "$formations" ] && common+=(--formations "$formations")
 
@@ -65,7 +72,7 @@ for i in $(seq 1 "$num"); do
   args=("${common[@]}")
   [ "$i" -eq 1 ] && args+=(-g)
   [ -n "$log_dir" ] && args+=(--log "$log_dir/${team}_$i.log")
-  [ -n "$trace_dir" ] && args+=(--trace "$trace_dir/${team}_$i.csv")
+  [ -n "$trace_dir" ] && args+=(--trace "$trace_dir/${team}_$i.trace.csv")
   "$player" "${args[@]}" "${extra[@]}" &
   pids+=($!)
   # The server numbers players in connect order: give the goalie's init a head start.
