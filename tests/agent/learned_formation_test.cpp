@@ -26,14 +26,14 @@ fsys::path temp_dir(const std::string& name) {
 
 TEST(LearnedFormation, ReproducesTheSbspTeamItWasTrainedOn) {
   std::ostringstream csv;
-  dump_sbsp(csv, 300, 5);
+  dump_sbsp(csv, 200, 5);
   auto table = learn::SnapshotTable::parse_csv(csv.str());
   ASSERT_TRUE(table.ok()) << table.error().to_string();
   auto scheme = learn::Scheme::builtin("ball");
   ASSERT_TRUE(scheme.ok());
   learn::TrainOptions opt;
-  opt.hidden = 10;
-  opt.lm.max_epochs = 150;
+  opt.hidden = 8;
+  opt.lm.max_epochs = 60;
   opt.context = "play_on";
   opt.threads = 1;
   const learn::Split split = learn::split_table(*table, learn::SplitOptions{});
