@@ -12,5 +12,6 @@ fs_library(fs_sim
     trace_writer.cpp
     visual_sensor.cpp
     referee.cpp
+    referee_foul.cpp
     referee_setplay.cpp
   DEPS fs_rcss)

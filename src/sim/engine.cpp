@@ -27,6 +27,16 @@ bool is_stoppage_mode(PlayMode pm) {
 }
 }  // namespace
 
+void Engine::red_card(PlayerState& p) {
+  // rcssserver Player::redCard / discard: the player leaves the field
+  p.card = 2;
+  p.enabled = false;
+  p.pos = {-3.0 * p.unum * p.sign(), -37.0};
+  p.vel = {};
+  p.accel = {};
+  if (catcher_ == player_index(p)) catcher_ = -1;
+}
+
 double PlayerState::visible_angle(double base) const {
   // rcssserver Player::change_view / synch_see: synch_see widths are 2/3, 4/3 and 2 times visible_angle.
   switch (view_width) {
@@ -308,6 +318,7 @@ void Engine::step() {
   // rcssserver Player::resetCommandFlags / incArmAge
   for (PlayerState& p : players_) {
     if (p.kick_cycles >= 0) --p.kick_cycles;
+    if (p.dash_cycles > 0) --p.dash_cycles;
     p.kicked_this_cycle = p.kick_cycles == 0;
     if (p.tackle_cycles > 0) --p.tackle_cycles;
     if (p.foul_cycles > 0) --p.foul_cycles;

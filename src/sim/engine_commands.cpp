@@ -93,6 +93,7 @@ CommandResult Engine::do_dash(PlayerState& p, const cmd::Dash& d) {
     eff /= p.side == Side::Left ? sp_.slowness_on_top_for_left_team : sp_.slowness_on_top_for_right_team;
   if (back) dir += 180.0;
   p.accel += Vector2D::polar(eff, p.body + dir);
+  p.dash_cycles = 1;
   ++p.count.dash;
   p.command_done = true;
   return CommandResult::Executed;
@@ -154,9 +155,14 @@ CommandResult Engine::do_tackle(PlayerState& p, const cmd::Tackle& c) {
     return CommandResult::Failed;
   }
   double exponent = sp_.tackle_exponent;
-  if (c.foul) {  // an intentional foul uses foul_exponent only when an opponent controls the ball
+  bool foul = false;
+  if (c.foul) {  // an intentional foul only counts (and uses foul_exponent) when an opponent controls the ball
     for (const PlayerState& o : players_)
-      if (o.enabled && o.side != p.side && ball_kickable(o)) { exponent = sp_.foul_exponent; break; }
+      if (o.enabled && o.side != p.side && ball_kickable(o)) {
+        foul = true;
+        exponent = sp_.foul_exponent;
+        break;
+      }
   }
   const double prob = std::pow(std::fabs(rel.x) / tdist, exponent) + std::pow(std::fabs(rel.y) / sp_.tackle_width, exponent);
   if (prob >= 1.0 || drand(0.0, 1.0) >= 1.0 - prob) {
@@ -166,6 +172,7 @@ CommandResult Engine::do_tackle(PlayerState& p, const cmd::Tackle& c) {
   }
   p.state |= state_bit::kTackle;
   if (kick_forbidden(pm_)) return CommandResult::Executed;
+  if (foul) p.tackle_cycles = 0;  // the fouling tackler is not frozen
   const double angle = std::clamp(c.dir, sp_.minmoment, sp_.maxmoment);
   double eff = (sp_.max_back_tackle_power +
                 (sp_.max_tackle_power - sp_.max_back_tackle_power) * (1.0 - std::fabs(angle) / 180.0)) *
@@ -178,6 +185,7 @@ CommandResult Engine::do_tackle(PlayerState& p, const cmd::Tackle& c) {
   catcher_ = -1;  // Stadium::tackleTaken
   ball_.accel += accel;
   referee_->tackle_taken(p, accel.length());
+  referee_->foul_check(p, foul);
   return CommandResult::Executed;
 }
 

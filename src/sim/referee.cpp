@@ -22,6 +22,7 @@ void Referee::analyse() {
   free_kick_analyse();
   touch_analyse();
   catch_analyse();
+  foul_analyse();
 }
 
 void Referee::kick_taken(const PlayerState& p, double accel_r) {

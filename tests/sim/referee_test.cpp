@@ -283,3 +283,64 @@ TEST(SimReferee, HalfTimeAndTimeOverAtTheRightCycles) {
 
 }  // namespace
 }  // namespace fs::sim
+
+namespace fs::sim {
+namespace {
+
+/// Left 1 tackles the ball held by a dashing right 1 from behind; returns false if the tackle itself failed.
+bool foul_scene(Engine& e, bool intentional) {
+  e.kick_off();
+  e.change_play_mode(PlayMode::PlayOn);
+  EXPECT_TRUE(e.place_player(Side::Left, 1, {0, 0}, 0.0).ok());
+  EXPECT_TRUE(e.place_player(Side::Right, 1, {0.9, 0.3}, 0.0).ok());
+  e.place_ball({1.2, 0});
+  EXPECT_EQ(e.queue(Side::Right, 1, cmd::Dash{10, 0}), CommandResult::Executed);
+  return e.queue(Side::Left, 1, cmd::Tackle{0, intentional}) == CommandResult::Executed;
+}
+
+TEST(SimReferee, TackleChargingADribblerIsAFoulAndGivesAFreeKick) {
+  rcss::ServerParam sp = quiet();
+  sp.foul_detect_probability = 1.0;
+  for (std::uint64_t seed = 1; seed < 20; ++seed) {
+    EngineOptions o;
+    o.seed = seed;
+    Engine e(sp, o);
+    ASSERT_TRUE(e.add_player(Side::Left).ok());
+    ASSERT_TRUE(e.add_player(Side::Right).ok());
+    if (!foul_scene(e, false)) continue;
+    EXPECT_EQ(e.play_mode(), PlayMode::Foul_Charge_Left);
+    EXPECT_EQ(e.find_player(Side::Left, 1)->fouls, 1);
+    for (int i = 0; i < 31; ++i) e.step();
+    EXPECT_EQ(e.play_mode(), PlayMode::FreeKick_Right);
+    return;
+  }
+  FAIL() << "no successful tackle in 19 seeds";
+}
+
+TEST(SimReferee, IntentionalFoulsFreezeTheVictimAndEarnCards) {
+  rcss::ServerParam sp = quiet();
+  sp.foul_detect_probability = 1.0;
+  int done = 0;
+  for (std::uint64_t seed = 1; seed < 40 && done < 1; ++seed) {
+    EngineOptions o;
+    o.seed = seed;
+    Engine e(sp, o);
+    std::vector<std::string> said;
+    e.set_referee_listener([&](const RefereeMessage& m) { said.push_back(m.text); });
+    ASSERT_TRUE(e.add_player(Side::Left).ok());
+    ASSERT_TRUE(e.add_player(Side::Right).ok());
+    if (!foul_scene(e, true)) continue;
+    EXPECT_EQ(e.find_player(Side::Right, 1)->foul_cycles, 5);
+    EXPECT_EQ(e.find_player(Side::Left, 1)->card, 1);
+    EXPECT_NE(std::find(said.begin(), said.end(), "yellow_card_l_1"), said.end());
+    for (int i = 0; i < 31; ++i) e.step();
+    if (!foul_scene(e, true)) continue;
+    EXPECT_NE(std::find(said.begin(), said.end(), "red_card_l_1"), said.end());
+    EXPECT_EQ(e.find_player(Side::Left, 1), nullptr);  // sent off
+    ++done;
+  }
+  EXPECT_EQ(done, 1);
+}
+
+}  // namespace
+}  // namespace fs::sim

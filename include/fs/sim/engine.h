@@ -170,6 +170,7 @@ class Engine {
   void inc_movable_objects();
   void move_object(int idx);  // MPObject::_inc for a player index or the ball (idx 22)
   void update_stamina(PlayerState& p);
+  void red_card(PlayerState& p);
 
   // commands
   CommandResult do_dash(PlayerState& p, const cmd::Dash& c);

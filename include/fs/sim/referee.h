@@ -27,6 +27,8 @@ class Referee {
   void ball_caught(const PlayerState& p);
   void ball_punched(const PlayerState& p);
   void play_mode_change(PlayMode pm);
+  /// FoulRef::tackleTaken: charging / intentional fouls by a successful tackle, cards.
+  void foul_check(const PlayerState& tackler, bool intentional);
 
   // Placement rules (src/referee.cpp Referee::*), also used by the engine.
   void clear_players_from_ball(Side side);
@@ -65,6 +67,8 @@ class Referee {
   void catch_kick(const PlayerState& p);
   void call_catch_fault(Side side, Vector2D pos);
   void call_back_pass(Side side);
+  void call_foul(const PlayerState& tackler);
+  void foul_analyse();
   int idx(const PlayerState& p) const;
 
   Engine& e_;
@@ -102,6 +106,8 @@ class Referee {
   int last_back_passer_ = -1, before_last_back_passer_ = -1;
   int last_back_passer_time_ = -1;
   int after_back_pass_time_ = 0, after_catch_fault_time_ = 0;
+  // FoulRef
+  int after_foul_time_ = 0;
 };
 
 }  // namespace fs::sim

@@ -92,6 +92,8 @@ struct PlayerState {
   int tackle_cycles = 0;       ///< frozen while > 0 (tackle_cycles after a tackle)
   int foul_cycles = 0;
   int kick_cycles = 0;
+  int dash_cycles = 0;         ///< > 0 right after a dash (rcssserver Player::dashed(), used by the foul rule)
+  int fouls = 0;               ///< fouls charged to this player
   int catch_ban = 0;           ///< cycles until the goalie may catch again
   int goalie_moves_since_catch = 0;
   int hear_capacity_mate = 1;  ///< rcssserver hear capacity from teammates
