@@ -104,6 +104,23 @@ TEST(SimRcg, WrittenLogReadsBackWithTheSamePositions) {
   fsys::remove_all(dir);
 }
 
+TEST(SimRcg, ShowLineLayoutIsRcssserversV6) {
+  Engine e(rcss::ServerParam{});
+  ASSERT_TRUE(e.add_player(Side::Left, true).ok());
+  ASSERT_TRUE(e.add_player(Side::Right).ok());
+  e.kick_off();
+  e.step();
+  std::string s;
+  RcgWriter::format_show(e, s);
+  // captured (section 11): ((l 3) 0 0 -9 -37 0 0 0 0 (v h 90) (fp 0 0) (s 8000 1 1 130600) (c 0 0 0 ...))
+  EXPECT_EQ(s.rfind("(show 1 ((b) 0 0 0 0) ((l 1) 0 0x9 -3 -37 0 0 0 0 (v h 120) (fp 0 0) (s 8000 1 1 130600) "
+                    "(c 0 0 0 0 0 0 0 0 0 0 0 0)) ((l 2) 0 0 -6 -37 0 0 0 0 (v h 90) (fp 0 0) (s 8000 1 1 130600) "
+                    "(c 0 0 0 0 0 0 0 0 0 0 0 0))", 0),
+            0u)
+      << s;
+  EXPECT_NE(s.find("((r 1) 0 0x1 3 -37 0 0 0 0 (v h 120)"), std::string::npos) << s;
+}
+
 TEST(SimRcg, ReadsAnRcssserver19Log) {
   const char* data = std::getenv("FS_TEST_DATA");
   if (!data) GTEST_SKIP() << "FS_TEST_DATA not set";
