@@ -36,7 +36,7 @@ cleanup() { for p in "${pids[@]}"; do kill -- -"$p" 2>/dev/null || kill "$p" 2>/
 trap cleanup EXIT INT TERM
 
 setsid "$bin/fs_server" server::port="$port" server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2)) \
-  server::synch_mode=true server::auto_mode=true server::half_time="$half_time" server::random_seed="$seed" \
+  server::synch_mode=true server::auto_mode=true server::half_time="$half_time" server::nr_normal_halfs=2 server::random_seed="$seed" \
   server::game_logging=true server::game_log_dir="$out" server::game_log_fixed=true \
   server::game_log_fixed_name=match server::text_logging=false "${extra[@]}" >"$out/server.log" 2>&1 &
 server_pid=$!
