@@ -6,6 +6,7 @@
 set -euo pipefail
 build=${1:-build}
 runs=${2:-3}
+extra=("${@:3}")   # further fs_server arguments, e.g. --synch-spin=0
 bin="$build/bin"
 port=$((20000 + RANDOM % 20000))
 args=(server::synch_mode=true server::auto_mode=true server::game_logging=false server::text_logging=false)
@@ -15,7 +16,7 @@ run_one() {  # NAME EXE
   for i in $(seq 1 "$runs"); do
     port=$((port + 3))
     "$exe" "server::port=$port" "server::coach_port=$((port + 1))" "server::olcoach_port=$((port + 2))" \
-      "${args[@]}" >/dev/null 2>&1 &
+      "${args[@]}" ${extra[@]+"${extra[@]}"} >/dev/null 2>&1 &
     local pid=$!
     sleep 0.3
     local json
@@ -29,4 +30,5 @@ PY
   done
 }
 run_one fs_server "$bin/fs_server"
+extra=()
 if command -v rcssserver >/dev/null 2>&1; then run_one rcssserver "$(command -v rcssserver)"; fi

@@ -37,6 +37,7 @@ void GameLoop::cycle_sends() {
 
 void GameLoop::run_synch() {
   const auto pre_sleep = std::chrono::milliseconds(opt_.pre_kick_off_sleep_ms);
+  const auto spin = std::chrono::microseconds(opt_.synch_spin_us);
   while (stadium_.alive() && !stop_) {
     io_.poll();
     if (!stadium_.alive() || stop_) break;
@@ -58,7 +59,7 @@ void GameLoop::run_synch() {
     while (!stadium_.all_done() && !stop_ && stadium_.alive()) {
       // Drain whatever is ready (cheap). While answers keep coming, spin briefly instead of blocking: with a
       // burst of 22 (done)s a sleep/wake per datagram costs more than the work (context switches dominated
-      // the profile). After kSpin without a datagram we block, so slow clients get the CPU.
+      // the profile). After --synch-spin without a datagram we block, so slow clients get the CPU.
       const std::size_t n = io_.poll();
       io_.restart();
       const auto now = Clock::now();
@@ -67,7 +68,7 @@ void GameLoop::run_synch() {
         continue;
       }
       if (now >= deadline) break;
-      if (now - last_activity < kSpin) continue;
+      if (now - last_activity < spin) continue;
       io_.run_one_until(deadline);
       io_.restart();
       last_activity = Clock::now();

@@ -179,6 +179,14 @@ Result<ServerOptions> parse_server_options(const std::vector<std::string>& args)
       opt.pre_kick_off_sleep_ms = static_cast<int>(*n);
       continue;
     }
+    if (a == "--synch-spin" || a.rfind("--synch-spin=", 0) == 0) {
+      std::string v;
+      if (Status s = take_value("--synch-spin", v); !s) return s.error();
+      const auto n = to_integer(v);
+      if (!n || *n < 0 || *n > 100000) return bad_value("--synch-spin", v, "microseconds in [0, 100000]");
+      opt.synch_spin_us = static_cast<int>(*n);
+      continue;
+    }
     // rcss::conf quotes an argument that contains blanks before joining.
     if (!joined.empty()) joined += ' ';
     const std::size_t eq = a.find('=');
@@ -247,6 +255,7 @@ std::string server_usage() {
          "  player::random_seed=N  seed of the heterogeneous player types (default: from the clock)\n"
          "  --bind ADDR            local IPv4 address to listen on (default 127.0.0.1)\n"
          "  --pre-kick-off-sleep MS  synch mode: sleep per cycle while T=0 and players are missing (default 50)\n"
+         "  --synch-spin US        synch mode: poll this long after a datagram before blocking (default 100)\n"
          "  -h, --help             this text\n"
          "  -v, --version          print the version\n"
          "Ports: server::port (players, monitors; 6000), server::olcoach_port (online coach; 6002),\n"

@@ -28,8 +28,6 @@ class GameLoop {
  public:
   /// rcssserver's synch-mode think timeout (25 * 50 ms).
   static constexpr std::chrono::milliseconds kThinkTimeout{1250};
-  /// Synch mode: how long to keep polling without blocking after the last datagram while waiting for (done).
-  static constexpr std::chrono::microseconds kSpin{100};
 
   GameLoop(boost::asio::io_context& io, Stadium& stadium, const ServerOptions& opt);
 

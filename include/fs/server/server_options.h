@@ -31,6 +31,10 @@ struct ServerOptions {
   /// `connect_wait` (40 cycles) mean ~2 s; we keep that pacing only while players are still missing, so a
   /// full 22-player game reaches kick-off at full speed. 0 = never sleep.
   int pre_kick_off_sleep_ms = 50;
+  /// Synch mode: while waiting for (done), keep polling the sockets without blocking for this long (us) after
+  /// the last datagram before sleeping in epoll. Saves a wake-up per datagram when the clients answer in a burst;
+  /// 0 = always block.
+  int synch_spin_us = 100;
   bool help = false;     ///< `--help` / `-h` / `help`: print usage and exit 0
   bool version = false;  ///< `--version` / `-v`: print the version and exit 0
 
