@@ -1,8 +1,7 @@
 #pragma once
-// Where the process-level tests find fs_server and shared/. cmake/FsTesting.cmake sets FS_BIN_DIR and
-// FS_SHARED_DIR, but (as of this branch) only FS_TEST_DATA reaches the test: the ENVIRONMENT list is split by
-// gtest_discover_tests. So fall back to the same rules: the test binary sits in build/bin next to fs_server, and
-// shared/ is the sibling of the source tree (<source>/tests/data/../../../shared).
+// Where the process-level tests find fs_server and shared/: FS_BIN_DIR / FS_SHARED_DIR from cmake/FsTesting.cmake,
+// and when a binary is run by hand without them the same rules: the test binary sits in build/bin next to
+// fs_server, and shared/ is the sibling of the source tree (<source>/tests/data/../../../shared).
 
 #include <unistd.h>
 
