@@ -57,9 +57,9 @@ void GameLoop::run_synch() {
     const auto deadline = Clock::now() + kThinkTimeout;
     auto last_activity = Clock::now();
     while (!stadium_.all_done() && !stop_ && stadium_.alive()) {
-      // Drain whatever is ready (cheap). While answers keep coming, spin briefly instead of blocking: with a
-      // burst of 22 (done)s a sleep/wake per datagram costs more than the work (context switches dominated
-      // the profile). After --synch-spin without a datagram we block, so slow clients get the CPU.
+      // Drain whatever is ready (cheap), then block in epoll until the next datagram or the deadline.
+      // --synch-spin > 0 polls that long after the last datagram before blocking (measured slower on 2 cores,
+      // where the spinning takes the CPU the clients need; see docs/modules/server.md).
       const std::size_t n = io_.poll();
       io_.restart();
       const auto now = Clock::now();

@@ -255,7 +255,7 @@ std::string server_usage() {
          "  player::random_seed=N  seed of the heterogeneous player types (default: from the clock)\n"
          "  --bind ADDR            local IPv4 address to listen on (default 127.0.0.1)\n"
          "  --pre-kick-off-sleep MS  synch mode: sleep per cycle while T=0 and players are missing (default 50)\n"
-         "  --synch-spin US        synch mode: poll this long after a datagram before blocking (default 100)\n"
+         "  --synch-spin US        synch mode: poll this long after a datagram before blocking (default 0)\n"
          "  -h, --help             this text\n"
          "  -v, --version          print the version\n"
          "Ports: server::port (players, monitors; 6000), server::olcoach_port (online coach; 6002),\n"

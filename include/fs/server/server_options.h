@@ -32,9 +32,9 @@ struct ServerOptions {
   /// full 22-player game reaches kick-off at full speed. 0 = never sleep.
   int pre_kick_off_sleep_ms = 50;
   /// Synch mode: while waiting for (done), keep polling the sockets without blocking for this long (us) after
-  /// the last datagram before sleeping in epoll. Saves a wake-up per datagram when the clients answer in a burst;
-  /// 0 = always block.
-  int synch_spin_us = 100;
+  /// the last datagram before sleeping in epoll. 0 (default) = always block: on the 2-core machine spinning took
+  /// the CPU the clients need (bench/server: ~3000 cycles/s blocking vs ~2000 with 100 us of spinning).
+  int synch_spin_us = 0;
   bool help = false;     ///< `--help` / `-h` / `help`: print usage and exit 0
   bool version = false;  ///< `--version` / `-v`: print the version and exit 0
 
