@@ -265,3 +265,59 @@ TEST(MatchTest, ShortSynchGameOverUdpToTimeOver) {
 
 }  // namespace
 }  // namespace fs::server
+
+namespace fs::server {
+namespace {
+
+// Real-time mode: sense_body every 100 ms, see on the 150 ms grid for a v15 client and every second cycle for a
+// synch_see (v19) client; SIGINT ends the server cleanly.
+TEST(MatchTest, RealTimeModeTimingAndSigint) {
+  namespace fsys = std::filesystem;
+  const fsys::path dir = fsys::temp_directory_path() / ("fs_rt_" + std::to_string(::getpid()));
+  fsys::create_directories(dir);
+  const int port = testing::free_udp_port();
+  testing::ServerProcess server(
+      {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(testing::free_udp_port()),
+       "server::olcoach_port=" + std::to_string(testing::free_udp_port()), "server::game_log_dir=" + dir.string(),
+       "server::text_log_dir=" + dir.string()},
+      (dir / "server.out").string());
+  ASSERT_TRUE(server.wait_ready(std::chrono::seconds(10))) << server.output();
+  testing::UdpTestClient old_client(port), new_client(port);
+  old_client.send("(init RealTime (version 15))");
+  new_client.send("(init RealTime (version 19))");
+  std::map<std::string, int> old_count, new_count;
+  auto head = [](const std::string& m) { return m.substr(1, m.find_first_of(" )") - 1); };
+  const auto start = std::chrono::steady_clock::now();
+  const auto window = std::chrono::milliseconds(2000);
+  while (std::chrono::steady_clock::now() - start < window) {
+    pollfd fds[2] = {{old_client.fd(), POLLIN, 0}, {new_client.fd(), POLLIN, 0}};
+    ::poll(fds, 2, 20);
+    while (auto m = old_client.try_receive()) ++old_count[head(*m)];
+    while (auto m = new_client.try_receive()) ++new_count[head(*m)];
+  }
+  // 2 s: 20 sense_body; v15 sees every 150 ms (~13), v19 synch_see normal every 2nd cycle (~10). Bounds are
+  // generous because the test machine may be loaded.
+  EXPECT_GE(old_count["sense_body"], 14);
+  EXPECT_LE(old_count["sense_body"], 22);
+  EXPECT_GE(old_count["see"], 9);
+  EXPECT_LE(old_count["see"], 15);
+  EXPECT_GE(new_count["see"], 6);
+  EXPECT_LE(new_count["see"], 11);
+  EXPECT_GT(old_count["see"], new_count["see"]);
+  EXPECT_EQ(old_count["think"], 0);
+  server.signal(SIGINT);
+  EXPECT_EQ(server.wait(std::chrono::seconds(5)), 0);
+  const std::string out = server.output();
+  EXPECT_NE(out.find("Interrupted. Exiting..."), std::string::npos) << out;
+  EXPECT_NE(out.find("RealTime 0 - 0 null"), std::string::npos) << out;
+  // The logs were closed and renamed (dated names, no incomplete.* left behind).
+  EXPECT_FALSE(fsys::exists(dir / "incomplete.rcg"));
+  EXPECT_FALSE(fsys::exists(dir / "incomplete.rcl"));
+  int rcl = 0;
+  for (const auto& e : fsys::directory_iterator(dir)) rcl += e.path().extension() == ".rcl";
+  EXPECT_EQ(rcl, 1);
+  fsys::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fs::server
