@@ -5,12 +5,19 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(FS_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-# The library under test gets coverage instrumentation and the sanitizers too (the whole build-fuzz tree is clang).
-target_compile_options(fs_rcss PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+
+# An instrumented copy of the library under test (coverage + sanitizers); fs_rcss itself stays plain so the
+# other programs of the build-fuzz tree still link.
+get_target_property(fs_rcss_sources fs_rcss SOURCES)
+get_target_property(fs_rcss_dir fs_rcss SOURCE_DIR)
+list(TRANSFORM fs_rcss_sources PREPEND ${fs_rcss_dir}/)
+add_library(fs_rcss_fuzz STATIC ${fs_rcss_sources})
+target_link_libraries(fs_rcss_fuzz PUBLIC fs_common)
+target_compile_options(fs_rcss_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
 
 function(fs_fuzz name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE fs_rcss)
+  target_link_libraries(${name} PRIVATE fs_rcss_fuzz)
   target_compile_options(${name} PRIVATE ${FS_FUZZ_FLAGS})
   target_link_options(${name} PRIVATE ${FS_FUZZ_FLAGS})
 endfunction()
