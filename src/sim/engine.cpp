@@ -124,8 +124,12 @@ Status Engine::change_player_type(Side side, int unum, int type) {
   const PlayerState* cp = find_player(side, unum);
   if (!cp) return Error{"change_player_type: no such player"};
   PlayerState& p = players_[index(side, unum)];
+  // a substitute enters fresh (rcssserver Player::substitute)
   p.type = type;
-  p.effort = std::min(p.effort, types_[type].effort_max);
+  p.stamina = sp_.stamina_max;
+  p.recovery = 1.0;
+  p.effort = types_[type].effort_max;
+  p.capacity = sp_.stamina_capacity;
   return ok_status();
 }
 
@@ -183,6 +187,16 @@ void Engine::announce(std::string_view text) {
   referee_msgs_.push_back(std::move(m));
 }
 
+void Engine::coach_say(CoachId from, std::string text) { coach_now_.emplace_back(from, std::move(text)); }
+
+Status Engine::set_synch_see(Side side, int unum, bool on) {
+  if (!find_player(side, unum)) return Error{"set_synch_see: no such player"};
+  PlayerState& p = players_[index(side, unum)];
+  p.synch_see = on;
+  if (on) p.view_quality = ViewQuality::High;
+  return ok_status();
+}
+
 void Engine::take_referee_messages(std::vector<RefereeMessage>& out) {
   out.clear();
   out.swap(referee_msgs_);
@@ -234,6 +248,13 @@ void Engine::recover_all() {
     p.capacity = sp_.stamina_capacity;
     p.hear_capacity_mate = p.hear_capacity_opp = sp_.hear_max;
   }
+}
+
+void Engine::drop_ball(Vector2D pos) { referee_->award_drop_ball(pos); }
+
+void Engine::award_free_kick(Side side, Vector2D pos) {
+  catcher_ = -1;
+  referee_->award_free_kick(side, pos);
 }
 
 void Engine::kick_off() {
@@ -335,6 +356,8 @@ void Engine::step() {
 
   says_deliver_.swap(says_now_);
   says_now_.clear();
+  coach_deliver_.swap(coach_now_);
+  coach_now_.clear();
 
   // rcssserver Stadium::checkAutoMode (kick-off part)
   if (opt_.auto_kick_off_wait >= 0) {
