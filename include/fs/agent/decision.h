@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fs/agent/body_command.h"
+#include "fs/agent/context_source.h"
 #include "fs/agent/formation.h"
 #include "fs/world/world_model.h"
 
@@ -33,7 +34,8 @@ struct TraceRow {
 struct DecisionOptions {
   int set_play_wait = 12;        ///< cycles the set-play kicker waits for teammates before kicking
   int set_play_max_wait = 45;    ///< kick at the latest this long after the mode started (< drop_ball_time 100)
-  int kicker_cooldown = 20;      ///< after a set-play kick, do not touch the ball again for this long (cycles)
+  int kicker_cooldown = 80;      ///< after a set-play kick, leave the ball to others until one of them was at
+                                 ///< the ball, at most this long (cycles)
   double positioning_power = 80.0;  ///< dash power when moving to a formation target
   double tired_stamina = 3200.0;    ///< below this stamina, positioning dashes are weak
   double tired_power = 35.0;
@@ -45,7 +47,8 @@ const char* to_string(Intent i);
 
 class Decision {
  public:
-  Decision(std::unique_ptr<Formation> formation, DecisionOptions options = {});
+  /// `contexts`: the context source (built-in play-mode mapping by default).
+  Decision(std::unique_ptr<Formation> formation, DecisionOptions options = {}, ContextSource contexts = {});
 
   /// Commands for this cycle. Call once per cycle after the world model was updated.
   CycleCommands decide(const world::WorldModel& wm);
@@ -66,6 +69,7 @@ class Decision {
 
   std::unique_ptr<Formation> formation_;
   DecisionOptions options_;
+  ContextSource contexts_;
   TraceRow trace_;
   Intent intent_ = Intent::None;
   world::GameType last_mode_type_ = world::GameType::BeforeKickOff;
