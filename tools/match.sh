@@ -36,19 +36,19 @@ cleanup() { for p in "${pids[@]}"; do kill -- -"$p" 2>/dev/null || kill "$p" 2>/
 trap cleanup EXIT INT TERM
 
 setsid "$bin/fs_server" server::port="$port" server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2)) \
-  server::synch_mode=true server::auto_mode=true server::half_time="$half_time" server::random_seed="$seed" \
+  server::synch_mode=true server::auto_mode=true server::half_time="$half_time" server::nr_normal_halfs=2 server::random_seed="$seed" \
   server::game_logging=true server::game_log_dir="$out" server::game_log_fixed=true \
   server::game_log_fixed_name=match server::text_logging=false "${extra[@]}" >"$out/server.log" 2>&1 &
 server_pid=$!
 pids+=("$server_pid")
 sleep 0.3
 
-setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_l" --formation "$left" --seed "$seed" \
-  --log-dir "$out/left" >"$out/left.log" 2>&1 &
+setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_l" --formation "$left" \
+  --log-dir "$out/left" --trace-dir "$out/left" -- --seed "$seed" >"$out/left.log" 2>&1 &
 pids+=($!)
 sleep 0.5
-setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_r" --formation "$right" --seed $((seed + 100)) \
-  --log-dir "$out/right" >"$out/right.log" 2>&1 &
+setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_r" --formation "$right" \
+  --log-dir "$out/right" --trace-dir "$out/right" -- --seed $((seed + 100)) >"$out/right.log" 2>&1 &
 pids+=($!)
 
 status=0

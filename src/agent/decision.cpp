@@ -38,8 +38,8 @@ std::string TraceRow::to_csv() const {
   return s;
 }
 
-Decision::Decision(std::unique_ptr<Formation> formation, DecisionOptions options)
-    : formation_(std::move(formation)), options_(options) {}
+Decision::Decision(std::unique_ptr<Formation> formation, DecisionOptions options, ContextSource contexts)
+    : formation_(std::move(formation)), options_(options), contexts_(std::move(contexts)) {}
 
 bool Decision::our_kickoff_expected(const world::WorldModel& wm) const {
   const auto& gm = wm.gameMode();
@@ -90,8 +90,8 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
     last_mode_type_ = gm.type;
     mode_start_cycle_ = wm.cycle();
   }
-  const std::string context = Formation::context_of(wm);
-  const Targets targets = formation_->targets(wm);
+  const std::string context = contexts_.update(wm);
+  const Targets targets = formation_->targets_for(Formation::ball_or_centre(wm), context);
   Vector2D target = constrain_target(targets[static_cast<std::size_t>(std::clamp(wm.unum(), 1, 11) - 1)],
                                      wm.offsideLineX());
   if (wm.their_set_play() && wm.ball().pos && target.dist(*wm.ball().pos) < 9.5) {
@@ -165,13 +165,25 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
     return BodyCommand::catch_ball(normalize_deg((ball - *self.pos).dir_deg() - self.body));
   }
 
+  // After our set-play kick the kicker must not touch the ball before somebody else did (free_kick_fault):
+  // the cooldown ends when another player was seen at the ball, at the latest after kicker_cooldown cycles.
+  if (wm.cycle() < cooldown_until_) {
+    auto at_ball = [&](const world::PlayerObject& p) { return p.known(1) && p.pos->dist(ball) < 1.2; };
+    for (int u = 1; u <= 11; ++u)
+      if ((u != wm.unum() && at_ball(wm.teammates()[u])) || at_ball(wm.opponents()[u])) cooldown_until_ = -1;
+  }
   const bool cooling = wm.cycle() < cooldown_until_;
   if (wm.kickable() && !cooling) {
     if (play_on) {
       intent_ = Intent::Kick;
       return handle_ball(wm, false);
     }
-    if (wm.our_set_play()) {
+    // Only the restart modes themselves accept a kick; offender modes (offside_X, foul_*, back_pass_X, ...)
+    // are stoppages the referee turns into a free kick after a while.
+    const bool restart_mode = gm.type == GameType::KickOff || gm.type == GameType::KickIn ||
+                              gm.type == GameType::FreeKick || gm.type == GameType::CornerKick ||
+                              gm.type == GameType::GoalKick || gm.type == GameType::IndirectFreeKick;
+    if (wm.our_set_play() && restart_mode) {
       const int waited = wm.cycle() - mode_start_cycle_;
       const bool kick_off = gm.type == GameType::KickOff;
       if ((kick_off && waited >= 2) || waited >= options_.set_play_wait || waited >= options_.set_play_max_wait) {

@@ -19,23 +19,31 @@ const std::array<RoleSpec, 11>& default_roles() {
   // spirit: defenders follow the ball little in x, forwards stay high, everybody shifts toward the ball's side.
   static const std::array<RoleSpec, 11> roles = {{
       {{-50.0, 0.0}, {0.05, 0.12}, {-51.0, -7.0}, {-44.0, 7.0}},      // 1 goalie
-      {{-35.0, -7.0}, {0.50, 0.25}, {-47.0, -20.0}, {5.0, 10.0}},     // 2 centre back
-      {{-35.0, 7.0}, {0.50, 0.25}, {-47.0, -10.0}, {5.0, 20.0}},      // 3 centre back
-      {{-33.0, -22.0}, {0.50, 0.35}, {-47.0, -32.0}, {10.0, 0.0}},    // 4 left back
-      {{-33.0, 22.0}, {0.50, 0.35}, {-47.0, 0.0}, {10.0, 32.0}},      // 5 right back
-      {{-15.0, -8.0}, {0.60, 0.40}, {-40.0, -25.0}, {30.0, 15.0}},    // 6 centre mid
-      {{-15.0, 8.0}, {0.60, 0.40}, {-40.0, -15.0}, {30.0, 25.0}},     // 7 centre mid
-      {{-12.0, -24.0}, {0.60, 0.40}, {-38.0, -32.0}, {38.0, -2.0}},   // 8 left mid
-      {{-12.0, 24.0}, {0.60, 0.40}, {-38.0, 2.0}, {38.0, 32.0}},      // 9 right mid
-      {{-2.0, -8.0}, {0.60, 0.35}, {-20.0, -25.0}, {45.0, 20.0}},     // 10 forward
-      {{-2.0, 8.0}, {0.60, 0.35}, {-20.0, -20.0}, {45.0, 25.0}},      // 11 forward
+      {{-32.0, -7.0}, {0.55, 0.25}, {-47.0, -20.0}, {10.0, 10.0}},    // 2 centre back
+      {{-32.0, 7.0}, {0.55, 0.25}, {-47.0, -10.0}, {10.0, 20.0}},     // 3 centre back
+      {{-30.0, -22.0}, {0.55, 0.35}, {-47.0, -32.0}, {15.0, 0.0}},    // 4 left back
+      {{-30.0, 22.0}, {0.55, 0.35}, {-47.0, 0.0}, {15.0, 32.0}},      // 5 right back
+      {{-12.0, -8.0}, {0.65, 0.40}, {-40.0, -25.0}, {35.0, 15.0}},    // 6 centre mid
+      {{-12.0, 8.0}, {0.65, 0.40}, {-40.0, -15.0}, {35.0, 25.0}},     // 7 centre mid
+      {{-9.0, -24.0}, {0.65, 0.40}, {-38.0, -32.0}, {42.0, -2.0}},    // 8 left mid
+      {{-9.0, 24.0}, {0.65, 0.40}, {-38.0, 2.0}, {42.0, 32.0}},       // 9 right mid
+      {{4.0, -8.0}, {0.70, 0.35}, {-20.0, -25.0}, {47.0, 20.0}},      // 10 forward
+      {{4.0, 8.0}, {0.70, 0.35}, {-20.0, -20.0}, {47.0, 25.0}},       // 11 forward
   }};
   return roles;
 }
 
+const std::array<Vector2D, 11>& static_positions() {
+  // A fixed 4-4-2 spread over the whole pitch (no ball dependence at all): the weakest sensible baseline.
+  static const std::array<Vector2D, 11> pos = {{{-50.0, 0.0}, {-33.0, -8.0}, {-33.0, 8.0}, {-30.0, -24.0},
+                                                {-30.0, 24.0}, {-8.0, -9.0}, {-8.0, 9.0}, {-5.0, -26.0},
+                                                {-5.0, 26.0}, {18.0, -8.0}, {18.0, 8.0}}};
+  return pos;
+}
+
 Targets StaticFormation::targets_for(Vector2D, std::string_view) const {
   Targets t;
-  for (int i = 0; i < 11; ++i) t[i] = default_roles()[i].home;
+  for (int i = 0; i < 11; ++i) t[i] = static_positions()[i];
   return t;
 }
 
@@ -63,8 +71,15 @@ Result<std::unique_ptr<Formation>> make_formation(std::string_view kind, const s
   if (kind == "static") return std::unique_ptr<Formation>(std::make_unique<StaticFormation>());
   if (kind == "sbsp") return std::unique_ptr<Formation>(std::make_unique<SbspFormation>());
   if (kind == "learned") {
-    auto learned = LearnedFormation::load(dir);
-    if (learned) return std::unique_ptr<Formation>(std::move(*learned));
+    std::vector<std::string> loaded;
+    auto learned = LearnedFormation::load(dir, &loaded);
+    if (learned) {
+      if (note) {
+        *note = "learned formation: models for";
+        for (const auto& c : loaded) *note += " " + c;
+      }
+      return std::unique_ptr<Formation>(std::move(*learned));
+    }
     if (note) *note = "learned formation unavailable (" + learned.error().message + "), using static";
     return std::unique_ptr<Formation>(std::make_unique<StaticFormation>());
   }

@@ -27,6 +27,16 @@ bool is_stoppage_mode(PlayMode pm) {
 }
 }  // namespace
 
+void Engine::red_card(PlayerState& p) {
+  // rcssserver Player::redCard / discard: the player leaves the field
+  p.card = 2;
+  p.enabled = false;
+  p.pos = {-3.0 * p.unum * p.sign(), -37.0};
+  p.vel = {};
+  p.accel = {};
+  if (catcher_ == player_index(p)) catcher_ = -1;
+}
+
 double PlayerState::visible_angle(double base) const {
   // rcssserver Player::change_view / synch_see: synch_see widths are 2/3, 4/3 and 2 times visible_angle.
   switch (view_width) {
@@ -124,8 +134,12 @@ Status Engine::change_player_type(Side side, int unum, int type) {
   const PlayerState* cp = find_player(side, unum);
   if (!cp) return Error{"change_player_type: no such player"};
   PlayerState& p = players_[index(side, unum)];
+  // a substitute enters fresh (rcssserver Player::substitute)
   p.type = type;
-  p.effort = std::min(p.effort, types_[type].effort_max);
+  p.stamina = sp_.stamina_max;
+  p.recovery = 1.0;
+  p.effort = types_[type].effort_max;
+  p.capacity = sp_.stamina_capacity;
   return ok_status();
 }
 
@@ -183,6 +197,16 @@ void Engine::announce(std::string_view text) {
   referee_msgs_.push_back(std::move(m));
 }
 
+void Engine::coach_say(CoachId from, std::string text) { coach_now_.emplace_back(from, std::move(text)); }
+
+Status Engine::set_synch_see(Side side, int unum, bool on) {
+  if (!find_player(side, unum)) return Error{"set_synch_see: no such player"};
+  PlayerState& p = players_[index(side, unum)];
+  p.synch_see = on;
+  if (on) p.view_quality = ViewQuality::High;
+  return ok_status();
+}
+
 void Engine::take_referee_messages(std::vector<RefereeMessage>& out) {
   out.clear();
   out.swap(referee_msgs_);
@@ -236,6 +260,13 @@ void Engine::recover_all() {
   }
 }
 
+void Engine::drop_ball(Vector2D pos) { referee_->award_drop_ball(pos); }
+
+void Engine::award_free_kick(Side side, Vector2D pos) {
+  catcher_ = -1;
+  referee_->award_free_kick(side, pos);
+}
+
 void Engine::kick_off() {
   // rcssserver Stadium::kickOff
   if (pm_ != PlayMode::BeforeKickOff) return;
@@ -287,6 +318,7 @@ void Engine::step() {
   // rcssserver Player::resetCommandFlags / incArmAge
   for (PlayerState& p : players_) {
     if (p.kick_cycles >= 0) --p.kick_cycles;
+    if (p.dash_cycles > 0) --p.dash_cycles;
     p.kicked_this_cycle = p.kick_cycles == 0;
     if (p.tackle_cycles > 0) --p.tackle_cycles;
     if (p.foul_cycles > 0) --p.foul_cycles;
@@ -335,6 +367,8 @@ void Engine::step() {
 
   says_deliver_.swap(says_now_);
   says_now_.clear();
+  coach_deliver_.swap(coach_now_);
+  coach_now_.clear();
 
   // rcssserver Stadium::checkAutoMode (kick-off part)
   if (opt_.auto_kick_off_wait >= 0) {

@@ -77,7 +77,7 @@ TEST(Decision, SetPlayKickerWaitsThenKicksAndDoesNotTouchAgain) {
   auto wm = world_of(world::SideId::Left, 8, rcss::PlayMode::KickIn_Left, ball, ps);
   ASSERT_TRUE(wm.kickable());
   int kicks = 0, first_kick = -1;
-  for (int cycle = 0; cycle < 40; ++cycle) {
+  for (int cycle = 0; cycle < 100; ++cycle) {
     const CycleCommands c = d.decide(wm);
     if (c.body.kind == BodyCommand::Kind::Kick) {
       ++kicks;
@@ -91,8 +91,23 @@ TEST(Decision, SetPlayKickerWaitsThenKicksAndDoesNotTouchAgain) {
     fs.players = ps;
     wm.update_fullstate(fs);
   }
-  EXPECT_EQ(kicks, 2);   // once, then again only after the cooldown
+  EXPECT_EQ(kicks, 2);   // once, then again only after the cooldown (nobody else came to the ball)
   EXPECT_GE(first_kick, 10);
+}
+
+TEST(Decision, NoKickDuringAStoppageBeforeOurFreeKick) {
+  // offside_r: the right team offended, our free kick follows after the stoppage; kicking now would fail and
+  // start the kicker's cooldown.
+  const Vector2D ball{-5.0, 3.0};
+  std::vector<world::FullstatePlayer> ps = {player(world::SideId::Left, 8, {-5.5, 3.0}, 0.0)};
+  Decision d(std::make_unique<StaticFormation>());
+  auto wm = world_of(world::SideId::Left, 8, rcss::PlayMode::OffSide_Right, ball, ps);
+  ASSERT_TRUE(wm.kickable());
+  ASSERT_TRUE(wm.our_set_play());
+  for (int i = 0; i < 30; ++i) {
+    EXPECT_NE(d.decide(wm).body.kind, BodyCommand::Kind::Kick);
+    wm.update_body({});
+  }
 }
 
 TEST(Decision, GoalieCatchesAnIncomingBallInThePenaltyArea) {

@@ -27,6 +27,8 @@ class Referee {
   void ball_caught(const PlayerState& p);
   void ball_punched(const PlayerState& p);
   void play_mode_change(PlayMode pm);
+  /// FoulRef::tackleTaken: charging / intentional fouls by a successful tackle, cards.
+  void foul_check(const PlayerState& tackler, bool intentional);
 
   // Placement rules (src/referee.cpp Referee::*), also used by the engine.
   void clear_players_from_ball(Side side);
@@ -36,11 +38,12 @@ class Referee {
   static Vector2D move_out_of_goal_area(Side side, Vector2D p);
   static bool in_penalty_area(Side side, const Vector2D& p, double ball_size);
 
- private:
-  // awards
+  // awards (rcssserver Referee::award*)
   void award_free_kick(Side side, Vector2D pos);
-  void award_goal_kick(Side side, Vector2D pos);
   void award_drop_ball(Vector2D pos);
+
+ private:
+  void award_goal_kick(Side side, Vector2D pos);
   void award_kick_in(Side side, Vector2D pos);
   void award_corner_kick(Side side, Vector2D pos);
   // sub-referees
@@ -64,6 +67,8 @@ class Referee {
   void catch_kick(const PlayerState& p);
   void call_catch_fault(Side side, Vector2D pos);
   void call_back_pass(Side side);
+  void call_foul(const PlayerState& tackler);
+  void foul_analyse();
   int idx(const PlayerState& p) const;
 
   Engine& e_;
@@ -101,6 +106,8 @@ class Referee {
   int last_back_passer_ = -1, before_last_back_passer_ = -1;
   int last_back_passer_time_ = -1;
   int after_back_pass_time_ = 0, after_catch_fault_time_ = 0;
+  // FoulRef
+  int after_foul_time_ = 0;
 };
 
 }  // namespace fs::sim
