@@ -14,12 +14,12 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 fs_train="${FS_TRAIN:-$root/build/bin/fs_train}"
 hidden="${FS_HIDDEN:-20}"
 epochs="${FS_EPOCHS:-300}"
-out="$root/formations"
+out="formations"
 only=()
 regen=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    -o) out="$2"; shift 2 ;;
+    -o) mkdir -p "$2"; out="$(cd "$2" && pwd)"; shift 2 ;;
     -c) only+=("$2"); shift 2 ;;
     --regenerate) regen=1; shift ;;
     -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
@@ -28,6 +28,7 @@ while [[ $# -gt 0 ]]; do
 done
 [[ -x "$fs_train" ]] || { echo "train_all.sh: fs_train not found at $fs_train (build first or set FS_TRAIN)" >&2; exit 1; }
 if [[ $regen == 1 ]]; then python3 "$root/tools/make_snapshots.py" --out "$root/formations/data"; fi
+cd "$root"  # relative paths in the reports
 mkdir -p "$out/weights/datasets" "$out/reports"
 
 # context name, scheme path, weight path (relative to formations/) from contexts.json
@@ -44,10 +45,10 @@ start=$(date +%s)
 for row in "${rows[@]}"; do
   read -r name scheme weights <<<"$row"
   if [[ ${#only[@]} -gt 0 && ! " ${only[*]} " == *" $name "* ]]; then continue; fi
-  data="$root/formations/data/$name.csv"
+  data="formations/data/$name.csv"
   [[ -f "$data" ]] || { echo "train_all.sh: missing data $data" >&2; exit 1; }
   t0=$(date +%s)
-  "$fs_train" train --data "$data" --scheme "$root/formations/$scheme" --context "$name" \
+  "$fs_train" train --data "$data" --scheme "formations/$scheme" --context "$name" \
     --hidden "$hidden" --epochs "$epochs" --seed 1 --test-seed 2012 --val-seed 1 -j 1 -q \
     --out "$out/$weights" --report "$out/reports/$name.json" >/dev/null
   err=$(python3 -c "import json,sys; print('%.3f' % json.load(open(sys.argv[1]))['test']['mean_error_m'])" "$out/reports/$name.json")
@@ -56,9 +57,9 @@ done
 echo "total $(( $(date +%s) - start )) s"
 # The novice nets judged against the expert's placements (the paper's data-set comparison).
 if [[ ${#only[@]} -eq 0 ]]; then
-  "$fs_train" eval --weights "$out/weights/datasets/normal_novice.fsw" --data "$root/formations/data/normal_expert.csv" \
+  "$fs_train" eval --weights "$out/weights/datasets/normal_novice.fsw" --data "formations/data/normal_expert.csv" \
     --report "$out/reports/normal_novice_on_expert.json" >/dev/null
-  "$fs_train" eval --weights "$out/weights/datasets/normal_expert.fsw" --data "$root/formations/data/normal_novice.csv" \
+  "$fs_train" eval --weights "$out/weights/datasets/normal_expert.fsw" --data "formations/data/normal_novice.csv" \
     --report "$out/reports/normal_expert_on_novice.json" >/dev/null
   echo "novice nets on the expert data: $(python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print(json.dumps(r)[:160])" "$out/reports/normal_novice_on_expert.json")"
 fi
