@@ -1,5 +1,5 @@
 // fs_train: offline trainer of the learned formation (paper §4, §6.1). Thin main: options and errors here,
-// the work in fs_learn. Subcommands: train, eval, import, scheme.
+// the work in fs_learn. Subcommands: train, eval, import, import-rcg, scheme.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fs/learn/atomic_file.h"
+#include "fs/learn/rcg_import.h"
 #include "fs/learn/train_app.h"
 
 int main(int argc, char** argv) {
@@ -57,6 +58,18 @@ int main(int argc, char** argv) {
   imp->add_option("FILE", in_conf, "formation file (.conf: JSON, CSV 2021, v1/v2/v3 text, Static)")->required();
   imp->add_option("OUT", out_csv, "snapshot CSV to write (roles go to OUT.roles.json)")->required();
 
+  std::string rcg_in, rcg_out, rcg_modes = "play_on";
+  RcgImportOptions ro;
+  bool no_mirror = false, rcg_quiet = false;
+  auto* rimp = app.add_subcommand("import-rcg", "snapshots (ball + one team's 11 players) from an rcssserver game log");
+  rimp->add_option("GAME", rcg_in, "game log (.rcg text ULG4-6, gzip'd or not)")->required();
+  rimp->add_option("OUT", rcg_out, "snapshot CSV to write")->required();
+  rimp->add_option("--side", ro.team, "team: l, r or its name in the log")->capture_default_str();
+  rimp->add_option("--playmode", rcg_modes, "comma-separated play modes whose cycles are kept (rcssserver names)")->capture_default_str();
+  rimp->add_option("--every", ro.every, "keep every N-th matching cycle")->capture_default_str();
+  rimp->add_flag("--no-mirror", no_mirror, "keep a right-side team in the global frame (default: rotate 180 deg to attack +x)");
+  rimp->add_flag("-q,--quiet", rcg_quiet, "no summary line");
+
   std::string scheme_name;
   auto* sch = app.add_subcommand("scheme", "validate a scheme (file or built-in name); print it and its learning order");
   sch->add_option("SCHEME", scheme_name, "file or built-in name")->required();
@@ -75,6 +88,12 @@ int main(int argc, char** argv) {
       st = run_eval(ec);
     } else if (*imp) {
       st = run_import(in_conf, out_csv);
+    } else if (*rimp) {
+      auto modes = parse_play_modes(rcg_modes);
+      if (!modes) throw std::runtime_error(modes.error().message);
+      ro.play_modes = *modes;
+      ro.mirror = !no_mirror;
+      st = run_import_rcg(rcg_in, rcg_out, ro, rcg_quiet);
     } else if (*sch) {
       auto s = fs::learn::Scheme::load(scheme_name);
       if (!s) throw std::runtime_error(s.error().message);

@@ -1,9 +1,13 @@
 fs_gtest(learn_unit_test
   SOURCES snapshot_table_test.cpp lm_trainer_test.cpp scheme_test.cpp formation_weights_test.cpp
-          formation_model_test.cpp formation_trainer_test.cpp helios_import_test.cpp
-  DEPS fs_learn Eigen3::Eigen
+          formation_model_test.cpp formation_trainer_test.cpp helios_import_test.cpp rcg_import_test.cpp
+  DEPS fs_learn fs_sim Eigen3::Eigen ZLIB::ZLIB
   LABELS unit)
 fs_gtest(learn_tool_test
   SOURCES fs_train_tool_test.cpp
+  DEPS fs_learn
+  LABELS tool)
+fs_gtest(learn_formations_test
+  SOURCES shipped_formations_test.cpp
   DEPS fs_learn
   LABELS tool)

@@ -62,5 +62,21 @@ TEST(FsTrainTool, BadInputFailsAndWritesNothing) {
   std::remove(csv.c_str());
 }
 
+TEST(FsTrainTool, ImportRcgWritesSnapshotsAndRejectsBadOptions) {
+  const char* d = std::getenv("FS_TEST_DATA");
+  const std::string rcg = std::string(d ? d : "tests/data") + "/sim/rcssserver19_excerpt.rcg";
+  const std::string csv = test::tmp_path("rcg.csv");
+  ASSERT_EQ(run("import-rcg " + rcg + " --side TestTeam --playmode kick_off_l,play_on " + csv), 0);
+  auto t = SnapshotTable::load_csv(csv);
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  EXPECT_TRUE(t->has_standard_columns());
+  EXPECT_GT(t->rows(), 0);
+  std::remove(csv.c_str());
+  EXPECT_NE(run("import-rcg " + rcg + " --playmode no_such_mode " + csv), 0);
+  EXPECT_NE(run("import-rcg " + rcg + " --side Nobody " + csv), 0);
+  EXPECT_NE(run("import-rcg " + rcg + " --every 0 " + csv), 0);
+  EXPECT_FALSE(std::ifstream(csv).good());
+}
+
 }  // namespace
 }  // namespace fs::learn

@@ -1,0 +1,150 @@
+// The shipped formations (formations/: data, weights, reports): the generator reproduces the committed data,
+// tools/train_all.sh reproduces the committed weights (predictions compared on a grid, not bytes), every
+// context's weights load, and the learned positions keep the expert rules they were trained on.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fs/learn/formation_model.h"
+#include "test_util.h"
+
+namespace fs::learn {
+namespace {
+
+namespace fsys = std::filesystem;
+
+// The source tree: FS_TEST_DATA is <source>/tests/data.
+fsys::path source_dir() {
+  const char* d = std::getenv("FS_TEST_DATA");
+  return fsys::path(d ? d : "tests/data").parent_path().parent_path();
+}
+std::string fs_train_bin() {
+  const char* d = std::getenv("FS_BIN_DIR");
+  return std::string(d ? d : "build/bin") + "/fs_train";
+}
+int sh(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+std::string slurp(const fsys::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+nlohmann::json contexts_json() {
+  std::ifstream in(source_dir() / "formations/contexts.json");
+  return nlohmann::json::parse(in);
+}
+FormationModel load_shipped(const std::string& context) {
+  auto m = FormationModel::load((source_dir() / "formations/weights" / (context + ".fsw")).string());
+  EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
+  return std::move(*m);
+}
+
+TEST(ShippedFormations, EveryContextHasDataWeightsAndReport) {
+  const auto cj = contexts_json();
+  ASSERT_EQ(cj["contexts"].size(), 14u);
+  for (const auto& c : cj["contexts"]) {
+    const std::string name = c["name"];
+    SCOPED_TRACE(name);
+    auto m = FormationModel::load((source_dir() / "formations" / c["weights"].get<std::string>()).string());
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    EXPECT_EQ(m->context(), name);
+    auto data = SnapshotTable::load_csv((source_dir() / "formations/data" / (name + ".csv")).string());
+    ASSERT_TRUE(data.ok()) << data.error().message;
+    EXPECT_GE(data->rows(), 100);
+    EXPECT_TRUE(data->has_standard_columns());
+    const auto rep = nlohmann::json::parse(slurp(source_dir() / "formations/reports" / (name + ".json")));
+    // the nets reproduce the expert within a few placement errors
+    EXPECT_LT(rep["test"]["mean_error_m"].get<double>(), 2.0);
+  }
+}
+
+TEST(ShippedFormations, GeneratorReproducesTheCommittedData) {
+  if (sh("python3 --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "python3 not available";
+  const fsys::path out = test::tmp_path("gen");
+  fsys::create_directories(out);
+  ASSERT_EQ(sh("python3 " + (source_dir() / "tools/make_snapshots.py").string() + " --out " + out.string() +
+               " >/dev/null"),
+            0);
+  for (const auto& e : fsys::directory_iterator(source_dir() / "formations/data")) {
+    if (e.path().extension() != ".csv") continue;
+    SCOPED_TRACE(e.path().filename().string());
+    EXPECT_EQ(slurp(out / e.path().filename()), slurp(e.path()));
+  }
+  fsys::remove_all(out);
+}
+
+TEST(ShippedFormations, TrainAllReproducesTheShippedWeights) {
+  const fsys::path out = test::tmp_path("train_all");
+  ASSERT_EQ(sh("FS_TRAIN=" + fs_train_bin() + " " + (source_dir() / "tools/train_all.sh").string() + " -o " +
+               out.string() + " -c corner_ours -c goal_kick_theirs >/dev/null"),
+            0);
+  for (const std::string ctx : {"corner_ours", "goal_kick_theirs"}) {
+    SCOPED_TRACE(ctx);
+    auto fresh = FormationModel::load((out / "weights" / (ctx + ".fsw")).string());
+    ASSERT_TRUE(fresh.ok()) << fresh.error().message;
+    const FormationModel shipped = load_shipped(ctx);
+    // a grid of ball positions over the whole field: same training, same function (float inference)
+    double worst = 0.0;
+    for (double bx = -50; bx <= 50; bx += 5)
+      for (double by = -32; by <= 32; by += 4) {
+        const auto a = fresh->targets({Vector2D{bx, by}});
+        const auto b = shipped.targets({Vector2D{bx, by}});
+        for (int i = 0; i < kNumAgents; ++i) worst = std::max(worst, (a[i] - b[i]).length());
+      }
+    EXPECT_LT(worst, 0.05) << "shipped weights are stale: run tools/train_all.sh";
+    EXPECT_TRUE(fsys::exists(out / "reports" / (ctx + ".json")));
+  }
+  fsys::remove_all(out);
+}
+
+TEST(ShippedFormations, LearnedPositionsKeepTheExpertRules) {
+  const FormationModel normal = load_shipped("normal");
+  const FormationModel defense = load_shipped("defense");
+  const FormationModel attack = load_shipped("attack");
+  const FormationModel kick_in_theirs = load_shipped("kick_in_theirs");
+  const FormationModel run_away = load_shipped("run_away");
+  for (double bx = -40; bx <= 40; bx += 10)
+    for (double by = -30; by <= 30; by += 10) {
+      SCOPED_TRACE(::testing::Message() << "ball " << bx << "," << by);
+      const Vector2D ball{bx, by};
+      const auto n = normal.targets({ball});
+      // goalie near our goal, on the ball's side
+      EXPECT_LT(n[0].x, -45.0);
+      EXPECT_LE(std::abs(n[0].y), 7.5);
+      if (std::abs(by) > 5) EXPECT_GT(n[0].y * by, 0.0);
+      // back line (2-5) goal-side of the ball; holding midfielder 6 between back line and ball
+      for (int u = 2; u <= 5; ++u) EXPECT_LT(n[u - 1].x, bx - 1.0) << "agent " << u;
+      // defense is deeper and narrower than attack
+      const auto d = defense.targets({ball});
+      const auto a = attack.targets({ball});
+      double dx = 0, ax = 0;
+      for (int i = 1; i < kNumAgents; ++i) dx += d[i].x, ax += a[i].x;
+      EXPECT_LT(dx, ax);
+      EXPECT_LT(std::abs(d[7].y - d[8].y), std::abs(a[7].y - a[8].y));  // wide mids 8, 9
+      if (bx < 10) {
+        // run away: every defender between ball and own goal
+        const auto r = run_away.targets({ball});
+        for (int u = 2; u <= 5; ++u) EXPECT_LT(r[u - 1].x, bx) << "agent " << u;
+      }
+    }
+  // opponents' kick-in: nobody within ~9 m of the ball (9.15 m rule; learned, so with a tolerance)
+  for (double bx = -45; bx <= 45; bx += 5)
+    for (double by : {-34.0, 34.0}) {
+      const auto k = kick_in_theirs.targets({Vector2D{bx, by}});
+      for (int i = 1; i < kNumAgents; ++i) EXPECT_GT((k[i] - Vector2D{bx, by}).length(), 7.5) << bx << "," << by;
+    }
+}
+
+}  // namespace
+}  // namespace fs::learn
