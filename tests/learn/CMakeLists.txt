@@ -1,6 +1,7 @@
 fs_gtest(learn_unit_test
   SOURCES snapshot_table_test.cpp lm_trainer_test.cpp scheme_test.cpp formation_weights_test.cpp
           formation_model_test.cpp formation_trainer_test.cpp helios_import_test.cpp rcg_import_test.cpp
+          snapshot_editor_test.cpp
   DEPS fs_learn fs_sim Eigen3::Eigen ZLIB::ZLIB
   LABELS unit)
 fs_gtest(learn_tool_test
@@ -11,3 +12,9 @@ fs_gtest(learn_formations_test
   SOURCES shipped_formations_test.cpp
   DEPS fs_learn
   LABELS tool)
+if(TARGET fs_edit)
+  fs_gtest(learn_edit_tool_test
+    SOURCES fs_edit_tool_test.cpp
+    DEPS fs_learn
+    LABELS tool)
+endif()
