@@ -53,6 +53,13 @@ FormationModel load_shipped(const std::string& context) {
 TEST(ShippedFormations, EveryContextHasDataWeightsAndReport) {
   const auto cj = contexts_json();
   ASSERT_EQ(cj["contexts"].size(), 14u);
+  std::vector<std::string> paths;
+  for (const auto& c : cj["contexts"]) paths.push_back((source_dir() / "formations" / c["weights"].get<std::string>()).string());
+  // as fs_player's LearnedFormation loads them: one set, one model per context, ball-only features
+  auto set = FormationSet::load(paths);
+  ASSERT_TRUE(set.ok()) << set.error().message;
+  EXPECT_EQ(set->contexts().size(), 14u);
+  for (const auto& name : set->contexts()) EXPECT_TRUE(set->find(name)->extra_features().empty()) << name;
   for (const auto& c : cj["contexts"]) {
     const std::string name = c["name"];
     SCOPED_TRACE(name);
