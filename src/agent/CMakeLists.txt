@@ -8,7 +8,8 @@ fs_library(fs_agent SOURCES
   learned_formation.cpp
   sbsp_dump.cpp
   context_source.cpp
+  team_assignment.cpp
   decision.cpp
   player_agent.cpp
   udp_transport.cpp
-  DEPS fs_world fs_learn fs_context)
+  DEPS fs_world fs_learn fs_context fs_assign)

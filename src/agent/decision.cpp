@@ -39,7 +39,7 @@ std::string TraceRow::to_csv() const {
 }
 
 Decision::Decision(std::unique_ptr<Formation> formation, DecisionOptions options, ContextSource contexts)
-    : formation_(std::move(formation)), options_(options), contexts_(std::move(contexts)) {}
+    : formation_(std::move(formation)), options_(options), contexts_(std::move(contexts)), team_(options.team) {}
 
 bool Decision::our_kickoff_expected(const world::WorldModel& wm) const {
   const auto& gm = wm.gameMode();
@@ -59,12 +59,14 @@ Vector2D Decision::kickoff_position(const world::WorldModel& wm, int unum, bool 
   return p;
 }
 
-bool Decision::is_fastest_to_ball(const world::WorldModel& wm, int* my_cycle) const {
+int Decision::ball_chaser(const world::WorldModel& wm, int* my_cycle) const {
+  if (!wm.ball().pos || !wm.self().pos) return 0;
   const auto& sp = wm.server_param();
   const Vector2D bpos = *wm.ball().pos;
   const Vector2D bvel = wm.ball().vel;
   const int mine = intercept(self_runner(wm), bpos, bvel, sp, wm.self_type()).cycle;
   if (my_cycle) *my_cycle = mine;
+  int best = wm.unum(), best_cycle = mine;
   for (int u = 1; u <= 11; ++u) {
     if (u == wm.unum()) continue;
     const auto& m = wm.teammates()[u];
@@ -78,9 +80,16 @@ bool Decision::is_fastest_to_ball(const world::WorldModel& wm, int* my_cycle) co
     r.vel = m.vel;
     r.body = m.body;
     const int theirs = intercept(r, bpos, bvel, sp, wm.self_type()).cycle + (m.pos_count > 2 ? 1 : 0);
-    if (theirs < mine || (theirs == mine && u < wm.unum())) return false;
+    if (theirs < best_cycle || (theirs == best_cycle && u < best)) {
+      best = u;
+      best_cycle = theirs;
+    }
   }
-  return true;
+  return best;
+}
+
+bool Decision::is_fastest_to_ball(const world::WorldModel& wm, int* my_cycle) const {
+  return ball_chaser(wm, my_cycle) == wm.unum();
 }
 
 CycleCommands Decision::decide(const world::WorldModel& wm) {
@@ -92,8 +101,20 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
   }
   const std::string context = contexts_.update(wm);
   const Targets targets = formation_->targets_for(Formation::ball_or_centre(wm), context);
-  Vector2D target = constrain_target(targets[static_cast<std::size_t>(std::clamp(wm.unum(), 1, 11) - 1)],
-                                     wm.offsideLineX());
+
+  // Dynamic position assignment: the same computation every teammate makes from its own view (no messages).
+  const bool may_chase = gm.type == GameType::PlayOn || wm.our_set_play() || gm.type == GameType::DropBall;
+  const int chaser = may_chase && !gm.allows_move() ? ball_chaser(wm) : 0;
+  const bool marking = context == options_.mark_context && team_.has_mark_weights();
+  if (const Status st = team_.update(wm, targets, chaser, marking); !st) assignment_error_ = st.error().message;
+  else assignment_error_.clear();
+  const int me = std::clamp(wm.unum(), 1, 11);
+  const int role = wm.is_goalie() ? me : team_.role_of(me);
+  const TeamPlan& plan = team_.plan();
+  const int marked = plan.mark_of[static_cast<std::size_t>(me)];
+  Vector2D target = constrain_target(
+      marked > 0 ? plan.mark_point[static_cast<std::size_t>(me)] : targets[static_cast<std::size_t>(role - 1)],
+      wm.offsideLineX());
   if (wm.their_set_play() && wm.ball().pos && target.dist(*wm.ball().pos) < 9.5) {
     const Vector2D away = target - *wm.ball().pos;
     target = *wm.ball().pos + (away.length() > 1e-3 ? away : Vector2D{-1.0, 0.0}).with_length(9.5);
@@ -119,6 +140,13 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
   trace_.unum = wm.unum();
   trace_.context = context;
   trace_.target = wm.to_global(target);
+  trace_.mark_side.reset();
+  trace_.mark_unum.reset();
+  if (marked > 0 && !gm.allows_move()) {
+    trace_.mark_side = wm.side() == world::SideId::Left ? 'r' : 'l';
+    trace_.mark_unum = marked;
+  }
+  trace_.leader.reset();
   return cmds;
 }
 

@@ -29,9 +29,10 @@ PlayerAgent::PlayerAgent(AgentOptions options, Transport& transport, Clock& cloc
       transport_(transport),
       clock_(clock),
       wm_(world::WorldModelOptions{options_.ignore_fullstate}),
-      decision_(std::move(formation), DecisionOptions{}, std::move(contexts)),
+      decision_(std::move(formation), options_.decision, std::move(contexts)),
       log_(std::move(log)),
       trace_(trace) {
+  decision_.set_mark_weights(options_.mark_weights);
   if (trace_) *trace_ << TraceRow::header() << "\n";
 }
 

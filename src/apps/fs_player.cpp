@@ -13,6 +13,7 @@
 #include "fs/agent/player_agent.h"
 #include "fs/agent/sbsp_dump.h"
 #include "fs/agent/udp_transport.h"
+#include "fs/assign/mark_weights.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"fs_player: a formation-strategy player for rcssserver (protocol v7-19)"};
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::string log_file, trace_file, contexts_file;
   int dump_sbsp = -1;
+  std::string assignment = "on", mark_weights_file;
   app.add_option("-h,--host", host, "Server host")->capture_default_str();
   app.add_option("-p,--port", port, "Server player port")->capture_default_str();
   app.add_option("-t,--team", opt.team, "Team name (1-15 chars of [-+_a-zA-Z0-9])")->capture_default_str();
@@ -37,6 +39,12 @@ int main(int argc, char** argv) {
   app.add_option("--contexts", contexts_file,
                  "Context model (fs_context JSON); default DIR/contexts.json of --formations if present, else "
                  "a built-in play-mode mapping");
+  app.add_option("--assignment", assignment, "Dynamic position assignment (Hungarian, roles swap): on | off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--mark-weights", mark_weights_file,
+                 "Marking weights (fs_assign JSON) for the mark context; default DIR/mark_weights.json of "
+                 "--formations if present");
   app.add_option("--seed", seed, "Random seed (used by --dump-sbsp)")->capture_default_str();
   app.add_option("--log", log_file, "Write a log to FILE");
   app.add_option("--trace", trace_file,
@@ -96,6 +104,20 @@ int main(int argc, char** argv) {
       return 1;
     }
     contexts = std::move(*loaded);
+  }
+  opt.decision.team.assignment = assignment == "on";
+  if (mark_weights_file.empty() && !formations_dir.empty() &&
+      std::filesystem::exists(std::filesystem::path(formations_dir) / "mark_weights.json"))
+    mark_weights_file = (std::filesystem::path(formations_dir) / "mark_weights.json").string();
+  if (!mark_weights_file.empty()) {
+    auto w = fs::assign::load_mark_weights(mark_weights_file);
+    if (w) {
+      opt.mark_weights = *w;
+    } else {
+      // Not fatal: the mark context then plays the formation targets.
+      std::fprintf(stderr, "fs_player: %s; marking off, using formation targets\n", w.error().to_string().c_str());
+      if (logger) logger->warn("{}; marking off, using formation targets", w.error().to_string());
+    }
   }
   try {
     fs::agent::UdpTransport transport(host, port);

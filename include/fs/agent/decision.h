@@ -12,6 +12,7 @@
 #include "fs/agent/body_command.h"
 #include "fs/agent/context_source.h"
 #include "fs/agent/formation.h"
+#include "fs/agent/team_assignment.h"
 #include "fs/world/world_model.h"
 
 namespace fs::agent {
@@ -39,6 +40,10 @@ struct DecisionOptions {
   double positioning_power = 80.0;  ///< dash power when moving to a formation target
   double tired_stamina = 3200.0;    ///< below this stamina, positioning dashes are weak
   double tired_power = 35.0;
+  /// Dynamic position assignment and marking (`assignment = false`: each player keeps its unum's role).
+  TeamAssignmentOptions team;
+  /// Name of the context in which field players other than the chaser mark (needs mark weights).
+  std::string mark_context = "mark";
 };
 
 /// What the decision did this cycle (for logs and tests).
@@ -62,6 +67,15 @@ class Decision {
   Vector2D kickoff_position(const world::WorldModel& wm, int unum, bool our_kickoff) const;
   /// True if, by this player's estimates, it reaches the ball first among the teammates.
   bool is_fastest_to_ball(const world::WorldModel& wm, int* my_cycle = nullptr) const;
+  /// The teammate (unum) that, by this player's estimates, reaches the ball first (ties -> lower unum; the
+  /// goalie of the others only inside its area); 0 when the ball is unknown. `my_cycle`: own intercept cycle.
+  int ball_chaser(const world::WorldModel& wm, int* my_cycle = nullptr) const;
+
+  /// Marking weights (fs_assign MarkWeights); without them the mark context uses the formation targets.
+  void set_mark_weights(std::optional<assign::MarkWeights> w) { team_.set_mark_weights(w); }
+  const TeamAssignment& team() const { return team_; }
+  /// The last error of the assignment (empty when fine); the formation targets were used that cycle.
+  const std::string& assignment_error() const { return assignment_error_; }
 
  private:
   BodyCommand decide_body(const world::WorldModel& wm, Vector2D target);
@@ -71,6 +85,8 @@ class Decision {
   DecisionOptions options_;
   ContextSource contexts_;
   TraceRow trace_;
+  TeamAssignment team_;
+  std::string assignment_error_;
   Intent intent_ = Intent::None;
   world::GameType last_mode_type_ = world::GameType::BeforeKickOff;
   rcss::PlayMode last_play_mode_ = rcss::PlayMode::BeforeKickOff;

@@ -9,6 +9,7 @@
 #include <functional>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "fs/agent/decision.h"
@@ -29,6 +30,8 @@ struct AgentOptions {
   int server_timeout_ms = 10000;      ///< silence after which the agent exits (server gone)
   int see_wait_ms = 40;               ///< real-time mode: act this long after sense_body without a see
   int poll_ms = 10;                   ///< receive granularity
+  DecisionOptions decision;           ///< decision options (assignment on/off, marking context, ...)
+  std::optional<assign::MarkWeights> mark_weights;  ///< marking weights; nullopt = no marking
 
   /// Empty when valid, else "field=value: rule".
   std::string validate() const;

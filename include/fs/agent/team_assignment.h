@@ -1,0 +1,86 @@
+#pragma once
+/// @file
+/// Dynamic position assignment and marking as one player computes them for the whole team, from its own world
+/// model and without communication (paper §5, §6 "Mark"). Every teammate runs the same computation on its own
+/// (noisy) view, so they mostly agree; fs_assign's quantisation, fixed tie order (uniform numbers, role
+/// indices) and keep bonus make the agreement robust. Own frame throughout (our goal at x = -52.5).
+///
+/// Roles: role 1 stays with the goalie (unum 1). The field roles 2..11 go to the field players 2..11 that are
+/// available: the ball chaser and players unseen for `missing_cycles` are excluded. Weight of agent i for role
+/// j = -|pos_i - target_j| + role_cover * |target_j - ball|: when fewer agents than roles are available, the
+/// role left empty is the one nearest the ball (the chaser covers it); when all roles are filled the second
+/// term is a per-role constant and changes nothing.
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "fs/agent/formation.h"
+#include "fs/assign/marking_assigner.h"
+#include "fs/assign/position_assigner.h"
+#include "fs/world/world_model.h"
+
+namespace fs::agent {
+
+struct TeamAssignmentOptions {
+  bool assignment = true;       ///< false: every player keeps its own unum's role (the old behaviour)
+  int seen_cycles = 20;         ///< a teammate seen within this many cycles is used at its position
+  int missing_cycles = 100;     ///< a teammate unseen for longer is excluded (assumed missing); in between it is
+                                ///< assumed at last cycle's role target (fs_assign's unknown-position rule)
+  double role_cover = 2.0;      ///< weight per metre of a role's distance from the ball (see file doc), >= 0
+  double quantum = 0.05;        ///< fs_assign PositionAssigner quantum (m)
+  double keep_bonus = 1.0;      ///< fs_assign PositionAssigner keep bonus (m)
+  int opponent_seen_cycles = 10;  ///< opponents seen within this many cycles can be marked
+  double mark_half_x = 0.0;     ///< only opponents with x below this (own frame, m) are marked
+};
+
+/// One cycle's result for the whole team, indexed by unum 1..11 (index 0 unused).
+struct TeamPlan {
+  std::array<int, 12> role_of{};                    ///< role (1..11) of each unum, 0 = none (chaser/missing)
+  std::array<int, 12> unum_of_role{};               ///< unum playing each role, 0 = empty
+  std::array<int, 12> mark_of{};                    ///< opponent unum marked by each unum, 0 = none
+  std::array<Vector2D, 12> mark_point{};            ///< marking point of mark_of (own frame)
+  int chaser = 0;                                   ///< the excluded ball chaser, 0 = none
+};
+
+class TeamAssignment {
+ public:
+  explicit TeamAssignment(TeamAssignmentOptions options = {});
+  const TeamAssignmentOptions& options() const { return options_; }
+
+  /// Sets the marking weights (enables marking when `mark` is passed to update()).
+  void set_mark_weights(std::optional<assign::MarkWeights> w) { mark_weights_ = w; }
+  bool has_mark_weights() const { return mark_weights_.has_value(); }
+
+  /// One cycle: `targets` are the formation's 11 targets (own frame, index 0 = role 1), `chaser` the unum
+  /// going for the ball (0 = none), `mark` whether the active context marks. Allocation-free after the first
+  /// cycle. Errors (from fs_assign) leave the identity assignment in the plan.
+  Status update(const world::WorldModel& wm, const Targets& targets, int chaser, bool mark);
+
+  const TeamPlan& plan() const { return plan_; }
+  /// The role `unum` plays this cycle (its own unum when assignment is off or it has none).
+  int role_of(int unum) const;
+
+ private:
+  Status assign_roles(const world::WorldModel& wm, const Targets& targets);
+  Status assign_marks(const world::WorldModel& wm);
+
+  TeamAssignmentOptions options_;
+  std::optional<assign::MarkWeights> mark_weights_;
+  assign::PositionAssigner positions_;
+  assign::MarkingAssigner marking_;
+  std::vector<assign::AgentInput> agents_;       // unums 2..11
+  std::vector<Vector2D> field_targets_;          // roles 2..11
+  assign::RoleAssignment roles_;
+  std::vector<std::optional<Vector2D>> ours_;    // markers (unums 2..11, nullopt = not marking)
+  std::vector<Vector2D> opponents_;
+  std::vector<int> opponent_unum_;
+  std::vector<int> previous_marks_;
+  assign::MarkingResult marks_;
+  std::array<int, 12> last_role_{};
+  std::array<int, 12> last_mark_{};
+  Vector2D ball_;
+  TeamPlan plan_;
+};
+
+}  // namespace fs::agent
