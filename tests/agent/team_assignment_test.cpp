@@ -56,7 +56,9 @@ TEST(TeamAssignment, ChaserLeavingItsRoleIsReplacedByTheNearestOther) {
   ps[6].pos = ball;
   ps[2].pos = (t[2] + t[6]) * 0.5;
   auto wm = world_of(5, rcss::PlayMode::PlayOn, ball, ps);
-  TeamAssignment ta;
+  TeamAssignmentOptions o;
+  o.role_cover = 2.0;  // the role nearest the ball is the one left empty
+  TeamAssignment ta(o);
   ASSERT_TRUE(ta.update(wm, t, 7, false));
   const TeamPlan& p = ta.plan();
   EXPECT_EQ(p.role_of[7], 0);  // the chaser has no role
