@@ -46,6 +46,10 @@ foreach(module rcss sim server world learn context assign agent viz eval)
 endforeach()
 add_subdirectory(src/apps)
 
+# `cmake --install` / `colcon build`: the binaries, the team scripts and the shipped formations.
+install(DIRECTORY formations/ DESTINATION share/${PROJECT_NAME}/formations)
+install(PROGRAMS tools/start.sh tools/match.sh DESTINATION share/${PROJECT_NAME}/tools)
+
 if(FS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
