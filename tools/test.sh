@@ -10,7 +10,7 @@ jobs=$(nproc)
 bash tools/setup.sh
 
 echo "== release build and all tests"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DFS_BUILD_TESTS=ON -DFS_BUILD_BENCH=ON >/dev/null
 cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs" --timeout 600
 
