@@ -24,7 +24,7 @@ if [ -d tests/fuzz ] && [ -f tests/fuzz/CMakeLists.txt ]; then
   echo "== fuzz targets: corpus replay + short fuzz"
   CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFS_BUILD_FUZZ=ON \
     -DFS_BUILD_TESTS=OFF -DFS_BUILD_BENCH=OFF >/dev/null
-  cmake --build build-fuzz -j "$jobs"
+  cmake --build build-fuzz -j "$jobs" --target fuzz_all
   bash tools/fuzz.sh build-fuzz 20
 fi
 echo "== all tests passed"

@@ -51,3 +51,10 @@ function(fs_fuzz_link_runtimes dir)
   endforeach()
 endfunction()
 fs_fuzz_link_runtimes(${PROJECT_SOURCE_DIR})
+
+# `cmake --build build-fuzz --target fuzz_all` builds only what tools/fuzz.sh runs.
+add_custom_target(fuzz_all)
+add_dependencies(fuzz_all fuzz_sexp fuzz_messages)
+if(TARGET fuzz_server)
+  add_dependencies(fuzz_all fuzz_server)
+endif()
