@@ -1,9 +1,6 @@
 #include "fs/learn/rcg_import.h"
 
-#include <zlib.h>
-
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -30,7 +27,7 @@ Result<std::vector<rcss::PlayMode>> parse_play_modes(const std::string& list) {
   return out;
 }
 
-Result<SnapshotTable> import_rcg(const sim::RcgLog& log, const RcgImportOptions& o, RcgImportSummary* summary) {
+Result<SnapshotTable> import_rcg(const rcss::RcgLog& log, const RcgImportOptions& o, RcgImportSummary* summary) {
   if (auto st = o.validate(); !st) return st.error();
   RcgImportSummary s;
   if (o.team == "l" || (o.team != "r" && o.team == log.team_l)) {
@@ -54,7 +51,7 @@ Result<SnapshotTable> import_rcg(const sim::RcgLog& log, const RcgImportOptions&
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> row(cols.size());
   s.shows = static_cast<int>(log.shows.size());
-  for (const sim::RcgShow& show : log.shows) {
+  for (const rcss::RcgShow& show : log.shows) {
     bool wanted = false;
     for (auto m : o.play_modes) wanted = wanted || m == show.play_mode;
     if (!wanted) continue;
@@ -62,7 +59,7 @@ Result<SnapshotTable> import_rcg(const sim::RcgLog& log, const RcgImportOptions&
     std::fill(row.begin(), row.end(), nan);
     row[0] = k * show.ball_pos.x + 0.0;  // + 0.0: no "-0" in the CSV
     row[1] = k * show.ball_pos.y + 0.0;
-    for (const sim::RcgPlayer& p : show.players) {
+    for (const rcss::RcgPlayer& p : show.players) {
       if (p.side != s.side || p.unum < 1 || p.unum > kNumAgents || p.state == 0) continue;
       row[2 * p.unum] = k * p.pos.x + 0.0;
       row[2 * p.unum + 1] = k * p.pos.y + 0.0;
@@ -78,36 +75,8 @@ Result<SnapshotTable> import_rcg(const sim::RcgLog& log, const RcgImportOptions&
   return t;
 }
 
-Result<sim::RcgLog> read_rcg_any(const std::string& path) {
-  std::ifstream probe(path, std::ios::binary);
-  if (!probe) return Error{path + ": cannot open"};
-  unsigned char magic[2] = {0, 0};
-  probe.read(reinterpret_cast<char*>(magic), 2);
-  probe.close();
-  if (!(magic[0] == 0x1f && magic[1] == 0x8b)) {
-    auto log = sim::read_rcg_file(path);
-    if (!log) return Error{path + ": " + log.error().message};
-    return log;
-  }
-  gzFile gz = gzopen(path.c_str(), "rb");
-  if (!gz) return Error{path + ": cannot open (gzip)"};
-  std::string text;
-  char buf[1 << 16];
-  int n = 0;
-  while ((n = gzread(gz, buf, sizeof buf)) > 0) text.append(buf, static_cast<size_t>(n));
-  int err = 0;
-  const char* msg = gzerror(gz, &err);
-  const bool bad = n < 0 || (err != Z_OK && err != Z_STREAM_END);
-  const std::string what = bad ? std::string(msg ? msg : "error") : "";
-  gzclose(gz);
-  if (bad) return Error{path + ": corrupt gzip data (" + what + ")"};
-  auto log = sim::parse_rcg(text);
-  if (!log) return Error{path + ": " + log.error().message};
-  return log;
-}
-
 Status run_import_rcg(const std::string& rcg, const std::string& out_csv, const RcgImportOptions& o, bool quiet) {
-  auto log = read_rcg_any(rcg);
+  auto log = rcss::read_rcg_file(rcg);
   if (!log) return log.error();
   RcgImportSummary s;
   auto t = import_rcg(*log, o, &s);

@@ -1,4 +1,5 @@
-# The rcssserver protocol: S-expression reader, typed messages both directions, parameters, field geometry.
+# The rcssserver protocol: S-expression reader, typed messages both directions, parameters, field geometry,
+# the .rcg game log reader.
 fs_library(fs_rcss SOURCES
   sexp.cpp
   wire_format.cpp
@@ -17,4 +18,6 @@ fs_library(fs_rcss SOURCES
   player_command.cpp
   player_command_format.cpp
   coach_command.cpp
+  rcg_reader.cpp
 )
+target_link_libraries(fs_rcss PRIVATE ZLIB::ZLIB)  # .rcg.gz

@@ -7,7 +7,6 @@ fs_library(fs_sim
     engine_audio.cpp
     format.cpp
     match.cpp
-    rcg_reader.cpp
     rcg_writer.cpp
     trace_writer.cpp
     visual_sensor.cpp

@@ -1,4 +1,4 @@
-# fs_viz: game-log/overlay readers, field pictures and plots (OpenCV), the HTML replay page and its server.
+# fs_viz: game logs (fs_rcss reads the .rcg), overlay readers, field pictures and plots (OpenCV), the HTML replay page and its server.
 # The viewer template (tools/viewer/) is embedded into the library at build time (cmake/FsEmbed.cmake).
 set(viewer_dir ${PROJECT_SOURCE_DIR}/tools/viewer)
 set(viewer_header ${CMAKE_CURRENT_BINARY_DIR}/generated/fs/viz/viewer_assets.h)
@@ -13,7 +13,7 @@ add_custom_command(
   COMMENT "Embedding tools/viewer into fs_viz")
 
 fs_library(fs_viz
-  SOURCES sexpr.cpp game_log.cpp rcg_parser.cpp csv.cpp trace_csv.cpp overlay.cpp file_io.cpp
+  SOURCES game_log.cpp rcg_parser.cpp csv.cpp trace_csv.cpp overlay.cpp file_io.cpp
           field_canvas.cpp field_scenes.cpp line_plot.cpp plot_table.cpp replay_page.cpp replay_server.cpp ${viewer_header}
-  DEPS opencv::core opencv::imgproc opencv::imgcodecs ZLIB::ZLIB nlohmann_json::nlohmann_json Threads::Threads)
+  DEPS fs_rcss opencv::core opencv::imgproc opencv::imgcodecs nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(fs_viz PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,7 +1,5 @@
 #include "fs/viz/file_io.h"
 
-#include <zlib.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -9,27 +7,12 @@
 #include <random>
 #include <system_error>
 
+#include "fs/rcss/rcg_reader.h"
+
 namespace fs::viz {
 
 Result<std::string> read_text_file(const std::filesystem::path& path) {
-  // gzopen/gzread read plain files transparently, so one code path serves .rcg and .rcg.gz.
-  gzFile in = gzopen(path.c_str(), "rb");
-  if (in == nullptr) return Error{"cannot open '" + path.string() + "': " + std::strerror(errno)};
-  std::string text;
-  char buf[1 << 16];
-  for (;;) {
-    const int n = gzread(in, buf, sizeof buf);
-    if (n < 0) {
-      int code = 0;
-      const std::string what = gzerror(in, &code);
-      gzclose(in);
-      return Error{"cannot read '" + path.string() + "': " + what};
-    }
-    if (n == 0) break;
-    text.append(buf, static_cast<std::size_t>(n));
-  }
-  gzclose(in);
-  return text;
+  return rcss::read_maybe_gzipped(path.string());
 }
 
 Status write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {

@@ -1,8 +1,6 @@
 // fs_train import-rcg's library part: snapshots from game logs (an in-process sim match's log, the rcssserver 19
-// excerpt, a gzip'd log), side choice by l/r/name, the 180-degree rotation, play-mode filter and thinning.
+// excerpt), side choice by l/r/name, the 180-degree rotation, play-mode filter and thinning.
 #include <gtest/gtest.h>
-
-#include <zlib.h>
 
 #include <cmath>
 #include <filesystem>
@@ -21,7 +19,7 @@ std::string data_file(const std::string& rel) {
   return std::string(d ? d : "tests/data") + "/" + rel;
 }
 
-sim::RcgLog sim_log(const std::string& path) {
+rcss::RcgLog sim_log(const std::string& path) {
   rcss::ServerParam sp;
   sp.half_time = 20;
   sp.nr_normal_halfs = 1;
@@ -32,14 +30,14 @@ sim::RcgLog sim_log(const std::string& path) {
   o.rcg_path = path;
   auto r = sim::run_match(sp, o, sim::make_chase_agent(), sim::make_chase_agent());
   EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
-  auto log = read_rcg_any(path);
+  auto log = rcss::read_rcg_file(path);
   EXPECT_TRUE(log.ok()) << (log.ok() ? "" : log.error().message);
   return *log;
 }
 
 TEST(RcgImport, SimMatchLogBothSidesAndTheRotation) {
   const std::string path = test::tmp_path("m.rcg");
-  const sim::RcgLog log = sim_log(path);
+  const rcss::RcgLog log = sim_log(path);
   int play_on = 0;
   for (const auto& s : log.shows) play_on += s.play_mode == rcss::PlayMode::PlayOn;
   ASSERT_GT(play_on, 10);
@@ -56,7 +54,7 @@ TEST(RcgImport, SimMatchLogBothSidesAndTheRotation) {
   EXPECT_EQ(sr.side, rcss::Side::Right);
   EXPECT_TRUE(sr.mirrored);
   // the first play_on show: ball and players as in the log, the right team rotated by 180 degrees
-  const sim::RcgShow* first = nullptr;
+  const rcss::RcgShow* first = nullptr;
   for (const auto& s : log.shows)
     if (s.play_mode == rcss::PlayMode::PlayOn) { first = &s; break; }
   ASSERT_NE(first, nullptr);
@@ -85,7 +83,7 @@ TEST(RcgImport, SimMatchLogBothSidesAndTheRotation) {
 }
 
 TEST(RcgImport, PlayModeFilterOnTheRcssserverExcerpt) {
-  auto log = read_rcg_any(data_file("sim/rcssserver19_excerpt.rcg"));
+  auto log = rcss::read_rcg_file(data_file("sim/rcssserver19_excerpt.rcg"));
   ASSERT_TRUE(log.ok()) << log.error().message;
   RcgImportOptions o;
   o.team = "TestTeam";
@@ -108,32 +106,9 @@ TEST(RcgImport, PlayModeFilterOnTheRcssserverExcerpt) {
     }
 }
 
-TEST(RcgImport, GzipLogReadsLikeThePlainOne) {
-  const std::string plain = data_file("sim/rcssserver19_excerpt.rcg"), gz = test::tmp_path("x.rcg.gz");
-  std::ifstream in(plain);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  gzFile f = gzopen(gz.c_str(), "wb");
-  ASSERT_NE(f, nullptr);
-  const std::string text = ss.str();
-  gzwrite(f, text.data(), static_cast<unsigned>(text.size()));
-  gzclose(f);
-  auto a = read_rcg_any(plain), b = read_rcg_any(gz);
-  ASSERT_TRUE(a.ok() && b.ok());
-  EXPECT_EQ(a->shows.size(), b->shows.size());
-  // truncated gzip is an error, not a short log
-  {
-    std::ifstream gi(gz, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(gi)), std::istreambuf_iterator<char>());
-    std::ofstream(gz, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  }
-  EXPECT_FALSE(read_rcg_any(gz).ok());
-  std::remove(gz.c_str());
-}
-
 TEST(RcgImport, BadInputIsAClearErrorAndWritesNothing) {
   EXPECT_FALSE(parse_play_modes("play_on,kick_in_x").ok());
-  auto log = read_rcg_any(data_file("sim/rcssserver19_excerpt.rcg"));
+  auto log = rcss::read_rcg_file(data_file("sim/rcssserver19_excerpt.rcg"));
   ASSERT_TRUE(log.ok());
   RcgImportOptions o;
   o.team = "Nobody";

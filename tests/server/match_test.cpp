@@ -16,7 +16,7 @@
 #include "fs/rcss/player_type.h"
 #include "fs/rcss/server_param.h"
 #include "fs/rcss/simple_messages.h"
-#include "fs/sim/rcg_reader.h"
+#include "fs/rcss/rcg_reader.h"
 #include "server_process.h"
 #include "udp_test_client.h"
 
@@ -233,11 +233,11 @@ TEST(MatchTest, ShortSynchGameOverUdpToTimeOver) {
   EXPECT_EQ(score->our, goals_r);
   EXPECT_EQ(score->their, goals_l);
 
-  // The game log parses with the sim's reader: ULG6, the parameter lines as sent, the play modes, the final
+  // The game log parses with the rcss reader: ULG6, the parameter lines as sent, the play modes, the final
   // score and the result message, one show per played cycle.
   const fsys::path rcg = dir / "match.rcg";
   ASSERT_TRUE(fsys::exists(rcg)) << out;
-  auto log = sim::read_rcg_file(rcg.string());
+  auto log = rcss::read_rcg_file(rcg.string());
   ASSERT_TRUE(log.ok()) << log.error().to_string();
   EXPECT_EQ(log->version, 6);
   EXPECT_EQ(log->server_param, clients[0].handshake[1]);
@@ -254,9 +254,9 @@ TEST(MatchTest, ShortSynchGameOverUdpToTimeOver) {
   EXPECT_EQ(log->shows.back().score_r, goals_r);
   EXPECT_EQ(log->shows.back().players.size(), 22u);
   bool result_msg = false;
-  for (const auto& [t, text] : log->messages)
-    result_msg |= text.find("(result ") == 0 &&
-                  text.find("MatchL_" + std::to_string(goals_l) + "-vs-MatchR_" + std::to_string(goals_r)) !=
+  for (const auto& m : log->messages)
+    result_msg |= m.text.find("(result ") == 0 &&
+                  m.text.find("MatchL_" + std::to_string(goals_l) + "-vs-MatchR_" + std::to_string(goals_r)) !=
                       std::string::npos;
   EXPECT_TRUE(result_msg);
   EXPECT_TRUE(fsys::exists(dir / "match.csv"));

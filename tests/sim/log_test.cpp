@@ -1,4 +1,4 @@
-// .rcg writer/reader and CSV trace.
+// .rcg writer (read back with fs::rcss's reader) and CSV trace.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "fs/sim/engine.h"
-#include "fs/sim/rcg_reader.h"
+#include "fs/rcss/rcg_reader.h"
 #include "fs/sim/rcg_writer.h"
 #include "fs/sim/trace_writer.h"
 
@@ -69,7 +69,7 @@ TEST(SimRcg, WrittenLogReadsBackWithTheSamePositions) {
   EXPECT_TRUE(fsys::exists(path));
   EXPECT_FALSE(fsys::exists(path + ".part"));
 
-  Result<RcgLog> log = read_rcg_file(path);
+  Result<rcss::RcgLog> log = rcss::read_rcg_file(path);
   ASSERT_TRUE(log.ok()) << log.error().message;
   EXPECT_EQ(log->version, 6);
   EXPECT_EQ(log->server_param, "(server_param (a 1))");
@@ -80,10 +80,10 @@ TEST(SimRcg, WrittenLogReadsBackWithTheSamePositions) {
   EXPECT_EQ(log->shows.front().play_mode, rcss::PlayMode::KickOff_Left);
   ASSERT_FALSE(log->play_modes.empty());
   EXPECT_EQ(log->play_modes.front(), (std::pair<int, rcss::PlayMode>{1, rcss::PlayMode::KickOff_Left}));
-  const RcgShow& last = log->shows.back();
+  const rcss::RcgShow& last = log->shows.back();
   EXPECT_EQ(last.time, e.time());
   ASSERT_EQ(last.players.size(), 22u);
-  for (const RcgPlayer& p : last.players) {
+  for (const rcss::RcgPlayer& p : last.players) {
     const PlayerState* s = e.find_player(p.side, p.unum);
     if (!s) {
       EXPECT_EQ(p.state, 0u);
@@ -93,14 +93,15 @@ TEST(SimRcg, WrittenLogReadsBackWithTheSamePositions) {
     EXPECT_NEAR(p.pos.x, s->pos.x, 1e-4);
     EXPECT_NEAR(p.pos.y, s->pos.y, 1e-4);
     EXPECT_NEAR(p.body, s->body, 1e-3);
-    EXPECT_NEAR(p.stamina, s->stamina, std::fabs(s->stamina) * 1e-5);
+    ASSERT_TRUE(p.stamina.has_value());
+    EXPECT_NEAR(*p.stamina, s->stamina, std::fabs(s->stamina) * 1e-5);
     ASSERT_EQ(p.counts.size(), 12u);
     EXPECT_EQ(p.counts[1], s->count.dash);
-    EXPECT_EQ(p.view_angle, 120.0);
+    EXPECT_EQ(p.view_angle, std::optional<double>(120.0));
   }
   EXPECT_NEAR(last.ball_pos.x, e.ball().pos.x, 1e-4);
   ASSERT_EQ(log->messages.size(), 1u);
-  EXPECT_EQ(log->messages[0].second, "(result 202612140600 Alpha_0-vs-Beta_0)");
+  EXPECT_EQ(log->messages[0].text, "(result 202612140600 Alpha_0-vs-Beta_0)");
   fsys::remove_all(dir);
 }
 
@@ -119,41 +120,6 @@ TEST(SimRcg, ShowLineLayoutIsRcssserversV6) {
             0u)
       << s;
   EXPECT_NE(s.find("((r 1) 0 0x1 3 -37 0 0 0 0 (v h 120)"), std::string::npos) << s;
-}
-
-TEST(SimRcg, ReadsAnRcssserver19Log) {
-  const char* data = std::getenv("FS_TEST_DATA");
-  if (!data) GTEST_SKIP() << "FS_TEST_DATA not set";
-  Result<RcgLog> log = read_rcg_file(std::string(data) + "/sim/rcssserver19_excerpt.rcg");
-  ASSERT_TRUE(log.ok()) << log.error().message;
-  ASSERT_EQ(log->shows.size(), 2u);
-  const RcgShow& s = log->shows[1];
-  EXPECT_EQ(s.time, 9);
-  EXPECT_EQ(s.play_mode, rcss::PlayMode::PlayOn);
-  EXPECT_NEAR(s.ball_pos.x, 1.5171, 1e-12);
-  ASSERT_EQ(s.players.size(), 22u);
-  EXPECT_EQ(s.players[0].state, 0x9u);  // goalie, standing
-  EXPECT_NEAR(s.players[0].neck, 30.0, 1e-12);
-  EXPECT_EQ(s.players[1].state, 0x3u);  // kicking
-  EXPECT_NEAR(s.players[1].stamina, 7807.44, 1e-9);
-  ASSERT_TRUE(s.players[1].capacity.has_value());
-  EXPECT_NEAR(*s.players[1].capacity, 130233, 1e-9);
-  EXPECT_EQ(s.players[2].state, 0u);
-  EXPECT_EQ(s.players[11].side, rcss::Side::Right);
-  EXPECT_NEAR(s.players[11].body, 178.222, 1e-9);
-  EXPECT_EQ(log->play_modes.back().second, rcss::PlayMode::TimeOver);
-  EXPECT_EQ(log->team_r, "OtherTeam");
-}
-
-TEST(SimRcg, BrokenLinesAreReportedWithTheirNumber) {
-  EXPECT_FALSE(parse_rcg("").ok());
-  EXPECT_FALSE(parse_rcg("hello\n").ok());
-  const Result<RcgLog> r = parse_rcg("ULG6\n(playmode 1 kick_off_l)\n(show 1 ((b) 0 0 0))\n");
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("line 3"), std::string::npos) << r.error().message;
-  const Result<RcgLog> m = parse_rcg("ULG6\n(playmode 1 no_such_mode)\n");
-  ASSERT_FALSE(m.ok());
-  EXPECT_NE(m.error().message.find("no_such_mode"), std::string::npos);
 }
 
 TEST(SimTrace, CsvHasTheDocumentedColumnsAndEmptyCellsForAbsentPlayers) {

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "fs/sim/match.h"
-#include "fs/sim/rcg_reader.h"
+#include "fs/rcss/rcg_reader.h"
 
 namespace fs::sim {
 namespace {
@@ -79,7 +79,7 @@ TEST(SimMatch, WritesReadableLogs) {
   o.trace_path = (dir / "m.csv").string();
   Result<MatchResult> r = run_match(short_halves(), o, make_chase_agent(), make_chase_agent());
   ASSERT_TRUE(r.ok()) << r.error().message;
-  Result<RcgLog> log = read_rcg_file(o.rcg_path);
+  Result<rcss::RcgLog> log = rcss::read_rcg_file(o.rcg_path);
   ASSERT_TRUE(log.ok()) << log.error().message;
   EXPECT_EQ(log->player_types.size(), 1u);
   EXPECT_TRUE(rcss::ServerParam::parse(log->server_param).ok());

@@ -89,9 +89,9 @@ TEST(RcgParser, ReadsPointingPlayer) {
   EXPECT_EQ(p.side, 'r');
   EXPECT_EQ(p.unum, 9);
   EXPECT_EQ(p.type, 3);
-  ASSERT_TRUE(p.point_dist.has_value());
-  EXPECT_DOUBLE_EQ(*p.point_dist, 12.5);
-  EXPECT_DOUBLE_EQ(*p.point_dir_deg, -30);
+  ASSERT_TRUE(p.point.has_value());  // the pointed-at global point
+  EXPECT_DOUBLE_EQ(p.point->x, 12.5);
+  EXPECT_DOUBLE_EQ(p.point->y, -30);
   EXPECT_FALSE(p.view_high);
   EXPECT_DOUBLE_EQ(p.vel.x, 0.1);
 }
@@ -141,7 +141,7 @@ TEST(RcgParser, MalformedLinesGiveClearErrorsWithLineNumbers) {
   expect_error("hello\n", "line 1: not a text game log");
   expect_error("ULG9\n", "line 1: unsupported game log header");
   expect_error(std::string("ULG\x03\x00\x01", 6), "binary .rcg");
-  expect_error("ULG6\n(show 1 ((b) 0 0 0 0)\n", "line 2: missing ')'");
+  expect_error("ULG6\n(show 1 ((b) 0 0 0 0)\n", "line 2: unbalanced parentheses");
   expect_error("ULG6\n\n(show 1 ((b) 0 x 0 0))\n", "line 3: expected a number for ball y, got 'x'");
   expect_error("ULG6\n(show 1 ((l 1) 0 0x1 1 2 0 0 0 0))\n", "line 2: show: no ball");
   expect_error("ULG6\n(show 1 ((b) 0 0 0 0) ((l 12) 0 0x1 1 2 0 0 0 0))\n", "unum 12 outside 1..11");
@@ -153,8 +153,10 @@ TEST(RcgParser, MalformedLinesGiveClearErrorsWithLineNumbers) {
   expect_error("ULG6\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0x1 nan 2 0 0 0 0))\n", "expected a number for x");
   expect_error("ULG6\n(playmode 1)\n", "line 2: playmode: expected");
   expect_error("ULG6\n(team 1 A B 0)\n", "line 2: team: expected");
-  expect_error("ULG6\n(msg 1 1 \"unterminated)\n", "unterminated quoted string");
-  expect_error("ULG6\n(playmode 1 play_on))\n", "trailing text");
+  expect_error("ULG6\n(msg 1 1 \"unterminated)\n", "line 2: unterminated string");
+  expect_error("ULG6\n(playmode 1 play_on))\n", "line 2: unexpected ')' at column 21");
+  expect_error("ULG6\n(playmode 1 play_on) (playmode 2 play_on)\n", "line 2: trailing text");
+  expect_error("ULG6\n(playmode 1 no_such_mode)\n", "line 2: playmode: unknown play mode 'no_such_mode'");
   expect_error("ULG6\nplay_on\n", "line 2: expected a '(' line");
   expect_error("ULG6\n" + std::string(200, '(') + "\n", "nesting deeper");
 }

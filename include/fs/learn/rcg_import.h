@@ -4,7 +4,7 @@
 /// 11 players as snapshot rows (`ball_x,ball_y,p1_x,...,p11_y`, plus `time`). A right-side team is rotated
 /// by 180 degrees (x -> -x, y -> -y) by default so that, like the project's own data, it attacks toward +x
 /// with its goal at x = -52.5. Players not on the field are missing values (empty cells).
-/// The log is read with fs::sim's .rcg reader (text ULG4..ULG6); gzip-compressed logs are inflated first.
+/// The log is read with fs::rcss's .rcg reader (text ULG4..ULG6, plain or gzip-compressed).
 
 #include <string>
 #include <vector>
@@ -12,7 +12,7 @@
 #include "fs/common/result.h"
 #include "fs/learn/snapshot_table.h"
 #include "fs/rcss/play_mode.h"
-#include "fs/sim/rcg_reader.h"
+#include "fs/rcss/rcg_reader.h"
 
 namespace fs::learn {
 
@@ -39,10 +39,7 @@ struct RcgImportSummary {
 
 /// The snapshot table of `log` for `o` (columns: standard + `time`); error when the team is not in the log
 /// or no show matches.
-Result<SnapshotTable> import_rcg(const sim::RcgLog& log, const RcgImportOptions& o, RcgImportSummary* summary = nullptr);
-
-/// Reads a text .rcg, plain or gzip-compressed (told apart by content), and parses it with fs::sim.
-Result<sim::RcgLog> read_rcg_any(const std::string& path);
+Result<SnapshotTable> import_rcg(const rcss::RcgLog& log, const RcgImportOptions& o, RcgImportSummary* summary = nullptr);
 
 /// fs_train import-rcg: reads `rcg`, writes `out_csv` atomically, prints a one-line summary unless `quiet`.
 Status run_import_rcg(const std::string& rcg, const std::string& out_csv, const RcgImportOptions& o, bool quiet);

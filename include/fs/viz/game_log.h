@@ -41,8 +41,7 @@ struct PlayerState {
   double body_deg = 0.0;                 ///< global body direction, degrees
   double neck_deg = 0.0;                 ///< neck angle relative to the body, degrees
   bool has_body = true;                  ///< false when the source (CSV trace) has no body direction
-  std::optional<double> point_dist;      ///< pointto distance (metres) when pointing
-  std::optional<double> point_dir_deg;   ///< pointto direction (degrees) when pointing
+  std::optional<Vector2D> point;         ///< pointed-at global point (metres) while pointing
   std::optional<double> view_width_deg;  ///< view cone width
   bool view_high = true;                 ///< view quality high
   std::optional<double> stamina;         ///< stamina (s first value)

@@ -1,12 +1,9 @@
 #pragma once
 /// @file
-/// Reader of rcssserver's text game logs (.rcg, "ULG4", "ULG5", "ULG6"; rcssserver src/serializermonitor.cpp,
-/// src/logger.cpp), as written by rcssserver 19 and by the project's fs_server.
-///
-/// Used lines: `(show T ...)`, `(playmode T MODE)`, `(team T L R SL SR [...])`, `(msg T BOARD "TEXT")`.
-/// Skipped (counted in GameLog::skipped_lines): `(server_param ...)`, `(player_param ...)`, `(player_type ...)`,
-/// `(team_graphic ...)` and other well-formed lines of unknown kind. Any malformed line is an error naming the
-/// line number; nothing is guessed.
+/// rcssserver's text game logs (.rcg, .rcg.gz; "ULG4", "ULG5", "ULG6") as the viewer's GameLog. The reading is
+/// fs::rcss's (rcss/rcg_reader.h: what is read, what is skipped, the errors); this adds the viewer's view of it.
+/// GameLog::skipped_lines counts the lines the viewer does not use: the parameter lines and the reader's skipped
+/// ones (`(team_graphic ...)`, `(draw ...)`, ...).
 
 #include <filesystem>
 #include <string_view>
@@ -21,11 +18,11 @@ class RcgParser {
   /// Parses the whole text of a log. Error messages start with "line N: ".
   static Result<GameLog> parse(std::string_view text);
 
-  /// Parses one `(show ...)` line body (the list already read) into `frame`; exposed for tests and fuzzing.
+  /// Parses one `(show ...)` line; exposed for tests and fuzzing.
   static Result<ShowFrame> parse_show_line(std::string_view line);
 };
 
-/// Reads and parses a .rcg or .rcg.gz file; error messages start with the path.
+/// Reads and parses a .rcg or .rcg.gz file; error messages name the path.
 Result<GameLog> load_rcg(const std::filesystem::path& path);
 
 }  // namespace fs::viz
