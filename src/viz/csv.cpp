@@ -44,6 +44,33 @@ Result<std::vector<std::string>> split_csv_line(std::string_view line) {
   return cells;
 }
 
+Status read_csv_rows(std::string_view text, CsvColumns& columns, const std::function<Status()>& on_header,
+                     const std::function<Status(const std::vector<std::string>& cells)>& on_row) {
+  std::size_t pos = 0, n_cols = 0;
+  long line_no = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (line.empty() || line == "\r") continue;
+    auto where = [&](const Error& e) { return Error{"line " + std::to_string(line_no) + ": " + e.message}; };
+    auto cells = split_csv_line(line);
+    if (!cells) return where(cells.error());
+    if (columns.empty()) {
+      for (std::size_t i = 0; i < cells->size(); ++i) columns[(*cells)[i]] = i;
+      n_cols = cells->size();
+      if (auto st = on_header(); !st) return where(st.error());
+      continue;
+    }
+    if (cells->size() != n_cols)
+      return where(Error{"expected " + std::to_string(n_cols) + " cells, got " + std::to_string(cells->size())});
+    if (auto st = on_row(*cells); !st) return where(st.error());
+  }
+  return ok_status();
+}
+
 Result<double> parse_csv_double(std::string_view cell, std::string_view what) {
   const std::string_view s = trim(cell);
   double v = 0.0;

@@ -18,38 +18,22 @@ Result<LinePlot> plot_csv_table(std::string_view csv, const PlotTableSpec& spec)
   };
   std::vector<std::string> order;  // series in order of first appearance
   std::map<std::string, Points> series;
-  std::map<std::string, std::size_t> col;
-  std::size_t pos = 0, n_cols = 0;
-  long line_no = 0;
-  while (pos < csv.size()) {
-    std::size_t end = csv.find('\n', pos);
-    if (end == std::string_view::npos) end = csv.size();
-    const std::string_view line = csv.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (line.empty() || line == "\r") continue;
-    const std::string where = "line " + std::to_string(line_no) + ": ";
-    auto cells_r = split_csv_line(line);
-    if (!cells_r) return Error{where + cells_r.error().message};
-    const auto& c = *cells_r;
-    if (col.empty()) {
-      for (std::size_t i = 0; i < c.size(); ++i) col[c[i]] = i;
-      n_cols = c.size();
-      std::vector<std::string> need = spec.ys;
-      need.push_back(spec.x);
-      if (spec.err) need.push_back(*spec.err);
-      if (spec.group) need.push_back(*spec.group);
-      for (const auto& n : need)
-        if (!col.count(n)) return Error{where + "the table has no column '" + n + "'"};
-      continue;
-    }
-    if (c.size() != n_cols)
-      return Error{where + "expected " + std::to_string(n_cols) + " cells, got " + std::to_string(c.size())};
+  CsvColumns col;
+  auto check_header = [&]() -> Status {
+    std::vector<std::string> need = spec.ys;
+    need.push_back(spec.x);
+    if (spec.err) need.push_back(*spec.err);
+    if (spec.group) need.push_back(*spec.group);
+    for (const auto& n : need)
+      if (!col.count(n)) return Error{"the table has no column '" + n + "'"};
+    return ok_status();
+  };
+  auto add_row = [&](const std::vector<std::string>& c) -> Status {
     auto x = parse_csv_double(c[col[spec.x]], spec.x);
-    if (!x) return Error{where + x.error().message};
+    if (!x) return x.error();
     for (const auto& yname : spec.ys) {
       auto y = parse_csv_double(c[col[yname]], yname);
-      if (!y) return Error{where + y.error().message};
+      if (!y) return y.error();
       const std::string name = spec.group ? c[col[*spec.group]] : yname;
       if (!series.count(name)) order.push_back(name);
       Points& p = series[name];
@@ -57,11 +41,13 @@ Result<LinePlot> plot_csv_table(std::string_view csv, const PlotTableSpec& spec)
       p.y.push_back(*y);
       if (spec.err) {
         auto e = parse_csv_double(c[col[*spec.err]], *spec.err);
-        if (!e) return Error{where + e.error().message};
+        if (!e) return e.error();
         p.e.push_back(*e);
       }
     }
-  }
+    return ok_status();
+  };
+  if (auto st = read_csv_rows(csv, col, check_header, add_row); !st) return st.error();
   if (col.empty()) return Error{"plot: empty table (no header)"};
   LinePlotOptions opt = spec.plot;
   if (opt.x_label.empty()) opt.x_label = spec.x;

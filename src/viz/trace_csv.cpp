@@ -12,52 +12,35 @@ namespace fs::viz {
 
 Result<GameLog> parse_trace_csv(std::string_view text) {
   GameLog log;
-  std::size_t pos = 0;
-  long line_no = 0;
-  std::map<std::string, std::size_t> col;
-  std::size_t n_cols = 0;
+  CsvColumns col;
   // Column index of x for (side, unum): [0] left, [1] right; y is looked up separately.
   std::array<std::array<long, 12>, 2> xcol{}, ycol{};
   for (auto& a : xcol) a.fill(-1);
   for (auto& a : ycol) a.fill(-1);
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (line.empty() || line == "\r") continue;
-    const std::string where = "line " + std::to_string(line_no) + ": ";
-    auto cells_r = split_csv_line(line);
-    if (!cells_r) return Error{where + cells_r.error().message};
-    const auto& cells = *cells_r;
-    if (col.empty()) {
-      for (std::size_t i = 0; i < cells.size(); ++i) col[cells[i]] = i;
-      n_cols = cells.size();
-      for (const char* need : {"cycle", "ball_x", "ball_y"})
-        if (!col.count(need)) return Error{where + "trace header lacks the column '" + need + "'"};
-      for (int s = 0; s < 2; ++s)
-        for (int u = 1; u <= 11; ++u) {
-          const std::string p = std::string(1, s == 0 ? 'l' : 'r') + std::to_string(u);
-          if (col.count(p + "_x") && col.count(p + "_y")) {
-            xcol[s][u] = static_cast<long>(col[p + "_x"]);
-            ycol[s][u] = static_cast<long>(col[p + "_y"]);
-          }
+  auto check_header = [&]() -> Status {
+    for (const char* need : {"cycle", "ball_x", "ball_y"})
+      if (!col.count(need)) return Error{std::string("trace header lacks the column '") + need + "'"};
+    for (int s = 0; s < 2; ++s)
+      for (int u = 1; u <= 11; ++u) {
+        const std::string p = std::string(1, s == 0 ? 'l' : 'r') + std::to_string(u);
+        if (col.count(p + "_x") && col.count(p + "_y")) {
+          xcol[s][u] = static_cast<long>(col[p + "_x"]);
+          ycol[s][u] = static_cast<long>(col[p + "_y"]);
         }
-      continue;
-    }
-    if (cells.size() != n_cols)
-      return Error{where + "expected " + std::to_string(n_cols) + " cells, got " + std::to_string(cells.size())};
+      }
+    return ok_status();
+  };
+  auto add_row = [&](const std::vector<std::string>& cells) -> Status {
     ShowFrame f;
     // Frames are keyed by game time, like .rcg show lines and overlay rows; `cycle` counts steps (stoppages too).
     const char* key = col.count("time") ? "time" : "cycle";
     auto cyc = parse_csv_int(cells[col[key]], key);
-    if (!cyc) return Error{where + cyc.error().message};
+    if (!cyc) return cyc.error();
     f.cycle = *cyc;
     auto bx = parse_csv_double(cells[col["ball_x"]], "ball_x");
-    if (!bx) return Error{where + bx.error().message};
+    if (!bx) return bx.error();
     auto by = parse_csv_double(cells[col["ball_y"]], "ball_y");
-    if (!by) return Error{where + by.error().message};
+    if (!by) return by.error();
     f.ball.pos = {*bx, *by};
     for (int s = 0; s < 2; ++s)
       for (int u = 1; u <= 11; ++u) {
@@ -67,9 +50,9 @@ Result<GameLog> parse_trace_csv(std::string_view text) {
         if (cx.empty() && cy.empty()) continue;
         const std::string name = std::string(1, s == 0 ? 'l' : 'r') + std::to_string(u);
         auto x = parse_csv_double(cx, name + "_x");
-        if (!x) return Error{where + x.error().message};
+        if (!x) return x.error();
         auto y = parse_csv_double(cy, name + "_y");
-        if (!y) return Error{where + y.error().message};
+        if (!y) return y.error();
         PlayerState p;
         p.side = s == 0 ? 'l' : 'r';
         p.unum = u;
@@ -85,14 +68,16 @@ Result<GameLog> parse_trace_csv(std::string_view text) {
     }
     if (col.count("score_l") && col.count("score_r")) {
       auto sl = parse_csv_int(cells[col["score_l"]], "score_l");
-      if (!sl) return Error{where + sl.error().message};
+      if (!sl) return sl.error();
       auto sr = parse_csv_int(cells[col["score_r"]], "score_r");
-      if (!sr) return Error{where + sr.error().message};
+      if (!sr) return sr.error();
       if (log.teams.empty() || log.teams.back().score_l != *sl || log.teams.back().score_r != *sr)
         log.teams.push_back({f.cycle, "left", "right", *sl, *sr});
     }
     log.frames.push_back(std::move(f));
-  }
+    return ok_status();
+  };
+  if (auto st = read_csv_rows(text, col, check_header, add_row); !st) return st.error();
   if (col.empty()) return Error{"empty trace: no header line"};
   return log;
 }

@@ -2,6 +2,8 @@
 /// @file
 /// Minimal CSV line splitting for the viewer's inputs (RFC 4180 quoting: "a,b" and "" inside quotes).
 
+#include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,6 +14,16 @@ namespace fs::viz {
 
 /// Splits one CSV line into cells; a trailing '\r' is dropped. Error on an unterminated quote.
 Result<std::vector<std::string>> split_csv_line(std::string_view line);
+
+/// A CSV header: column index by name.
+using CsvColumns = std::map<std::string, std::size_t>;
+
+/// Reads a CSV text with a header line. The first non-empty line fills `columns` and `on_header` is called once;
+/// every later non-empty line is split, must have as many cells as the header and is given to `on_row`. Errors
+/// (an unterminated quote, a row of another width, what a callback returns) get the prefix "line N: ".
+/// `columns` stays empty when the text has no header line.
+Status read_csv_rows(std::string_view text, CsvColumns& columns, const std::function<Status()>& on_header,
+                     const std::function<Status(const std::vector<std::string>& cells)>& on_row);
 
 /// Parses a finite double from a CSV cell (surrounding blanks allowed); `what` names it in the error.
 Result<double> parse_csv_double(std::string_view cell, std::string_view what);
