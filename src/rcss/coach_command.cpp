@@ -128,25 +128,8 @@ std::string to_string(const CoachCommand& command) {
 }
 
 std::vector<ParsedCoachCommand> parse_coach_commands(std::string_view datagram) {
-  std::vector<ParsedCoachCommand> out;
-  sexp::Document doc;
-  detail::split_datagram(datagram, [&](std::string_view text, std::size_t offset, std::string error) {
-    if (!error.empty()) {
-      out.push_back({text, Error{std::move(error), static_cast<long>(offset)}});
-      return;
-    }
-    Result<CoachCommand> cmd = Error{"", -1};
-    if (auto st = doc.parse(text); !st) cmd = st.error();
-    else cmd = coach_command_from_sexp(doc.front());
-    if (!cmd) {
-      Error e = cmd.error();
-      if (e.offset >= 0) e.offset += static_cast<long>(offset);
-      out.push_back({text, std::move(e)});
-      return;
-    }
-    out.push_back({text, std::move(cmd)});
-  });
-  return out;
+  return detail::parse_each_command<ParsedCoachCommand>(
+      datagram, [](const sexp::Value& v) { return coach_command_from_sexp(v); });
 }
 
 }  // namespace fs::rcss

@@ -3,6 +3,11 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
+
+#include "fs/common/result.h"
+#include "fs/rcss/sexp.h"
 
 namespace fs::rcss {
 
@@ -56,6 +61,35 @@ void split_datagram(std::string_view d, F&& on_chunk) {
     on_chunk(d.substr(i, j + 1 - i), i, std::string());
     i = j + 1;
   }
+}
+
+// Parses every top-level command of datagram `d` with `from_sexp` (sexp::Value -> Result<command>): one
+// `Parsed{text, result}` per chunk of split_datagram, error offsets counted from the start of the datagram.
+template <class Parsed, class FromSexp>
+std::vector<Parsed> parse_each_command(std::string_view d, FromSexp&& from_sexp) {
+  std::vector<Parsed> out;
+  sexp::Document doc;
+  split_datagram(d, [&](std::string_view text, std::size_t offset, std::string error) {
+    if (!error.empty()) {
+      out.push_back({text, Error{std::move(error), static_cast<long>(offset)}});
+      return;
+    }
+    auto shifted = [&](Error e) {
+      if (e.offset >= 0) e.offset += static_cast<long>(offset);
+      return e;
+    };
+    if (auto st = doc.parse(text); !st) {
+      out.push_back({text, shifted(st.error())});
+      return;
+    }
+    auto cmd = from_sexp(doc.front());
+    if (!cmd) {
+      out.push_back({text, shifted(cmd.error())});
+      return;
+    }
+    out.push_back({text, std::move(cmd)});
+  });
+  return out;
 }
 
 }  // namespace detail

@@ -10,18 +10,6 @@ using detail::excerpt;
 using detail::get_double;
 using detail::get_int;
 
-sexp::Value find_sub(const sexp::Value& section, std::string_view name) {
-  for (sexp::Value c = section.first().next(); c.valid(); c = c.next())
-    if (c.is_list() && c.first().is(name)) return c;
-  return {};
-}
-
-Result<int> sub_int(const sexp::Value& section, std::string_view name) {
-  const sexp::Value c = find_sub(section, name);
-  if (!c.valid() || c.size() != 2) return error_at(section, "fullstate arm: missing (" + std::string(name) + " N)");
-  return get_int(c[1], name);
-}
-
 Result<FullState::Player> parse_player(const sexp::Value& obj) {
   FullState::Player p;
   const sexp::Value name = obj.first();
@@ -123,15 +111,7 @@ Result<FullState> FullState::from_sexp(const sexp::Value& list) {
         f.count.change_focus = cf;
       }
     } else if (head.is("arm")) {
-      Arm a;
-      FS_RCSS_TRY(a.movable, sub_int(s, "movable"));
-      FS_RCSS_TRY(a.expires, sub_int(s, "expires"));
-      const sexp::Value t = find_sub(s, "target");
-      if (!t.valid() || t.size() != 3) return error_at(s, "fullstate arm: missing (target DIST DIR)");
-      FS_RCSS_TRY(a.target_dist, get_double(t[1], "arm target dist"));
-      FS_RCSS_TRY(a.target_dir, get_double(t[2], "arm target dir"));
-      FS_RCSS_TRY(a.count, sub_int(s, "count"));
-      f.arm = a;
+      FS_RCSS_TRY(f.arm, detail::parse_arm<Arm>(s));
     } else if (head.is("score")) {
       if (s.size() != 3) return error_at(s, "fullstate: expected (score OUR THEIR)");
       FS_RCSS_TRY(f.score_our, get_int(s[1], "score"));

@@ -68,6 +68,35 @@ Result<T> parse_single(std::string_view text) {
     lhs = std::move(*fs_rcss_try_);             \
   } while (0)
 
+/// The child list `(NAME ...)` of `section` (after its head), e.g. (count N) in (arm ...), or an invalid Value.
+inline sexp::Value find_sub(const sexp::Value& section, std::string_view name) {
+  for (sexp::Value c = section.first().next(); c.valid(); c = c.next())
+    if (c.is_list() && c.first().is(name)) return c;
+  return {};
+}
+
+/// N of the child `(NAME N)` of `section`.
+inline Result<int> sub_int(const sexp::Value& section, std::string_view name) {
+  const sexp::Value c = find_sub(section, name);
+  if (!c.valid() || c.size() != 2)
+    return error_at(section, std::string(section.first().text()) + ": missing (" + std::string(name) + " N)");
+  return get_int(c[1], name);
+}
+
+/// `(arm (movable N) (expires N) (target DIST DIR) (count N))` as in sense_body and fullstate (their Arm types).
+template <class Arm>
+Result<Arm> parse_arm(const sexp::Value& s) {
+  Arm a;
+  FS_RCSS_TRY(a.movable, sub_int(s, "movable"));
+  FS_RCSS_TRY(a.expires, sub_int(s, "expires"));
+  const sexp::Value t = find_sub(s, "target");
+  if (!t.valid() || t.size() != 3) return error_at(s, "arm: missing (target DIST DIR)");
+  FS_RCSS_TRY(a.target_dist, get_double(t[1], "arm target dist"));
+  FS_RCSS_TRY(a.target_dir, get_double(t[2], "arm target dir"));
+  FS_RCSS_TRY(a.count, sub_int(s, "count"));
+  return a;
+}
+
 inline void append_opt(std::string& out, const std::optional<double>& v) {
   if (v) {
     out.push_back(' ');

@@ -178,31 +178,9 @@ std::string to_string(const std::vector<PlayerCommand>& commands) {
   return out;
 }
 
-
 std::vector<ParsedCommand> parse_commands(std::string_view datagram) {
-  std::vector<ParsedCommand> out;
-  sexp::Document doc;
-  detail::split_datagram(datagram, [&](std::string_view text, std::size_t offset, std::string error) {
-    if (!error.empty()) {
-      out.push_back({text, Error{std::move(error), static_cast<long>(offset)}});
-      return;
-    }
-    if (auto st = doc.parse(text); !st) {
-      Error e = st.error();
-      if (e.offset >= 0) e.offset += static_cast<long>(offset);
-      out.push_back({text, std::move(e)});
-      return;
-    }
-    auto cmd = player_command_from_sexp(doc.front());
-    if (!cmd) {
-      Error e = cmd.error();
-      if (e.offset >= 0) e.offset += static_cast<long>(offset);
-      out.push_back({text, std::move(e)});
-      return;
-    }
-    out.push_back({text, std::move(cmd)});
-  });
-  return out;
+  return detail::parse_each_command<ParsedCommand>(
+      datagram, [](const sexp::Value& v) { return player_command_from_sexp(v); });
 }
 
 }  // namespace fs::rcss

@@ -9,37 +9,13 @@ using detail::error_at;
 using detail::excerpt;
 using detail::get_double;
 using detail::get_int;
+using detail::find_sub;
+using detail::sub_int;
 
 // `(NAME N)` -> N
 Result<int> int_section(const sexp::Value& s) {
   if (s.size() != 2) return error_at(s, "sense_body: expected (" + std::string(s.first().text()) + " N)");
   return get_int(s[1], s.first().text());
-}
-
-// `(sub (NAME N))` lookups inside arm/focus/tackle/foul: children are small lists headed by a name.
-sexp::Value find_sub(const sexp::Value& section, std::string_view name) {
-  for (sexp::Value c = section.first().next(); c.valid(); c = c.next())
-    if (c.is_list() && c.first().is(name)) return c;
-  return {};
-}
-
-Result<int> sub_int(const sexp::Value& section, std::string_view name) {
-  const sexp::Value c = find_sub(section, name);
-  if (!c.valid() || c.size() != 2)
-    return error_at(section, std::string(section.first().text()) + ": missing (" + std::string(name) + " N)");
-  return get_int(c[1], name);
-}
-
-Result<SenseBody::Arm> parse_arm(const sexp::Value& s) {
-  SenseBody::Arm a;
-  FS_RCSS_TRY(a.movable, sub_int(s, "movable"));
-  FS_RCSS_TRY(a.expires, sub_int(s, "expires"));
-  const sexp::Value t = find_sub(s, "target");
-  if (!t.valid() || t.size() != 3) return error_at(s, "arm: missing (target DIST DIR)");
-  FS_RCSS_TRY(a.target_dist, get_double(t[1], "arm target dist"));
-  FS_RCSS_TRY(a.target_dir, get_double(t[2], "arm target dir"));
-  FS_RCSS_TRY(a.count, sub_int(s, "count"));
-  return a;
 }
 
 Result<SenseBody::Focus> parse_focus(const sexp::Value& s) {
@@ -151,7 +127,7 @@ Result<SenseBody> SenseBody::from_sexp(const sexp::Value& list) {
       b.change_focus = n;
     } else if (name == "arm") {
       Arm a;
-      FS_RCSS_TRY(a, parse_arm(s));
+      FS_RCSS_TRY(a, detail::parse_arm<SenseBody::Arm>(s));
       b.arm = a;
     } else if (name == "focus") {
       Focus f;
