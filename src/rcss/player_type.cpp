@@ -45,47 +45,39 @@ double delta(std::mt19937& engine, double a, double b) {
 PlayerType draw_type(const ServerParam& sp, const PlayerParam& pp, std::mt19937& engine) {
   constexpr int kMaxTrial = 1000;
   PlayerType t = PlayerType::default_type(sp);
+  // A trade-off: one draw d in [lo, hi] gives first = base_first + d and second = base_second + d * factor.
+  auto trade_off = [&](double lo, double hi, double& first, double base_first, double& second, double base_second,
+                       double factor) {
+    const double d = delta(engine, lo, hi);
+    first = base_first + d;
+    second = base_second + d * factor;
+  };
   for (int trial = 1; trial <= kMaxTrial; ++trial) {
-    double d = delta(engine, pp.player_speed_max_delta_min, pp.player_speed_max_delta_max);
-    t.player_speed_max = sp.player_speed_max + d;
-    if (t.player_speed_max <= 0.0) continue;
-    t.stamina_inc_max = sp.stamina_inc_max + d * pp.stamina_inc_max_delta_factor;
-    if (t.stamina_inc_max <= 0.0) continue;
+    trade_off(pp.player_speed_max_delta_min, pp.player_speed_max_delta_max, t.player_speed_max, sp.player_speed_max,
+              t.stamina_inc_max, sp.stamina_inc_max, pp.stamina_inc_max_delta_factor);
+    if (t.player_speed_max <= 0.0 || t.stamina_inc_max <= 0.0) continue;
+    trade_off(pp.player_decay_delta_min, pp.player_decay_delta_max, t.player_decay, sp.player_decay,
+              t.inertia_moment, sp.inertia_moment, pp.inertia_moment_delta_factor);
+    if (t.player_decay <= 0.0 || t.inertia_moment < 0.0) continue;
+    trade_off(pp.dash_power_rate_delta_min, pp.dash_power_rate_delta_max, t.dash_power_rate, sp.dash_power_rate,
+              t.player_size, sp.player_size, pp.player_size_delta_factor);
+    if (t.dash_power_rate <= 0.0 || t.player_size <= 0.0) continue;
+    trade_off(pp.new_dash_power_rate_delta_min, pp.new_dash_power_rate_delta_max, t.dash_power_rate,
+              sp.dash_power_rate, t.stamina_inc_max, sp.stamina_inc_max, pp.new_stamina_inc_max_delta_factor);
+    if (t.dash_power_rate <= 0.0 || t.stamina_inc_max <= 0.0) continue;
+    trade_off(pp.kickable_margin_delta_min, pp.kickable_margin_delta_max, t.kickable_margin, sp.kickable_margin,
+              t.kick_rand, sp.kick_rand, pp.kick_rand_delta_factor);
+    if (t.kickable_margin <= 0.0 || t.kick_rand < 0.0) continue;
 
-    d = delta(engine, pp.player_decay_delta_min, pp.player_decay_delta_max);
-    t.player_decay = sp.player_decay + d;
-    if (t.player_decay <= 0.0) continue;
-    t.inertia_moment = sp.inertia_moment + d * pp.inertia_moment_delta_factor;
-    if (t.inertia_moment < 0.0) continue;
-
-    d = delta(engine, pp.dash_power_rate_delta_min, pp.dash_power_rate_delta_max);
-    t.dash_power_rate = sp.dash_power_rate + d;
-    if (t.dash_power_rate <= 0.0) continue;
-    t.player_size = sp.player_size + d * pp.player_size_delta_factor;
-    if (t.player_size <= 0.0) continue;
-
-    d = delta(engine, pp.new_dash_power_rate_delta_min, pp.new_dash_power_rate_delta_max);
-    t.dash_power_rate = sp.dash_power_rate + d;
-    if (t.dash_power_rate <= 0.0) continue;
-    t.stamina_inc_max = sp.stamina_inc_max + d * pp.new_stamina_inc_max_delta_factor;
-    if (t.stamina_inc_max <= 0.0) continue;
-
-    d = delta(engine, pp.kickable_margin_delta_min, pp.kickable_margin_delta_max);
-    t.kickable_margin = sp.kickable_margin + d;
-    if (t.kickable_margin <= 0.0) continue;
-    t.kick_rand = sp.kick_rand + d * pp.kick_rand_delta_factor;
-    if (t.kick_rand < 0.0) continue;
-
-    d = delta(engine, pp.extra_stamina_delta_min, pp.extra_stamina_delta_max);
+    const double d = delta(engine, pp.extra_stamina_delta_min, pp.extra_stamina_delta_max);
     t.extra_stamina = sp.extra_stamina + d;
     if (t.extra_stamina < 0.0) continue;
     t.effort_max = sp.effort_init + d * pp.effort_max_delta_factor;
     t.effort_min = sp.effort_min + d * pp.effort_min_delta_factor;
     if (t.effort_max <= 0.0 || t.effort_min <= 0.0) continue;
 
-    d = delta(engine, pp.kick_power_rate_delta_min, pp.kick_power_rate_delta_max);
-    t.kick_power_rate = sp.kick_power_rate + d;
-    t.foul_detect_probability = sp.foul_detect_probability + d * pp.foul_detect_probability_delta_factor;
+    trade_off(pp.kick_power_rate_delta_min, pp.kick_power_rate_delta_max, t.kick_power_rate, sp.kick_power_rate,
+              t.foul_detect_probability, sp.foul_detect_probability, pp.foul_detect_probability_delta_factor);
 
     t.catchable_area_l_stretch =
         delta(engine, pp.catchable_area_l_stretch_min, pp.catchable_area_l_stretch_max);
