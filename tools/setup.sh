@@ -13,6 +13,7 @@ packages=(
   clang libclang-rt-14-dev            # libFuzzer targets
   zlib1g-dev                          # gzip'd .rcg logs
   python3                             # small test drivers
+  time                                # /usr/bin/time: wall and CPU seconds of tools/experiments.sh
   chromium                            # headless browser test of the fs_view replay page (big: ~300 MB)
 )
 

@@ -16,8 +16,10 @@ int main(int argc, char** argv) {
   app.add_option("--data", o.data,
                  "expert snapshot CSV (default: formations/data/normal.csv, else shared normal-955.csv, else an "
                  "SBSP dump)");
-  app.add_option("--novice", o.novice, "second, lower-quality snapshot CSV for `quality` (default: "
-                                        "formations/data/normal_novice.csv, else data + placement noise)");
+  app.add_option("--expert", o.expert, "expert snapshot CSV for `quality` (default: normal_expert.csv beside "
+                                        "the data, else the data)");
+  app.add_option("--novice", o.novice, "novice snapshot CSV for `quality` (default: normal_novice.csv beside the "
+                                        "data, else the expert data + placement noise)");
   app.add_option("--seed", o.seed, "master seed")->capture_default_str();
   app.add_option("--seeds", o.seeds, "training seeds averaged")->capture_default_str();
   app.add_option("--hidden", o.hidden, "hidden units where not varied")->capture_default_str();

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <random>
 
+#include "fs/agent/formation.h"
+#include "fs/eval/motion_experiments.h"
 #include "fs/learn/delaunay_formation.h"
 #include "fs/viz/line_plot.h"
 
@@ -273,17 +276,81 @@ Result<ExperimentReport> run_update(const EvalOptions& o, const ExperimentData& 
   return r;
 }
 
+namespace {
+
+// SBSP (fs_agent's formation, play_on) as a FormationFunction of the ball, for the motion scenario.
+class SbspFunction final : public learn::FormationFunction {
+ public:
+  learn::Targets targets(const learn::FormationFeatures& f) const override {
+    const auto t = sbsp_.targets_for(f.ball, "play_on");
+    learn::Targets out;
+    for (int i = 0; i < learn::kNumAgents; ++i) out[i] = t[i];
+    return out;
+  }
+  const std::vector<std::string>& extra_features() const override { return none_; }
+  std::string kind() const override { return "sbsp"; }
+
+ private:
+  agent::SbspFormation sbsp_;
+  std::vector<std::string> none_;
+};
+
+// Observing SBSP agents while they play: random kicks (as in `smooth`), agents walk to their SBSP targets at
+// <= 0.5 m/cycle, every 3rd cycle from cycle 6 on the true ball and the agents' *positions* are recorded.
+SnapshotTable observe_sbsp_in_motion(int runs, std::uint64_t seed) {
+  std::vector<std::string> cols{"ball_x", "ball_y"};
+  for (int u = 1; u <= learn::kNumAgents; ++u) cols.push_back(learn::agent_column(u, 'x')), cols.push_back(learn::agent_column(u, 'y'));
+  SnapshotTable t(cols);
+  const SbspFunction sbsp;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(-45, 45), uy(-28, 28), udir(-180, 180), uspeed(1.0, 2.7);
+  for (int run = 0; run < runs; ++run) {
+    const Vector2D ball0{ux(rng), uy(rng)};
+    const Vector2D vel0 = Vector2D::polar(uspeed(rng), udir(rng));
+    const MotionOptions mo{.cycles = 50, .chaser = false};
+    const auto tr = simulate(sbsp, ball0, vel0, settle(sbsp, ball0, Positions{}, 1), mo);
+    for (size_t c = 6; c < tr.ball.size(); c += 3) {
+      std::vector<double> row{tr.ball[c].x, tr.ball[c].y};
+      for (const auto& p : tr.agents[c]) row.insert(row.end(), {p.x, p.y});
+      t.add_row(row);
+    }
+  }
+  return t;
+}
+
+// The same table with every agent at its SBSP target for the ball (what the observed agents were aiming at).
+SnapshotTable with_sbsp_targets(const SnapshotTable& t) {
+  SnapshotTable c = t;
+  const SbspFunction sbsp;
+  const int bx = t.column("ball_x"), by = t.column("ball_y");
+  for (int r = 0; r < t.rows(); ++r) {
+    const auto tg = sbsp.targets({{t.at(r, bx), t.at(r, by)}});
+    for (int u = 1; u <= learn::kNumAgents; ++u) {
+      c.at(r, c.column(learn::agent_column(u, 'x'))) = tg[u - 1].x;
+      c.at(r, c.column(learn::agent_column(u, 'y'))) = tg[u - 1].y;
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
 Result<ExperimentReport> run_observe(const EvalOptions& o) {
   ExperimentReport r;
   r.name = "observe";
+  auto scheme = Scheme::builtin("ball");
+  if (!scheme) return scheme.error();
+  // (1) SBSP's targets at random balls (fs_player --dump-sbsp): the paper's noise-free observation.
   auto t = sbsp_table(o.quick ? 300 : 955, o.seed + 5);
   if (!t) return t.error();
   learn::SplitOptions so;
   so.val_seed = o.seed;
   auto split = learn::split_table(*t, so);
-  auto scheme = Scheme::builtin("ball");
-  if (!scheme) return scheme.error();
-  std::vector<double> means, stds, maxes;
+  // (2) SBSP agents observed in motion: positions lag the targets while the ball rolls.
+  const auto moving = observe_sbsp_in_motion(o.quick ? 8 : 24, o.seed + 6);
+  auto msplit = learn::split_table(moving, so);
+  const auto mtest_targets = with_sbsp_targets(msplit.test);
+  std::vector<double> means, stds, maxes, mm, ms, mx, tm, ts, tx;
   Status failed = ok_status();
   r.seconds = timed([&] {
     for (int k = 0; k < o.seeds; ++k) {
@@ -295,49 +362,87 @@ Result<ExperimentReport> run_observe(const EvalOptions& o) {
       means.push_back(e->mean_error_m);
       stds.push_back(e->std_m);
       maxes.push_back(e->max_error_m);
+      auto m = train_model(*scheme, msplit.train, msplit.val, train_options(o, o.seed + k));
+      if (!m) {
+        failed = m.error();
+        return;
+      }
+      auto ep = learn::evaluate(*m, msplit.test);
+      auto et = learn::evaluate(*m, mtest_targets);
+      if (!ep || !et) {
+        failed = ep ? et.error() : ep.error();
+        return;
+      }
+      mm.push_back(ep->all.mean_error_m);
+      ms.push_back(ep->all.std_m);
+      mx.push_back(ep->all.max_error_m);
+      tm.push_back(et->all.mean_error_m);
+      ts.push_back(et->all.std_m);
+      tx.push_back(et->all.max_error_m);
     }
   });
   if (!failed) return failed.error();
   const auto m = mean_std(means), s = mean_std(stds), x = mean_std(maxes);
-  say(o, "observe SBSP: mean " + f3(m.mean) + " m, std " + f3(s.mean) + " m");
-  CsvTable csv{{"rows", "mean_error_m", "mean_error_sd", "std_m", "max_error_m"},
-               {{double(t->rows()), m.mean, m.std, s.mean, x.mean}}};
+  const auto pm = mean_std(mm), ps = mean_std(ms), px = mean_std(mx), qm = mean_std(tm), qs = mean_std(ts), qx = mean_std(tx);
+  say(o, "observe SBSP: mean " + f3(m.mean) + " m, std " + f3(s.mean) + " m; in motion: " + f3(pm.mean) +
+             " m (vs targets " + f3(qm.mean) + " m)");
+  CsvTable csv{{"source", "rows", "mean_error_m", "mean_error_sd", "std_m", "max_error_m"},
+               {{0, double(t->rows()), m.mean, m.std, s.mean, x.mean},
+                {1, double(moving.rows()), pm.mean, pm.std, ps.mean, px.mean},
+                {2, double(moving.rows()), qm.mean, qm.std, qs.mean, qx.mean}}};
   if (auto st = write_csv(path_in(o, "observe.csv"), csv); !st) return st.error();
-  r.markdown = "### Learning SBSP by observation (`observe.csv`)\n\n| | mean error [m] | std [m] | max error [m] |\n"
-               "|---|---:|---:|---:|\n| ours (" + std::to_string(t->rows()) + " SBSP snapshots, ball scheme) | " +
-               f3(m.mean) + " | " + f3(s.mean) + " | " + f3(x.mean) + " |\n| paper | 0.031 | 0.032 | - |\n";
+  r.markdown = "### Learning SBSP by observation (`observe.csv`), ball scheme, " + std::to_string(o.hidden) +
+               " hidden units\n\n| observed | mean error [m] | std [m] | max error [m] |\n|---|---:|---:|---:|\n"
+               "| SBSP targets at " + std::to_string(t->rows()) + " random balls (`fs_player --dump-sbsp`) | " +
+               f3(m.mean) + " | " + f3(s.mean) + " | " + f3(x.mean) + " |\n"
+               "| SBSP agents' positions in motion (" + std::to_string(moving.rows()) +
+               " frames of kicked-ball runs), vs those positions | " + f3(pm.mean) + " | " + f3(ps.mean) + " | " +
+               f3(px.mean) + " |\n| the same nets vs SBSP's targets for those balls | " + f3(qm.mean) + " | " +
+               f3(qs.mean) + " | " + f3(qx.mean) + " |\n| paper | 0.031 | 0.032 | - |\n\n"
+               "`source` in `observe.csv`: 0 = targets, 1 = positions in motion, 2 = the motion nets against the "
+               "targets. The motion frames: random ball start and velocity (as `smooth`), SBSP agents walking to "
+               "their targets at <= 0.5 m/cycle, every 3rd cycle from cycle 6 of 50.\n";
   check(r, m.mean > 0 && m.mean < 1.0, "SBSP error out of (0, 1) m");
+  check(r, pm.mean > 0 && pm.mean < 5.0, "SBSP-in-motion error out of (0, 5) m");
+  check(r, qm.mean > 0 && qm.mean < 10.0, "SBSP-in-motion nets vs targets out of (0, 10) m");
   return r;
 }
 
 Result<ExperimentReport> run_quality(const EvalOptions& o, const ExperimentData& d) {
   ExperimentReport r;
   r.name = "quality";
-  std::string novice_path = o.novice;
-  if (novice_path.empty() && std::filesystem::exists("formations/data/normal_novice.csv"))
-    novice_path = "formations/data/normal_novice.csv";
-  learn::Split nsplit;
-  std::string novice_source;
+  // The paper's two data sets: the expert's and a less experienced person's, each split 70/10/20 and tested on
+  // its own constant test part. Defaults: normal_expert.csv / normal_novice.csv beside the main data.
+  const std::string expert_path = o.expert.empty() ? sibling_file(d.source, "normal_expert.csv") : o.expert;
+  const std::string novice_path = o.novice.empty() ? sibling_file(d.source, "normal_novice.csv") : o.novice;
+  learn::SplitOptions so;
+  so.val_seed = o.seed;
+  learn::Split esplit = d.split, nsplit;
+  std::string expert_source = "`" + d.source + "` (the main data)", novice_source;
+  if (!expert_path.empty()) {
+    auto t = SnapshotTable::load_csv(expert_path);
+    if (!t) return t.error();
+    if (!t->has_standard_columns()) return Error{expert_path + ": needs the columns ball_x,ball_y,p1_x,...,p11_y"};
+    esplit = learn::split_table(*t, so);
+    expert_source = "`" + expert_path + "` (" + std::to_string(t->rows()) + " snapshots)";
+  }
   if (!novice_path.empty()) {
     auto t = SnapshotTable::load_csv(novice_path);
     if (!t) return t.error();
-    learn::SplitOptions so;
-    so.val_seed = o.seed;
+    if (!t->has_standard_columns()) return Error{novice_path + ": needs the columns ball_x,ball_y,p1_x,...,p11_y"};
     nsplit = learn::split_table(*t, so);
-    novice_source = novice_path;
+    novice_source = "`" + novice_path + "` (" + std::to_string(t->rows()) + " snapshots)";
   } else {
     // Stand-in for a less careful expert: the same snapshots with each player placed 2 m off at random.
     auto noisy = with_placement_noise(d.all, 2.0, o.seed + 99);
-    learn::SplitOptions so;
-    so.val_seed = o.seed;
     nsplit = learn::split_table(noisy, so);
-    novice_source = "expert data + 2 m Gaussian placement noise (sd per coordinate, goalie exact)";
+    novice_source = "the main data + 2 m Gaussian placement noise (sd per coordinate, goalie exact; a stand-in)";
   }
   auto scheme = Scheme::builtin("ball");
   if (!scheme) return scheme.error();
   Result<SeedStats> ex = Error{""}, nv = Error{""};
   r.seconds = timed([&] {
-    ex = over_seeds(o, *scheme, d.split.train, d.split.val, d.split.test, o.hidden);
+    ex = over_seeds(o, *scheme, esplit.train, esplit.val, esplit.test, o.hidden);
     if (ex) nv = over_seeds(o, *scheme, nsplit.train, nsplit.val, nsplit.test, o.hidden);
   });
   if (!ex) return ex.error();
@@ -347,12 +452,14 @@ Result<ExperimentReport> run_quality(const EvalOptions& o, const ExperimentData&
   CsvTable csv{{"novice", "mean_error_m", "std_m", "max_error_m"},
                {{0, ex->mean.mean, ex->std.mean, ex->max.mean}, {1, nv->mean.mean, nv->std.mean, nv->max.mean}}};
   if (auto st = write_csv(path_in(o, "quality.csv"), csv); !st) return st.error();
-  r.markdown = "### Data quality (`quality.csv`)\n\nNovice data: " + novice_source +
+  r.markdown = "### Data quality (`quality.csv`), ball scheme, " + std::to_string(o.hidden) +
+               " hidden units\n\nExpert data: " + expert_source + "; novice data: " + novice_source +
                ". Each set is tested on its own constant test part (as the paper).\n\n"
                "| data | mean error [m] | max error [m] |\n|---|---:|---:|\n| expert | " + f3(ex->mean.mean) + " | " +
                f3(ex->max.mean) + " |\n| novice | " + f3(nv->mean.mean) + " | " + f3(nv->max.mean) +
                " |\n| novice vs expert | " + fmt("%+.0f %%", dm) + " | " + fmt("%+.0f %%", dx) +
                " |\n| paper | +300 % | +670 % |\n";
+  check(r, ex->mean.mean > 0 && ex->mean.mean < 5.0, "expert error out of (0, 5) m");
   check(r, nv->mean.mean > ex->mean.mean, "novice data not worse than expert data");
   return r;
 }

@@ -28,6 +28,13 @@ std::vector<std::string> default_data_candidates() {
   return c;
 }
 
+std::string sibling_file(const std::string& source, const std::string& name) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(source, ec)) return "";
+  const auto p = std::filesystem::path(source).parent_path() / name;
+  return std::filesystem::is_regular_file(p, ec) ? p.string() : "";
+}
+
 Result<learn::SnapshotTable> sbsp_table(int rows, std::uint64_t seed) {
   std::ostringstream out;
   agent::dump_sbsp(out, rows, seed);

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <random>
 
+#include "fs/learn/delaunay_formation.h"
 #include "fs/viz/field_canvas.h"
 #include "fs/viz/line_plot.h"
 
@@ -46,7 +48,7 @@ struct Fig7Metrics {
   double cover_mean = 0;                  // nearest non-chasing outfield agent to the ball-goal line, m
   double reversals = 0;                   // per agent per 100 cycles
   double def_spread = 0, mid_spread = 0;  // sd of x within the back line (2-5) and midfield (6-8), m
-  double lag_mean = 0;                    // distance to own current target, m (how far behind the formation)
+  double shape_err = 0;                   // non-chasers' mean distance to the reference shape for the ball, m
 };
 
 double sd_x(const Positions& p, std::initializer_list<int> unums) {
@@ -57,7 +59,9 @@ double sd_x(const Positions& p, std::initializer_list<int> unums) {
   return std::sqrt(q / unums.size());
 }
 
-Fig7Metrics measure(const MotionTrace& tr) {
+// `reference`: the expert's formation for the true ball (Delaunay interpolation of the training data), so
+// shape_err says how far the team strays from the shape it was taught while the ball moves (coordination).
+Fig7Metrics measure(const MotionTrace& tr, const learn::FormationFunction& reference) {
   Fig7Metrics m;
   const int n = static_cast<int>(tr.agents.size());
   const Vector2D goal{-52.5, 0};
@@ -73,6 +77,12 @@ Fig7Metrics measure(const MotionTrace& tr) {
     m.cover_mean += cover / n;
     m.def_spread += sd_x(p, {2, 3, 4, 5}) / n;
     m.mid_spread += sd_x(p, {6, 7, 8}) / n;
+    const auto ref = reference.targets({tr.ball[c]});
+    double dev = 0;
+    int k = 0;
+    for (int u = 1; u <= learn::kNumAgents; ++u)
+      if (u != tr.chaser[c]) dev += p[u - 1].dist(ref[u - 1]), ++k;
+    m.shape_err += dev / std::max(1, k) / n;
   }
   for (int u = 1; u <= learn::kNumAgents; ++u) {
     std::vector<Vector2D> path;
@@ -112,18 +122,33 @@ Result<ExperimentReport> run_fig7(const EvalOptions& o, const ExperimentData& d)
   // The kick: from the right midfield toward our left penalty-area corner (ball_decay 0.94: ~45 m run).
   const Vector2D ball0{15, -12}, target{-36, 16};
   const Vector2D vel0 = (target - ball0).with_length(2.7);
+  // Further seeded kicks (from anywhere in their half into ours) for the numbers; the picture is the first.
+  std::vector<std::pair<Vector2D, Vector2D>> kicks{{ball0, vel0}};
+  {
+    std::mt19937_64 rng(o.seed * 7919 + 3);
+    std::uniform_real_distribution<double> sx(0, 40), sy(-30, 30), tx(-45, -15), ty(-25, 25), sp(2.0, 2.7);
+    const int extra = o.quick ? 0 : 9;
+    for (int k = 0; k < extra; ++k) {
+      const Vector2D from{sx(rng), sy(rng)}, to{tx(rng), ty(rng)};
+      kicks.push_back({from, (to - from).with_length(sp(rng))});
+    }
+  }
   MotionOptions mo;
   mo.cycles = 100;
+  auto reference = learn::DelaunayFormation::create(d.split.train);
+  if (!reference) return reference.error();
   CsvTable csv{{"variant", "empty_circle_mean_m", "empty_circle_max_m", "cover_dist_mean_m", "reversals_per_agent_100c",
-                "back_line_sd_x_m", "midfield_sd_x_m"},
+                "back_line_sd_x_m", "midfield_sd_x_m", "shape_error_m"},
                {}};
   std::string md = "### Fig. 7 - kicked ball, four formations (`fig7.csv`, `fig7_*.png`)\n\n"
                    "Ball kicked from (15, -12) toward (-36, 16) at 2.7 m/cycle (decay 0.94); agents at most 0.5 "
                    "m/cycle, the closest agent chases the ball; 100 cycles; " +
-                   std::to_string(std::min(o.hidden, 16)) + " hidden units.\n\n";
+                   std::to_string(std::min(o.hidden, 16)) + " hidden units (pictures). Numbers: means over " +
+                   std::to_string(kicks.size()) + " kicks (this one and " + std::to_string(kicks.size() - 1) +
+                   " seeded random kicks from their half into ours at 2-2.7 m/cycle).\n\n";
   std::string table = "| variant | largest empty circle, our half: mean / max [m] | nearest agent to ball-goal line [m] "
-                      "| direction reversals / agent / 100 cycles | back-line x sd [m] | midfield x sd [m] |\n"
-                      "|---|---:|---:|---:|---:|---:|\n";
+                      "| direction reversals / agent / 100 cycles | back-line x sd [m] | midfield x sd [m] | off the taught shape [m] |\n"
+                      "|---|---:|---:|---:|---:|---:|---:|\n";
   std::string pics;
   std::vector<Fig7Metrics> ms;
   for (size_t v = 0; v < variants.size(); ++v) {
@@ -137,7 +162,18 @@ Result<ExperimentReport> run_fig7(const EvalOptions& o, const ExperimentData& d)
     if (!model) return model.error();
     const Positions start = settle(*model, ball0, nearest_sample(d.all, ball0));
     const auto tr = simulate(*model, ball0, vel0, start, mo);
-    const auto m = measure(tr);
+    Fig7Metrics m;
+    for (const auto& [b0, v0] : kicks) {
+      const auto k = measure(simulate(*model, b0, v0, settle(*model, b0, nearest_sample(d.all, b0)), mo), *reference);
+      const double w = 1.0 / kicks.size();
+      m.empty_mean += w * k.empty_mean;
+      m.empty_max += w * k.empty_max;
+      m.cover_mean += w * k.cover_mean;
+      m.reversals += w * k.reversals;
+      m.def_spread += w * k.def_spread;
+      m.mid_spread += w * k.mid_spread;
+      m.shape_err += w * k.shape_err;
+    }
     ms.push_back(m);
     say(o, "fig7 " + variants[v].first + ": empty circle " + f2(m.empty_mean) + " m, reversals " + f2(m.reversals));
     const std::string png = "fig7_" + variants[v].first + ".png";
@@ -153,19 +189,30 @@ Result<ExperimentReport> run_fig7(const EvalOptions& o, const ExperimentData& d)
       trace.rows.push_back(row);
     }
     if (auto st = write_csv(path_in(o, "fig7_" + variants[v].first + "_trace.csv"), trace); !st) return st.error();
-    csv.rows.push_back({double(v), m.empty_mean, m.empty_max, m.cover_mean, m.reversals, m.def_spread, m.mid_spread});
+    csv.rows.push_back(
+        {double(v), m.empty_mean, m.empty_max, m.cover_mean, m.reversals, m.def_spread, m.mid_spread, m.shape_err});
     table += "| " + variants[v].second + " | " + f2(m.empty_mean) + " / " + f2(m.empty_max) + " | " + f2(m.cover_mean) +
-             " | " + f2(m.reversals) + " | " + f2(m.def_spread) + " | " + f2(m.mid_spread) + " |\n";
+             " | " + f2(m.reversals) + " | " + f2(m.def_spread) + " | " + f2(m.mid_spread) + " | " + f2(m.shape_err) + " |\n";
     pics += "![" + variants[v].first + "](" + png + ") ";
     for (const auto& p : tr.agents.back())
       check(r, std::isfinite(p.x) && std::abs(p.x) < 80 && std::abs(p.y) < 60, variants[v].first + ": agent off the field");
   }
   if (auto st = write_csv(path_in(o, "fig7.csv"), csv); !st) return st.error();
-  md += table + "\nvariant index in `fig7.csv`: 0 = ball, 1 = ball_teammates, 2 = modular, 3 = modular_direct.\n\n" +
+  md += table + "\nvariant index in `fig7.csv`: 0 = ball, 1 = ball_teammates, 2 = modular, 3 = modular_direct. "
+        "Per cycle, averaged over the run: empty circle = largest circle in our half touching no agent (vacant "
+        "space); ball-goal line = nearest non-chasing outfield agent to the segment ball - our goal centre "
+        "(cover); reversals = consecutive moves > 0.05 m turning by > 90 deg (instability); line sd = spread "
+        "in x of agents 2-5 and 6-8; off the taught shape = non-chasers' mean distance to the Delaunay "
+        "interpolation of the training data for the true ball (coordination).\n\n" +
         pics + "\n\nPaper (pictures only): (a) leaves vacant space in defence, (b) is unstable, (c) is coordinated, "
         "(d) is less coordinated than (c).\n";
   r.markdown = md;
-  for (const auto& m : ms) check(r, m.empty_mean > 0 && m.empty_mean < 40, "empty circle out of (0, 40) m");
+  for (const auto& m : ms) {
+    check(r, m.empty_mean > 0 && m.empty_mean < 40, "empty circle out of (0, 40) m");
+    check(r, m.cover_mean >= 0 && m.cover_mean < 60, "ball-goal cover distance out of [0, 60) m");
+    check(r, m.reversals >= 0 && m.reversals <= 100, "reversals out of [0, 100] per agent per 100 cycles");
+    check(r, m.shape_err >= 0 && m.shape_err < 30, "distance to the taught shape out of [0, 30) m");
+  }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

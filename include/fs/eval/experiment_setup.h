@@ -22,7 +22,9 @@ namespace fs::eval {
 struct EvalOptions {
   std::string out_dir = "docs/results";  ///< directory for CSV, PNG and summaries (created)
   std::string data;                      ///< expert snapshot CSV ("" = first of default_data_candidates())
-  std::string novice;                    ///< second-quality CSV for `quality` ("" = data + placement noise)
+  std::string expert;                    ///< expert CSV for `quality` ("" = normal_expert.csv beside the data, else the data)
+  std::string novice;                    ///< novice CSV for `quality` ("" = normal_novice.csv beside the data, else
+                                         ///< the expert data + placement noise)
   bool quick = false;                    ///< tiny sizes (seconds), for ctest
   std::uint64_t seed = 1;                ///< master seed (training seeds are seed, seed+1, ...)
   int seeds = 3;                         ///< repetitions averaged in hidden/samples/noise/update
@@ -43,6 +45,9 @@ struct ExperimentData {
   learn::SnapshotTable all;
   learn::Split split;
 };
+
+/// `name` in the directory of the data file `source` when that file exists, else "".
+std::string sibling_file(const std::string& source, const std::string& name);
 
 /// Loads `path` (or the defaults; with none present, an SBSP observation dump of 955 rows) and splits it
 /// with the paper's proportions and a fixed test seed.
