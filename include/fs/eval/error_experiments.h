@@ -6,8 +6,8 @@
 ///  - samples (Fig. 9): training samples vs mean / max test error;
 ///  - noise   (Table 1): Gaussian noise on the test balls (variance in m^2) vs mean error and its variance;
 ///  - update  (§6): modular scheme with the data-set update on vs off;
-///  - observe (§6.1): the SBSP formation learned back from observation;
-///  - quality (§6.1): expert data vs a worse data set (novice file or placement noise).
+///  - observe (§6.1): the SBSP formation learned back from its targets and from its agents observed in motion;
+///  - quality (§6.1): expert vs novice data set (normal_expert.csv / normal_novice.csv, or placement noise).
 /// Errors are eq. 1 of the paper on the constant test part (fs_learn's evaluate()).
 
 #include "fs/eval/experiment_setup.h"

@@ -4,7 +4,8 @@
 ///  - fig7   (Fig. 7): a kicked ball (velocity decay 0.94 per cycle, rcssserver's ball_decay), agents step
 ///    toward their formation targets at most 0.5 m/cycle, the agent closest to the ball runs at it at
 ///    0.5 m/cycle; four formations (schemes ball, ball_teammates, modular, modular_direct) trained on the same
-///    data; a field picture of the traces each, and numbers: vacant space in defence, instability, line spread;
+///    data; a field picture of the traces each (one kick), and numbers over ten kicks: vacant space in defence,
+///    cover of the ball-goal line, instability, line spread, distance to the taught shape (coordination);
 ///  - smooth (Fig. 10): random ball start and velocity, 100 runs, change of movement angle and distance per
 ///    cycle, without and with ball noise.
 /// Features of the schemes that read teammates (`pN`) are the agents' *current* positions (iterated), the
