@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "fs/eval/error_experiments.h"
 #include "fs/eval/motion_experiments.h"
@@ -66,6 +67,18 @@ Result<std::vector<ExperimentReport>> run_experiments(const std::string& name, c
     }
     reports.push_back(std::move(*r));
   }
+  const auto checks_path = (std::filesystem::path(o.out_dir) / "checks.txt").string();
+  if (name != "all") {
+    // One experiment rerun: replace its lines in checks.txt, keep the other experiments' (tools/experiments.sh
+    // SKIP_RUN=1 then reassembles README.md from the files).
+    std::string kept;
+    if (std::ifstream in(checks_path); in) {
+      for (std::string line; std::getline(in, line);)
+        if (line.rfind(name + ": ", 0) != 0) kept += line + "\n";
+    }
+    for (const auto& c : reports.front().failed_checks) kept += c + "\n";
+    if (auto st = write_text(checks_path, kept); !st) return st.error();
+  }
   if (name == "all") {
     std::string summary = "Data: `" + d->source + "` (" + std::to_string(d->all.rows()) + " snapshots; train " +
                           std::to_string(d->split.train.rows()) + ", validation " + std::to_string(d->split.val.rows()) +
@@ -79,7 +92,7 @@ Result<std::vector<ExperimentReport>> run_experiments(const std::string& name, c
       for (const auto& c : r.failed_checks) checks += c + "\n";
     }
     if (auto st = write_text((std::filesystem::path(o.out_dir) / "summary.md").string(), summary); !st) return st.error();
-    if (auto st = write_text((std::filesystem::path(o.out_dir) / "checks.txt").string(), checks); !st) return st.error();
+    if (auto st = write_text(checks_path, checks); !st) return st.error();
   }
   return reports;
 }

@@ -211,7 +211,8 @@ Result<ExperimentReport> run_fig7(const EvalOptions& o, const ExperimentData& d)
     check(r, m.empty_mean > 0 && m.empty_mean < 40, "empty circle out of (0, 40) m");
     check(r, m.cover_mean >= 0 && m.cover_mean < 60, "ball-goal cover distance out of [0, 60) m");
     check(r, m.reversals >= 0 && m.reversals <= 100, "reversals out of [0, 100] per agent per 100 cycles");
-    check(r, m.shape_err >= 0 && m.shape_err < 30, "distance to the taught shape out of [0, 30) m");
+    // An unstable scheme may leave the shape by tens of metres; beyond the field's diagonal is a bug.
+    check(r, m.shape_err >= 0 && m.shape_err < 125, "distance to the taught shape out of [0, 125) m");
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
@@ -240,6 +241,7 @@ Result<ExperimentReport> run_smooth(const EvalOptions& o, const ExperimentData& 
   viz::LinePlot plot(viz::LinePlotOptions{.title = "Fig. 10: change of movement angle per cycle",
                                           .x_label = "angle change [deg]", .y_label = "share of moves"});
   std::vector<MeanStd> angle_stats;
+  std::string team_dist;  // the distance summed over the 11 agents, per noise level
   for (int k = 0; k < 2; ++k) {
     std::mt19937_64 rng(o.seed * 1000 + 7);  // same runs with and without noise
     std::uniform_real_distribution<double> ux(-45, 45), uy(-28, 28), udir(-180, 180), uspeed(1.0, 2.7);
@@ -259,6 +261,7 @@ Result<ExperimentReport> run_smooth(const EvalOptions& o, const ExperimentData& 
     }
     const auto a = mean_std(angles), dm = mean_std(dists), ab = mean_std(angles_big);
     angle_stats.push_back(a);
+    team_dist += (team_dist.empty() ? "" : " / ") + f2(dm.mean * learn::kNumAgents);
     say(o, "smooth noise " + f2(noises[k]) + ": angle change " + f2(a.mean) + " +- " + f2(a.std) + " deg, distance " +
                f2(dm.mean) + " m");
     csv.rows.push_back({noises[k], a.mean, a.std, dm.mean, dm.std, double(a.n), ab.mean, ab.std});
@@ -279,8 +282,9 @@ Result<ExperimentReport> run_smooth(const EvalOptions& o, const ExperimentData& 
   check(r, angle_stats[1].mean >= angle_stats[0].mean - 1.0, "noise made the movement smoother");
   if (auto st = plot.save_png(path_in(o, "smooth.png")); !st) return st.error();
   if (auto st = write_csv(path_in(o, "smooth.csv"), csv); !st) return st.error();
-  md += "\n![smooth](smooth.png)\n\nThe paper's distance (0.64 m) exceeds the 0.5 m/cycle limit it states, so it "
-        "cannot be a per-agent figure under that limit; ours is per agent and cycle.\n";
+  md += "\n![smooth](smooth.png)\n\nThe paper's distance (0.64 m, \"the average total distance that all agents moved "
+        "in each cycle\") exceeds the 0.5 m/cycle limit it states, so it cannot be a per-agent figure; ours is per "
+        "agent and cycle, summed over the 11 agents it is " + team_dist + " m (without / with noise).\n";
   r.markdown = md;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

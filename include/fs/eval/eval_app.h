@@ -2,7 +2,8 @@
 /// @file
 /// The work behind `fs_eval`'s subcommands: one experiment by name, or all of them, each writing its files
 /// into EvalOptions::out_dir plus `<name>.md` (its Markdown section); `all` also writes `summary.md` (every
-/// section in order) and `checks.txt` (the failed sanity checks, empty when all passed).
+/// section in order) and `checks.txt` (the failed sanity checks, empty when all passed); one experiment
+/// replaces only its own lines in `checks.txt`.
 
 #include <string>
 #include <vector>
