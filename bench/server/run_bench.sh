@@ -2,14 +2,14 @@
 # Synch-mode server speed with 22 trivial clients answering every (think) with (turn 0)(done).
 #   bench/server/run_bench.sh [BUILD_DIR] [RUNS]
 # Prints one table row per run for fs_server (and for rcssserver when it is on PATH). A full game
-# (half_time 300 -> 3000 cycles + game_over_wait) in auto mode; logs off so the figure is the protocol + engine.
+# (half_time 300, one half: 3000 cycles + game_over_wait) in auto mode; logs off so the figure is the protocol + engine.
 set -euo pipefail
 build=${1:-build}
 runs=${2:-3}
 extra=("${@:3}")   # further fs_server arguments, e.g. --synch-spin=0
 bin="$build/bin"
 port=$((20000 + RANDOM % 20000))
-args=(server::synch_mode=true server::auto_mode=true server::game_logging=false server::text_logging=false)
+args=(server::synch_mode=true server::auto_mode=true server::nr_normal_halfs=1 server::game_logging=false server::text_logging=false)
 printf '| server | run | cycles | wall s | cycles/s |\n|---|---|---|---|---|\n'
 run_one() {  # NAME EXE
   local name=$1 exe=$2 i

@@ -145,6 +145,14 @@ Status parse_items(ServerOptions& opt, std::string_view line) {
 
 }  // namespace
 
+rcss::ServerParam fs_server_default_param() {
+  rcss::ServerParam p;
+  p.nr_normal_halfs = 2;
+  p.nr_extra_halfs = 0;
+  p.penalty_shoot_outs = false;
+  return p;
+}
+
 Result<ServerOptions> parse_server_options(const std::vector<std::string>& args) {
   ServerOptions opt;
   std::string joined;
@@ -227,8 +235,10 @@ Status ServerOptions::validate() const {
     return refuse("server::nr_normal_halfs=" + std::to_string(p.nr_normal_halfs) + ": must be >= 1");
   if (p.nr_extra_halfs != 0)
     return refuse("server::nr_extra_halfs=" + std::to_string(p.nr_extra_halfs) +
-                  ": extra halves are not implemented (use 0)");
-  if (p.penalty_shoot_outs) return refuse("server::penalty_shoot_outs=true: penalty shoot-outs are not implemented");
+                  ": extra halves are not implemented (use 0, fs_server's default; rcssserver 19's is 2)");
+  if (p.penalty_shoot_outs)
+    return refuse("server::penalty_shoot_outs=true: penalty shoot-outs are not implemented (fs_server's default is "
+                  "false; rcssserver 19's is true)");
   if (p.keepaway) return refuse("server::keepaway=true: keepaway mode is not implemented");
   if (p.coach || p.coach_w_referee)
     return refuse("server::coach / server::coach_w_referee: offline coach (trainer) mode is not implemented");
@@ -256,6 +266,8 @@ std::string server_usage() {
          "  --bind ADDR            local IPv4 address to listen on (default 127.0.0.1)\n"
          "  --pre-kick-off-sleep MS  synch mode: sleep per cycle while T=0 and players are missing (default 50)\n"
          "  --synch-spin US        synch mode: poll this long after a datagram before blocking (default 0)\n"
+         "Defaults are rcssserver 19's (server::nr_normal_halfs=2), except server::nr_extra_halfs=0 and\n"
+         "server::penalty_shoot_outs=false: extra halves and penalty shoot-outs are not implemented (refused).\n"
          "  -h, --help             this text\n"
          "  -v, --version          print the version\n"
          "Ports: server::port (players, monitors; 6000), server::olcoach_port (online coach; 6002),\n"

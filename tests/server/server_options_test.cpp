@@ -98,6 +98,22 @@ TEST(ServerOptions, SeedsHelpVersionBind) {
   EXPECT_FALSE(parse({"--bind"}).ok());
 }
 
+TEST(ServerOptions, DefaultsPlayTwoHalvesWithoutExtraHalvesOrPenalties) {
+  auto o = parse({});
+  ASSERT_TRUE(o.ok()) << o.error().to_string();
+  // rcssserver 19 plays two halves by default; its extra halves and penalties (defaults 2 / on) are not
+  // implemented, so fs_server's defaults for them are off and the default options are valid.
+  EXPECT_EQ(o->param.nr_normal_halfs, 2);
+  EXPECT_EQ(o->param.nr_extra_halfs, 0);
+  EXPECT_FALSE(o->param.penalty_shoot_outs);
+  EXPECT_TRUE(o->validate().ok());
+  auto one = parse({"server::nr_normal_halfs=1"});
+  ASSERT_TRUE(one.ok());
+  EXPECT_EQ(one->param.nr_normal_halfs, 1);
+  EXPECT_TRUE(one->validate().ok());
+  EXPECT_NE(server_usage().find("nr_extra_halfs=0"), std::string::npos);
+}
+
 TEST(ServerOptions, ValidateRefusesWhatIsNotImplemented) {
   for (const char* arg : {"server::penalty_shoot_outs=true", "server::nr_extra_halfs=2", "server::keepaway=true",
                           "server::coach=true", "server::game_log_version=5", "server::game_log_compression=3",

@@ -14,10 +14,17 @@
 
 namespace fs::server {
 
-/// Everything fs_server is started with. Defaults are rcssserver 19's, except the bind address (loopback).
+/// fs_server's parameter defaults: rcss::ServerParam's, which are the captured rcssserver's flags, except
+/// nr_normal_halfs = 2 as in rcssserver 19 (a default game has two halves). rcssserver 19 also defaults to
+/// nr_extra_halfs 2 and penalty_shoot_outs on; fs_server implements neither, so those stay 0 / off here and
+/// asking for them is refused by ServerOptions::validate().
+rcss::ServerParam fs_server_default_param();
+
+/// Everything fs_server is started with. Defaults are rcssserver 19's, except the bind address (loopback) and
+/// the unimplemented extra halves / penalty shoot-outs (see fs_server_default_param).
 struct ServerOptions {
-  /// Every `server::NAME` parameter (rcssserver 19 defaults; sent to clients in `(server_param ...)`).
-  rcss::ServerParam param;
+  /// Every `server::NAME` parameter (sent to clients in `(server_param ...)`).
+  rcss::ServerParam param = fs_server_default_param();
   /// Local IPv4 address the three listening sockets and the per-client sockets bind to. rcssserver binds
   /// 0.0.0.0; we default to loopback so a test run never listens on the network (`--bind 0.0.0.0` for that).
   std::string bind_address = "127.0.0.1";
