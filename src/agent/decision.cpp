@@ -35,6 +35,8 @@ std::string TraceRow::to_csv() const {
   if (mark_unum) s += std::to_string(*mark_unum);
   s += ',';
   if (leader) s += std::to_string(*leader);
+  s += ',';
+  s += intent;
   return s;
 }
 
@@ -147,6 +149,7 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
     trace_.mark_unum = marked;
   }
   trace_.leader.reset();
+  trace_.intent = to_string(intent_);
   return cmds;
 }
 

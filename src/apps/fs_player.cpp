@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "Random seed (used by --dump-sbsp)")->capture_default_str();
   app.add_option("--log", log_file, "Write a log to FILE");
   app.add_option("--trace", trace_file,
-                 "Write the overlay CSV to FILE (cycle,side,unum,context,target_x,target_y,mark_side,mark_unum,leader)");
+                 "Write the overlay CSV to FILE (cycle,side,unum,context,target_x,target_y,mark_side,mark_unum,leader,intent)");
   app.add_flag("--ignore-fullstate", opt.ignore_fullstate, "Localise from see messages even if fullstate arrives");
   app.add_option("--server-timeout", opt.server_timeout_ms, "Exit after this many ms without a server message")
       ->capture_default_str();
@@ -57,7 +57,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11's own codes (105, 109, ...) for bad options; ours is 1 (0 for --help).
+    return app.exit(e) == 0 ? 0 : 1;
   }
 
   if (dump_sbsp >= 0) {

@@ -4,6 +4,9 @@ fs_gtest(agent_learned_test SOURCES learned_formation_test.cpp DEPS fs_agent LAB
 fs_gtest(agent_sim_match_test SOURCES sim_match_test.cpp DEPS fs_agent fs_sim LABELS match)
 # Needs fs_server and fs_player built (FS_BIN_DIR); skips otherwise.
 fs_gtest(agent_server_match_test SOURCES server_match_test.cpp LABELS match)
+# fs_player's command line and exits against a real fs_server (refused, server gone): ~6 s, label tool.
+fs_gtest(agent_player_process_test SOURCES player_process_test.cpp LABELS tool)
 if(TARGET fs_server AND TARGET fs_player)
   add_dependencies(agent_server_match_test fs_server fs_player)
+  add_dependencies(agent_player_process_test fs_server fs_player)
 endif()

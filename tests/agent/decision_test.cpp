@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "fs/agent/decision.h"
 
 namespace fs::agent {
@@ -134,11 +136,15 @@ TEST(TraceRow, CsvMatchesTheViewerFormat) {
   r.unum = 3;
   r.context = "play_on";
   r.target = {-1.5, 2.25};
-  EXPECT_EQ(r.to_csv(), "12,r,3,play_on,-1.500,2.250,,,");
+  EXPECT_EQ(r.to_csv(), "12,r,3,play_on,-1.500,2.250,,,,none");
   r.mark_side = 'l';
   r.mark_unum = 9;
   r.leader = 4;
-  EXPECT_EQ(r.to_csv(), "12,r,3,play_on,-1.500,2.250,l,9,4");
+  r.intent = to_string(Intent::Position);
+  EXPECT_EQ(r.to_csv(), "12,r,3,play_on,-1.500,2.250,l,9,4,position");
+  // One cell per header column.
+  const std::string header = TraceRow::header();
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 9);
 }
 
 }  // namespace

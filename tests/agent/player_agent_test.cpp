@@ -1,6 +1,7 @@
 // The agent loop against a scripted server conversation: fake transport, manual clock, no sockets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
 #include <sstream>
 
@@ -24,7 +25,10 @@ class FakeTransport final : public Transport {
   explicit FakeTransport(ManualClock& clock) : clock_(clock) {}
   Status send(std::string_view m) override {
     sent.emplace_back(m);
-    if (m.rfind("(init", 0) == 0 || m.rfind("(reconnect", 0) == 0) {
+    if (m.rfind("(reconnect", 0) == 0 && !on_reconnect.empty()) {
+      for (auto& s : on_reconnect) incoming.push_back(s);
+      on_reconnect.clear();
+    } else if (m.rfind("(init", 0) == 0 || m.rfind("(reconnect", 0) == 0) {
       for (auto& s : on_init) incoming.push_back(s);
       on_init.clear();
     }
@@ -46,7 +50,8 @@ class FakeTransport final : public Transport {
   }
   void reset_peer() override { ++resets; }
 
-  std::vector<std::string> on_init;   // delivered once the init/reconnect is sent
+  std::vector<std::string> on_init;       // delivered once the init (or a reconnect, if on_reconnect is empty) is sent
+  std::vector<std::string> on_reconnect;  // delivered once a reconnect is sent
   std::deque<std::string> incoming;
   std::vector<std::string> sent;
   int resets = 0;
@@ -98,9 +103,11 @@ TEST(PlayerAgent, SynchModeAnswersThinkWithCommandsAndDone) {
   std::istringstream in(trace.str());
   std::string header, row;
   std::getline(in, header);
-  EXPECT_EQ(header, "cycle,side,unum,context,target_x,target_y,mark_side,mark_unum,leader");
+  EXPECT_EQ(header, "cycle,side,unum,context,target_x,target_y,mark_side,mark_unum,leader,intent");
   std::getline(in, row);
   EXPECT_EQ(row.rfind("0,l,3,before_kick_off,", 0), 0u) << row;
+  // The intent column says the kick-off (move) was this cycle's body command.
+  EXPECT_EQ(row.substr(row.rfind(',') + 1), "move") << row;
 }
 
 TEST(PlayerAgent, RealTimeModeActsOnSenseBodyWithoutThink) {
@@ -143,6 +150,28 @@ TEST(PlayerAgent, SilentServerTriggersReconnectThenExit) {
   bool reconnect = false;
   for (const auto& s : t.sent) reconnect |= s == "(reconnect T 3)";
   EXPECT_TRUE(reconnect);
+}
+
+TEST(PlayerAgent, ByeLeadsToReconnectAndTheGameGoesOn) {
+  ManualClock clock;
+  FakeTransport t(clock);
+  t.on_init = handshake(true);
+  t.on_init.emplace_back("(bye)");
+  t.on_reconnect = {"(reconnect l play_on)", "(think)", "(hear 1 referee time_over)"};
+  std::vector<std::string> log;
+  PlayerAgent agent(options(), t, clock, std::make_unique<StaticFormation>(),
+                    [&](std::string_view s) { log.emplace_back(s); });
+  const AgentExit e = agent.run();
+  EXPECT_EQ(e.code, 0) << e.reason;
+  // The (reconnect) goes to the init port (peer reset) with our unum, and the player keeps its place.
+  const auto reconnect = std::find(t.sent.begin(), t.sent.end(), "(reconnect T 3)");
+  ASSERT_NE(reconnect, t.sent.end());
+  EXPECT_GE(t.resets, 2);
+  EXPECT_NE(std::find(log.begin(), log.end(), "reconnected"), log.end());
+  EXPECT_EQ(agent.world().unum(), 3);
+  // After the reconnect reply the (think) is answered: commands end with (done).
+  ASSERT_GT(t.sent.end() - reconnect, 1);
+  EXPECT_NE((reconnect + 1)->find("(done)"), std::string::npos) << *(reconnect + 1);
 }
 
 TEST(PlayerAgent, NoReplyToInitGivesUp) {

@@ -4,78 +4,23 @@
 // Goals are reported, not asserted (2 x 20 s halves rarely produce one).
 #include <gtest/gtest.h>
 
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <fcntl.h>
-
 #include <chrono>
-#include <cstdlib>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "child_process.h"
 
 namespace {
 
 namespace fsys = std::filesystem;
-
-std::string bin_dir() {
-  const char* d = std::getenv("FS_BIN_DIR");
-  return d ? d : "build/bin";
-}
-
-// One child process; killed by its pid when still running at destruction.
-class Child {
- public:
-  Child(const std::string& exe, std::vector<std::string> args, const std::string& out) {
-    args.insert(args.begin(), exe);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    if (posix_spawn(&pid_, exe.c_str(), &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
-  }
-  ~Child() {
-    if (pid_ > 0 && code_ == kRunning) {
-      ::kill(pid_, SIGKILL);
-      int st = 0;
-      ::waitpid(pid_, &st, 0);
-    }
-  }
-  bool started() const { return pid_ > 0; }
-  // Exit code, or kRunning while it still runs.
-  int poll() {
-    if (pid_ <= 0) return -1;
-    if (code_ != kRunning) return code_;
-    int st = 0;
-    if (::waitpid(pid_, &st, WNOHANG) == pid_) code_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    return code_;
-  }
-  static constexpr int kRunning = -1000;
-
- private:
-  pid_t pid_ = -1;
-  int code_ = kRunning;
-};
-
-std::string slurp(const fsys::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using fs::agent::testing::bin_dir;
+using fs::agent::testing::Child;
+using fs::agent::testing::slurp;
 
 TEST(ServerMatch, StaticTeamAgainstItselfPlaysAFullGame) {
   const std::string server = bin_dir() + "/fs_server", player = bin_dir() + "/fs_player";

@@ -27,8 +27,13 @@ struct TraceRow {
   std::optional<char> mark_side;
   std::optional<int> mark_unum;
   std::optional<int> leader;
+  /// What the body did this cycle (`to_string(Intent)`): position/wait = on the way to or at the target,
+  /// intercept/kick/catch = at the ball, move = kick-off (move), search = ball or self unknown.
+  const char* intent = "none";
 
-  static const char* header() { return "cycle,side,unum,context,target_x,target_y,mark_side,mark_unum,leader"; }
+  static const char* header() {
+    return "cycle,side,unum,context,target_x,target_y,mark_side,mark_unum,leader,intent";
+  }
   std::string to_csv() const;
 };
 
