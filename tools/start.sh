@@ -3,10 +3,12 @@
 # the goalie first, then the field players, all in this script's process group. Waits for them and stops them
 # all on SIGINT/SIGTERM.
 #
-#   tools/start.sh -h HOST -p PORT -t TEAM [-n N] [--formation learned|static|sbsp] [--formations DIR]
-#                  [--player PATH] [--log-dir DIR] [--trace-dir DIR] [-- extra fs_player options]
+#   tools/start.sh -h HOST -p PORT -t TEAM [-n N] [--formation learned|learned-base|static|sbsp]
+#                  [--formations DIR] [--player PATH] [--log-dir DIR] [--trace-dir DIR] [-- extra fs_player options]
 # Logs go to LOG_DIR/TEAM_UNUM.log, overlay traces to TRACE_DIR/TEAM_UNUM.trace.csv; --formation learned
-# defaults --formations to the repository's formations/.
+# defaults --formations to the repository's formations/. learned-base = the learned formation with only its
+# normal context (formations/contexts-normal-only.json) and --assignment off: the baseline for contexts +
+# assignment.
 set -euo pipefail
 
 host=127.0.0.1
@@ -22,7 +24,7 @@ player="${FS_PLAYER:-$here/build/bin/fs_player}"
 extra=()
 
 usage() {
-  sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
 }
 
 while [ $# -gt 0 ]; do
@@ -60,12 +62,20 @@ stop() {
 }
 trap stop INT TERM
 
+kind_options=()
+case "$formation" in
+  learned|static|sbsp) ;;
+  learned-base)
+    formation=learned
+    kind_options=(--contexts "$here/formations/contexts-normal-only.json" --assignment off) ;;
+  *) echo "start.sh: unknown --formation '$formation' (learned, learned-base, static, sbsp)" >&2; exit 1 ;;
+esac
 # The learned formation reads the repository's formations/ unless told otherwise.
 if [ "$formation" = learned ] && [ -z "$formations" ]; then formations="$here/formations"; fi
 [ -n "$log_dir" ] && mkdir -p "$log_dir"
 [ -n "$trace_dir" ] && mkdir -p "$trace_dir"
 
-common=(-h "$host" -p "$port" -t "$team" --formation "$formation")
+common=(-h "$host" -p "$port" -t "$team" --formation "$formation" ${kind_options[@]+"${kind_options[@]}"})
 [ -n "$formations" ] && common+=(--formations "$formations")
 
 for i in $(seq 1 "$num"); do

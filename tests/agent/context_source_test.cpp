@@ -56,5 +56,20 @@ TEST(ContextSource, LoadsTheProjectsContextModel) {
   EXPECT_FALSE(bad.ok());
 }
 
+TEST(ContextSource, NormalOnlyBaselineNeverLeavesNormal) {
+  // formations/contexts-normal-only.json (tools/start.sh --formation learned-base): one context, no transitions.
+  const char* data = std::getenv("FS_TEST_DATA");
+  const std::filesystem::path file =
+      std::filesystem::path(data ? data : "tests/data") / "../../formations/contexts-normal-only.json";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;
+  auto s = ContextSource::load(file.string());
+  ASSERT_TRUE(s.ok()) << s.error().to_string();
+  EXPECT_TRUE(s->uses_machine());
+  for (const auto mode : {rcss::PlayMode::BeforeKickOff, rcss::PlayMode::PlayOn, rcss::PlayMode::KickIn_Left,
+                          rcss::PlayMode::CornerKick_Right, rcss::PlayMode::PlayOn})
+    for (const double x : {-45.0, 0.0, 45.0})
+      EXPECT_EQ(s->update(world_with(mode, world::SideId::Left, {x, 10.0})), "normal");
+}
+
 }  // namespace
 }  // namespace fs::agent
