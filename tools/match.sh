@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tools/match.sh: one full match on the bundled server (fs_server, synch mode), two teams of fs_player.
 #   tools/match.sh [--left KIND] [--right KIND] [--half-time SECONDS] [--seed N] [--out DIR] [--port P] [--view]
-# KIND is a formation source of fs_player: learned (formations/), static, sbsp.
+# KIND is a formation source of fs_player (tools/start.sh --formation): learned, learned-base, static, sbsp.
 # Prints one result line `TEAM_L G_L - G_R TEAM_R`; keeps DIR/match.rcg (rcssmonitor / soccerwindow2 replay it),
 # DIR/match.csv (trace), DIR/match.png (everyone's paths) and, with --view, DIR/match.html (replay in a browser).
 set -euo pipefail
@@ -45,11 +45,13 @@ sleep 0.3
 
 setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_l" --formation "$left" \
   --log-dir "$out/left" --trace-dir "$out/left" -- --seed "$seed" >"$out/left.log" 2>&1 &
-pids+=($!)
+left_pid=$!
+pids+=("$left_pid")
 sleep 0.5
 setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_r" --formation "$right" \
   --log-dir "$out/right" --trace-dir "$out/right" -- --seed $((seed + 100)) >"$out/right.log" 2>&1 &
-pids+=($!)
+right_pid=$!
+pids+=("$right_pid")
 
 status=0
 wait "$server_pid" || status=$?
@@ -60,7 +62,21 @@ if [ "$status" -ne 0 ]; then
 fi
 result=$(grep -E '^[^ ]+ [0-9]+ - [0-9]+ [^ ]+$' "$out/server.log" | tail -1 || true)
 [ -n "$result" ] || { echo "match.sh: no result line in $out/server.log" >&2; exit 1; }
+# The players leave 1 s after time_over: give each team 5 s to end, so its logs are complete and a player
+# that failed (exit code != 0) fails the match.
+team_status() {  # PID -> sets st to the team's exit status, or "running" (no subshell: wait needs our child)
+  local i
+  for i in $(seq 50); do kill -0 "$1" 2>/dev/null || break; sleep 0.1; done
+  st=running
+  if ! kill -0 "$1" 2>/dev/null; then st=0; wait "$1" || st=$?; fi
+}
+team_status "$left_pid"; left_status=$st
+team_status "$right_pid"; right_status=$st
 echo "$result"
+if [ "$left_status" != 0 ] || [ "$right_status" != 0 ]; then
+  echo "match.sh: teams did not end cleanly (left: $left_status, right: $right_status); see $out/left.log, $out/right.log" >&2
+  exit 1
+fi
 
 if [ -x "$bin/fs_view" ]; then
   "$bin/fs_view" traces "$out/match.rcg" -o "$out/match.png" >/dev/null
