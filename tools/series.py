@@ -3,16 +3,50 @@
 
   tools/series.py --left learned --right static -n 10 [--half-time 300] [--out out/series] [--port 6100]
 
-Per match: the score from fs_server's result line and possession, the share of play_on cycles in which the
-player nearest to the ball (from the CSV trace) is the left team's. Seeds are 1..N, so a series is repeatable.
+Per match: the score from fs_server's result line; possession, the share of play_on cycles in which the
+player nearest to the ball (from the CSV trace) is the left team's; and each team's mean distance to its
+targets: the mean of |true position - target| (metres) over every row of the players' traces
+(DIR/{left,right}/*.trace.csv, `fs_player --trace`: the target the player chose that cycle) whose intent is
+`position` or `wait` (going to or standing at its formation / marking target, i.e. not chasing, kicking,
+catching or searching), goalie included, at the play_on cycles of the server trace (DIR/match.csv: true
+positions, joined on game time).
+Seeds are 1..N, so a series is repeatable. KIND: see tools/start.sh --help (learned, learned-base, static, sbsp).
 """
 import argparse
 import csv
+import glob
 import math
 import os
 import re
 import subprocess
 import sys
+
+POSITIONING = {"position", "wait"}
+
+
+def target_distance(match_dir, team_dir):
+    """Mean |pos - target| (m) of one team's positioning players over play_on cycles; nan without data."""
+    truth = {}
+    with open(os.path.join(match_dir, "match.csv"), newline="") as f:
+        for row in csv.DictReader(f):
+            if row["playmode"] == "play_on":  # game time (the players' cycle); "cycle" counts server steps
+                truth[int(row["time"])] = row
+    total = n = 0
+    for path in glob.glob(os.path.join(match_dir, team_dir, "*.trace.csv")):
+        with open(path, newline="") as f:
+            for row in csv.DictReader(f):
+                if row.get("intent") not in POSITIONING or not row["target_x"]:
+                    continue
+                t = truth.get(int(row["cycle"]))
+                if t is None:
+                    continue
+                key = f"{row['side']}{row['unum']}"
+                x, y = t.get(f"{key}_x", ""), t.get(f"{key}_y", "")
+                if x == "" or y == "":
+                    continue
+                total += math.hypot(float(x) - float(row["target_x"]), float(y) - float(row["target_y"]))
+                n += 1
+    return total / n if n else float("nan")
 
 def possession(trace_path):
     ours = total = 0
@@ -57,12 +91,18 @@ def main():
             return 1
         gf, ga = int(m.group(2)), int(m.group(3))
         pos = possession(os.path.join(out, "match.csv"))
-        rows.append((seed, gf, ga, pos))
-        print(f"  match {seed:2d}: {m.group(1)} {gf} - {ga} {m.group(4)}  possession {pos:.0%}", flush=True)
-    w = sum(g > h for _, g, h, _ in rows); d = sum(g == h for _, g, h, _ in rows); l = len(rows) - w - d
+        dist_l, dist_r = target_distance(out, "left"), target_distance(out, "right")
+        rows.append((seed, gf, ga, pos, dist_l, dist_r))
+        print(f"  match {seed:2d}: {m.group(1)} {gf} - {ga} {m.group(4)}  possession {pos:.0%}  "
+              f"distance to targets {dist_l:.2f} / {dist_r:.2f} m", flush=True)
+    w = sum(r[1] > r[2] for r in rows); d = sum(r[1] == r[2] for r in rows); l = len(rows) - w - d
     gf = sum(r[1] for r in rows); ga = sum(r[2] for r in rows)
+    mean = lambda k: sum(r[k] for r in rows) / len(rows)
+    print("| series | matches | won-drawn-lost | goals for | goals against | possession | "
+          "distance to targets, left / right (m) |")
+    print("|---|---|---|---|---|---|---|")
     print(f"| {a.left} vs {a.right} | {len(rows)} | {w}-{d}-{l} | {gf} | {ga} | "
-          f"{sum(r[3] for r in rows) / len(rows):.0%} |")
+          f"{mean(3):.0%} | {mean(4):.2f} / {mean(5):.2f} |")
     return 0
 
 if __name__ == "__main__":
