@@ -9,7 +9,9 @@ targets: the mean of |true position - target| (metres) over every row of the pla
 (DIR/{left,right}/*.trace.csv, `fs_player --trace`: the target the player chose that cycle) whose intent is
 `position` or `wait` (going to or standing at its formation / marking target, i.e. not chasing, kicking,
 catching or searching), goalie included, at the play_on cycles of the server trace (DIR/match.csv: true
-positions, joined on game time).
+positions, joined on game time). Target step: each team's mean |target(t) - target(t-1)| of a player between
+consecutive play_on cycles, and the share of steps longer than 3 m (a player runs ~1 m per cycle).
+--no-play recomputes the table from the match directories already in --out.
 Seeds are 1..N, so a series is repeatable. KIND: see tools/start.sh --help (learned, learned-base, static, sbsp).
 """
 import argparse
@@ -69,6 +71,31 @@ def possession(trace_path):
                 ours += best[1] == "l"
     return ours / total if total else float("nan")
 
+def target_steps(match_dir, team_dir):
+    """(mean |target(t) - target(t-1)| in m, share of steps > 3 m) over consecutive play_on cycles per player."""
+    play_on = set()
+    with open(os.path.join(match_dir, "match.csv"), newline="") as f:
+        for row in csv.DictReader(f):
+            if row["playmode"] == "play_on":
+                play_on.add(int(row["time"]))
+    total = jumps = n = 0
+    for path in glob.glob(os.path.join(match_dir, team_dir, "*.trace.csv")):
+        prev = None
+        with open(path, newline="") as f:
+            for row in csv.DictReader(f):
+                if not row["target_x"]:
+                    prev = None
+                    continue
+                cur = (int(row["cycle"]), float(row["target_x"]), float(row["target_y"]))
+                if prev and cur[0] == prev[0] + 1 and cur[0] in play_on and prev[0] in play_on:
+                    step = math.hypot(cur[1] - prev[1], cur[2] - prev[2])
+                    total += step
+                    jumps += step > 3.0
+                    n += 1
+                prev = cur
+    return (total / n, jumps / n) if n else (float("nan"), float("nan"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--left", default="learned")
@@ -77,32 +104,45 @@ def main():
     ap.add_argument("--half-time", type=int, default=300)
     ap.add_argument("--out", default="out/series")
     ap.add_argument("--port", type=int, default=6100)
+    ap.add_argument("--no-play", action="store_true",
+                    help="do not play: recompute the table from the matches already in --out")
     a = ap.parse_args()
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     rows = []
     for seed in range(1, a.n + 1):
         out = os.path.join(a.out, f"{a.left}-vs-{a.right}-{seed}")
-        r = subprocess.run(["bash", os.path.join(root, "tools/match.sh"), "--left", a.left, "--right", a.right,
-                            "--half-time", str(a.half_time), "--seed", str(seed), "--out", out,
-                            "--port", str(a.port)], capture_output=True, text=True)
-        m = re.search(r"^(\S+) (\d+) - (\d+) (\S+)$", r.stdout, re.M)
-        if r.returncode != 0 or not m:
-            print(f"series: match {seed} failed (exit {r.returncode}): {r.stderr.strip()[-300:]}", file=sys.stderr)
+        if a.no_play:
+            try:
+                with open(os.path.join(out, "server.log")) as f:
+                    stdout, code, err = f.read(), 0, ""
+            except OSError as e:
+                stdout, code, err = "", 1, str(e)
+        else:
+            r = subprocess.run(["bash", os.path.join(root, "tools/match.sh"), "--left", a.left, "--right", a.right,
+                                "--half-time", str(a.half_time), "--seed", str(seed), "--out", out,
+                                "--port", str(a.port)], capture_output=True, text=True)
+            stdout, code, err = r.stdout, r.returncode, r.stderr
+        m = re.search(r"^(\S+) (\d+) - (\d+) (\S+)$", stdout, re.M)
+        if code != 0 or not m:
+            print(f"series: match {seed} failed (exit {code}): {err.strip()[-300:]}", file=sys.stderr)
             return 1
         gf, ga = int(m.group(2)), int(m.group(3))
         pos = possession(os.path.join(out, "match.csv"))
         dist_l, dist_r = target_distance(out, "left"), target_distance(out, "right")
-        rows.append((seed, gf, ga, pos, dist_l, dist_r))
+        (step_l, jump_l), (step_r, jump_r) = target_steps(out, "left"), target_steps(out, "right")
+        rows.append((seed, gf, ga, pos, dist_l, dist_r, step_l, jump_l, step_r, jump_r))
         print(f"  match {seed:2d}: {m.group(1)} {gf} - {ga} {m.group(4)}  possession {pos:.0%}  "
-              f"distance to targets {dist_l:.2f} / {dist_r:.2f} m", flush=True)
+              f"distance to targets {dist_l:.2f} / {dist_r:.2f} m  target step {step_l:.2f} ({jump_l:.1%} > 3 m) / "
+              f"{step_r:.2f} ({jump_r:.1%}) m", flush=True)
     w = sum(r[1] > r[2] for r in rows); d = sum(r[1] == r[2] for r in rows); l = len(rows) - w - d
     gf = sum(r[1] for r in rows); ga = sum(r[2] for r in rows)
     mean = lambda k: sum(r[k] for r in rows) / len(rows)
     print("| series | matches | won-drawn-lost | goals for | goals against | possession | "
-          "distance to targets, left / right (m) |")
-    print("|---|---|---|---|---|---|---|")
+          "distance to targets, left / right (m) | target step per cycle, left / right (m) |")
+    print("|---|---|---|---|---|---|---|---|")
     print(f"| {a.left} vs {a.right} | {len(rows)} | {w}-{d}-{l} | {gf} | {ga} | "
-          f"{mean(3):.0%} | {mean(4):.2f} / {mean(5):.2f} |")
+          f"{mean(3):.0%} | {mean(4):.2f} / {mean(5):.2f} | {mean(6):.2f} ({mean(7):.1%} > 3 m) / "
+          f"{mean(8):.2f} ({mean(9):.1%}) |")
     return 0
 
 if __name__ == "__main__":
