@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # tools/match.sh: one full match on the bundled server (fs_server, synch mode), two teams of fs_player.
 #   tools/match.sh [--left KIND] [--right KIND] [--half-time SECONDS] [--seed N] [--out DIR] [--port P] [--view]
-# KIND is a formation source of fs_player: learned (formations/), static, sbsp.
+#                  [--left-option ARG]... [--right-option ARG]...
+# KIND is a formation source of fs_player: learned (formations/), static, sbsp. --left-option/--right-option pass
+# one more argument to that team's fs_player (repeat, e.g. --left-option --mark-weights --left-option FILE).
 # Prints one result line `TEAM_L G_L - G_R TEAM_R`; keeps DIR/match.rcg (rcssmonitor / soccerwindow2 replay it),
 # DIR/match.csv (trace), DIR/match.png (everyone's paths) and, with --view, DIR/match.html (replay in a browser).
 set -euo pipefail
@@ -9,7 +11,7 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 bin=${FS_BIN:-$root/build/bin}
 
-left=learned; right=sbsp; half_time=300; seed=1; out=out/match; port=6000; view=0; extra=()
+left=learned; right=sbsp; half_time=300; seed=1; out=out/match; port=6000; view=0; extra=(); opt_l=(); opt_r=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --left) left=$2; shift 2 ;;
@@ -20,7 +22,9 @@ while [ $# -gt 0 ]; do
     --port) port=$2; shift 2 ;;
     --view) view=1; shift ;;
     --server-option) extra+=("$2"); shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --left-option) opt_l+=("$2"); shift 2 ;;
+    --right-option) opt_r+=("$2"); shift 2 ;;
+    -h|--help) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "match.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -44,11 +48,11 @@ pids+=("$server_pid")
 sleep 0.3
 
 setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_l" --formation "$left" \
-  --log-dir "$out/left" --trace-dir "$out/left" -- --seed "$seed" >"$out/left.log" 2>&1 &
+  --log-dir "$out/left" --trace-dir "$out/left" -- --seed "$seed" "${opt_l[@]}" >"$out/left.log" 2>&1 &
 pids+=($!)
 sleep 0.5
 setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name_r" --formation "$right" \
-  --log-dir "$out/right" --trace-dir "$out/right" -- --seed $((seed + 100)) >"$out/right.log" 2>&1 &
+  --log-dir "$out/right" --trace-dir "$out/right" -- --seed $((seed + 100)) "${opt_r[@]}" >"$out/right.log" 2>&1 &
 pids+=($!)
 
 status=0
