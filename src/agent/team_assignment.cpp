@@ -107,8 +107,14 @@ Status TeamAssignment::assign_marks(const world::WorldModel& wm) {
   }
   last_mark_.fill(0);
   if (opponents_.empty()) return ok_status();
-  const Status st = marking_.assign(ours_, opponents_, ball_, *mark_weights_, marks_, previous_marks_);
-  if (!st) return st;
+  if (options_.greedy_marking) {
+    auto greedy = assign::greedy_nearest_marking(ours_, opponents_, marking_.geometry());
+    if (!greedy) return greedy.error();
+    marks_ = std::move(*greedy);
+  } else {
+    const Status st = marking_.assign(ours_, opponents_, ball_, *mark_weights_, marks_, previous_marks_);
+    if (!st) return st;
+  }
   for (int k = 0; k < 10; ++k) {
     const int j = marks_.opponent_of_player[static_cast<std::size_t>(k)];
     if (j < 0) continue;

@@ -1,31 +1,49 @@
-// fs_tune: tunes the marking weights (MarkWeights) by particle swarm optimisation on the kinematic marking
-// scenarios, writes them atomically and compares PSO weights, hand weights and greedy nearest marking on
-// held-out scenarios.
-//   fs_tune --scenarios 60 --particles 20 --iterations 30 --seed 1 --out formations/mark_weights.json
+// fs_tune: tunes the marking weights (MarkWeights) by particle swarm optimisation, on random opponent attacks on
+// the in-process engine (fs_scenario, default) or on the kinematic marking scenarios (fs_assign), writes them
+// atomically and compares PSO weights, hand weights and greedy nearest marking on held-out scenarios.
+//   fs_tune --scenarios-kind engine --scenarios 40 --particles 12 --iterations 12 --seed 1
+//           (continued) --out formations/mark_weights.json
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <functional>
+#include <mutex>
 #include <thread>
 
 #include "fs/assign/mark_weights.h"
 #include "fs/assign/marking_scenario.h"
 #include "fs/assign/particle_swarm.h"
+#include "fs/scenario/engine_marking.h"
 
 namespace {
 
 using namespace fs::assign;
+using fs::scenario::EngineMarkingEvaluation;
+using fs::scenario::EngineMarkingScenario;
 
-void print_row(const char* name, const MarkingEvaluation& e) {
+void print_kinematic_row(const char* name, const MarkingEvaluation& e) {
   std::printf("| %-22s | %9.3f | %14.1f%% | %16.1f%% | %13.3f | %14.3f | %15.1f |\n", name, e.objective,
               100.0 * e.all_marked_at_end, 100.0 * e.all_marked_fraction, e.mean_double_marked,
               e.mean_unmarked_dangerous, e.mean_time_to_mark);
 }
 
+void print_engine_row(const char* name, const EngineMarkingEvaluation& e) {
+  std::printf("| %-14s | %9.3f | %8.1f%% | %8.1f%% | %8.3f | %8.3f | %8.1f | %8.3f | %6.2f | %7.1f%% | %7.1f%% |\n",
+              name, e.objective, 100.0 * e.all_marked_at_end, 100.0 * e.all_marked_fraction, e.mean_double_marked,
+              e.mean_unmarked_dangerous, e.mean_time_to_mark, e.goals_per_attack, e.shots_per_attack,
+              100.0 * e.ball_won_fraction, 100.0 * e.mark_agreement);
+}
+
 int run(int argc, char** argv) {
-  CLI::App app{"fs_tune: PSO tuning of the marking weights on kinematic marking scenarios"};
-  int scenarios = 60, particles = 20, iterations = 30, threads = 0, test_scenarios = 200;
+  CLI::App app{"fs_tune: PSO tuning of the marking weights on engine attacks or kinematic marking scenarios"};
+  int scenarios = 40, particles = 12, iterations = 12, threads = 0, test_scenarios = 200;
   std::uint64_t seed = 1;
+  std::string kind = "engine";
   std::string out = "formations/mark_weights.json";
+  app.add_option("--scenarios-kind", kind,
+                 "engine: random opponent attacks on the in-process engine with fs_agent defenders; "
+                 "kinematic: the point-mass scenarios of fs_assign")
+      ->check(CLI::IsMember({"engine", "kinematic"}));
   app.add_option("--scenarios", scenarios, "training scenarios per evaluation")->check(CLI::PositiveNumber);
   app.add_option("--test-scenarios", test_scenarios, "held-out scenarios for the comparison table")
       ->check(CLI::PositiveNumber);
@@ -40,10 +58,15 @@ int run(int argc, char** argv) {
     return app.exit(e);
   }
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const bool engine = kind == "engine";
+  const std::uint64_t test_seed = seed + 1000003;
 
-  const auto train = make_marking_scenarios(scenarios, seed);
-  const auto test = make_marking_scenarios(test_scenarios, seed + 1000003);
+  const auto train_k = make_marking_scenarios(engine ? 0 : scenarios, seed);
+  const auto test_k = make_marking_scenarios(engine ? 0 : test_scenarios, test_seed);
+  const auto train_e = fs::scenario::make_engine_marking_scenarios(engine ? scenarios : 0, seed);
+  const auto test_e = fs::scenario::make_engine_marking_scenarios(engine ? test_scenarios : 0, test_seed);
   MarkingObjectiveOptions objective;  // threads = 1 inside: PSO evaluates particles in parallel
+  fs::scenario::EngineObjectiveOptions engine_objective;
 
   const MarkWeights hand{};
   PsoOptions pso;
@@ -57,14 +80,23 @@ int run(int argc, char** argv) {
   const auto h = hand.to_array();
   pso.initial.assign(h.begin(), h.end());
 
-  std::printf("fs_tune: %d training scenarios, %d particles x %d iterations, %d threads, seed %llu\n",
-              scenarios, particles, iterations, threads, static_cast<unsigned long long>(seed));
+  std::printf("fs_tune: %s scenarios, %d training scenarios, %d particles x %d iterations, %d threads, seed %llu\n",
+              kind.c_str(), scenarios, particles, iterations, threads, static_cast<unsigned long long>(seed));
+  std::fflush(stdout);
+  auto train_objective = [&](const MarkWeights& w) -> double {
+    if (engine) {
+      auto e = fs::scenario::evaluate_engine(w, train_e, engine_objective);
+      if (!e.ok()) throw std::runtime_error(e.error().message);
+      return e->objective;
+    }
+    auto e = evaluate(w, train_k, objective);
+    if (!e.ok()) throw std::runtime_error(e.error().message);
+    return e->objective;
+  };
   auto f = [&](const std::vector<double>& x) {
     std::array<double, MarkWeights::kSize> a{};
     std::copy(x.begin(), x.end(), a.begin());
-    auto e = evaluate(MarkWeights::from_array(a), train, objective);
-    if (!e.ok()) throw std::runtime_error(e.error().message);
-    return e->objective;
+    return train_objective(MarkWeights::from_array(a));
   };
   ParticleSwarm swarm(pso);
   auto summary = swarm.minimize(f, [](const PsoProgress& p) {
@@ -84,38 +116,67 @@ int run(int argc, char** argv) {
   std::copy(summary->best_position.begin(), summary->best_position.end(), best.begin());
   const MarkWeights tuned = MarkWeights::from_array(best);
 
-  const std::string comment = "fs_tune --scenarios " + std::to_string(scenarios) + " --particles " +
-                              std::to_string(particles) + " --iterations " + std::to_string(iterations) +
-                              " --seed " + std::to_string(seed) + "; training objective " +
-                              std::to_string(summary->best_value);
+  const std::string comment = "fs_tune --scenarios-kind " + kind + " --scenarios " + std::to_string(scenarios) +
+                              " --particles " + std::to_string(particles) + " --iterations " +
+                              std::to_string(iterations) + " --seed " + std::to_string(seed) +
+                              "; training objective " + std::to_string(summary->best_value);
   if (auto s = save_mark_weights(tuned, out, comment); !s.ok()) {
     std::fprintf(stderr, "fs_tune: %s\n", s.error().message.c_str());
     return 1;
   }
   std::printf("wrote %s\n", out.c_str());
-  auto hand_train = evaluate(hand, train, objective);
-  if (hand_train.ok())
-    std::printf("training objective: PSO %.4f, hand %.4f\n\n", summary->best_value, hand_train->objective);
+  std::printf("training objective: PSO %.4f, hand %.4f\n\n", summary->best_value, train_objective(hand));
+
+  if (engine) {
+    fs::scenario::EngineObjectiveOptions test_objective;
+    test_objective.base.threads = threads;
+    std::mutex print;
+    test_objective.progress = [&](int done, int total) {
+      if (done % std::max(1, total / 4) != 0 && done != total) return;
+      std::lock_guard<std::mutex> lock(print);
+      std::printf("  held-out: %d / %d scenarios\n", done, total);
+      std::fflush(stdout);
+    };
+    std::printf("Held-out evaluation (PSO, hand, greedy):\n");
+    auto e_pso = fs::scenario::evaluate_engine(tuned, test_e, test_objective);
+    auto e_hand = fs::scenario::evaluate_engine(hand, test_e, test_objective);
+    auto e_greedy = fs::scenario::evaluate_engine(hand, test_e, test_objective, MarkingPolicy::GreedyNearest);
+    if (!e_pso.ok() || !e_hand.ok() || !e_greedy.ok()) {
+      std::fprintf(stderr, "fs_tune: evaluation failed: %s\n",
+                   (!e_pso.ok() ? e_pso : !e_hand.ok() ? e_hand : e_greedy).error().message.c_str());
+      return 1;
+    }
+    std::printf("\nHeld-out comparison (%d engine attacks, seed %llu):\n\n", test_scenarios,
+                static_cast<unsigned long long>(test_seed));
+    std::printf("| %-14s | %9s | %9s | %9s | %8s | %8s | %8s | %8s | %6s | %8s | %8s |\n", "policy", "objective",
+                "all @end", "all cyc.", "double", "unm.dang", "t top", "goals", "shots", "ball won", "agree");
+    std::printf("|----------------|-----------|-----------|-----------|----------|----------|----------|----------|--"
+                "------|----------|----------|\n");
+    print_engine_row("PSO weights", *e_pso);
+    print_engine_row("hand weights", *e_hand);
+    print_engine_row("greedy nearest", *e_greedy);
+    return 0;
+  }
 
   MarkingObjectiveOptions test_objective;
   test_objective.threads = threads;
-  auto e_pso = evaluate(tuned, test, test_objective);
-  auto e_hand = evaluate(hand, test, test_objective);
-  auto e_greedy = evaluate(hand, test, test_objective, MarkingPolicy::GreedyNearest);
+  auto e_pso = evaluate(tuned, test_k, test_objective);
+  auto e_hand = evaluate(hand, test_k, test_objective);
+  auto e_greedy = evaluate(hand, test_k, test_objective, MarkingPolicy::GreedyNearest);
   if (!e_pso.ok() || !e_hand.ok() || !e_greedy.ok()) {
     std::fprintf(stderr, "fs_tune: evaluation failed\n");
     return 1;
   }
   std::printf("Held-out comparison (%d scenarios, seed %llu):\n\n", test_scenarios,
-              static_cast<unsigned long long>(seed + 1000003));
+              static_cast<unsigned long long>(test_seed));
   std::printf("| %-22s | %9s | %15s | %17s | %13s | %14s | %15s |\n", "policy", "objective",
               "all marked @end", "all marked cycles", "double/cycle", "unmarked dang.", "t mark top (cy)");
   std::printf("|%s|%s|%s|%s|%s|%s|%s|\n", std::string(24, '-').c_str(), std::string(11, '-').c_str(),
               std::string(17, '-').c_str(), std::string(19, '-').c_str(), std::string(15, '-').c_str(),
               std::string(16, '-').c_str(), std::string(17, '-').c_str());
-  print_row("PSO weights", *e_pso);
-  print_row("hand weights", *e_hand);
-  print_row("greedy nearest", *e_greedy);
+  print_kinematic_row("PSO weights", *e_pso);
+  print_kinematic_row("hand weights", *e_hand);
+  print_kinematic_row("greedy nearest", *e_greedy);
   return 0;
 }
 

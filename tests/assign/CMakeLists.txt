@@ -5,3 +5,6 @@ fs_gtest(assign_test
   DEPS fs_assign rapidcheck rapidcheck_gtest)
 fs_gtest(assign_allocation_test SOURCES allocation_test.cpp DEPS fs_assign)
 fs_gtest(fs_tune_tool_test SOURCES fs_tune_tool_test.cpp DEPS fs_assign LABELS tool)
+if(TARGET fs_tune)
+  add_dependencies(fs_tune_tool_test fs_tune)
+endif()

@@ -34,6 +34,9 @@ struct TeamAssignmentOptions {
   double keep_bonus = 1.0;      ///< fs_assign PositionAssigner keep bonus (m)
   int opponent_seen_cycles = 10;  ///< opponents seen within this many cycles can be marked
   double mark_half_x = 0.0;     ///< only opponents with x below this (own frame, m) are marked
+  /// Baseline for comparisons: each marker takes the opponent nearest to it (fs_assign greedy_nearest_marking)
+  /// instead of the max-weight matching; opponents may be marked twice. Allocates per cycle.
+  bool greedy_marking = false;
 };
 
 /// One cycle's result for the whole team, indexed by unum 1..11 (index 0 unused).

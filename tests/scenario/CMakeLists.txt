@@ -1,0 +1,4 @@
+# Engine marking scenarios (fs_agent defenders seeing through fs_sim's sensors): ~6 s CPU in Release, label match (engine runs, not unit-fast).
+fs_gtest(scenario_test SOURCES engine_marking_test.cpp DEPS fs_scenario LABELS match)
+# A full closed-loop match (learned + contexts + marking vs SBSP, see-based): label match.
+fs_gtest(scenario_match_test SOURCES seeing_match_test.cpp DEPS fs_scenario LABELS match)
