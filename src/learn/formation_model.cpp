@@ -1,7 +1,8 @@
 #include "fs/learn/formation_model.h"
 
-#include <Eigen/Core>
 #include <algorithm>
+
+#include "fs/learn/simd_kernels.h"
 
 namespace fs::learn {
 
@@ -51,7 +52,7 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
       Net n;
       n.n_in = mlp.inputs();
       n.n_hidden = mlp.hidden();
-      n.n_pad = (n.n_hidden + 3) / 4 * 4;
+      n.n_pad = (n.n_hidden + 7) / 8 * 8;
       n.w1t.assign(static_cast<size_t>(n.n_in * n.n_pad), 0.0f);
       n.b1.assign(static_cast<size_t>(n.n_pad), 0.0f);
       n.w2.assign(static_cast<size_t>(2 * n.n_pad), 0.0f);
@@ -93,23 +94,14 @@ Result<FormationModel> FormationModel::load(const std::string& path) {
 void FormationModel::eval_agent(int unum, double* slots) const {
   const Agent& a = agents_[unum - 1];
   alignas(32) float x[kMaxInputs];
-  alignas(32) float z[kMaxHidden];
   const int n_in = static_cast<int>(a.slots.size());
   for (int i = 0; i < n_in; ++i) x[i] = static_cast<float>(slots[a.slots[i]]);
   double out0 = 0.0, out1 = 0.0;
   for (const Net& n : a.nets) {
-    const int np = n.n_pad;
-    std::copy(n.b1.begin(), n.b1.end(), z);
-    for (int i = 0; i < n_in; ++i) {
-      const float xi = x[i];
-      const float* w = n.w1t.data() + i * np;
-      for (int h = 0; h < np; ++h) z[h] += w[h] * xi;
-    }
-    Eigen::Map<Eigen::ArrayXf> zm(z, np);
-    zm = zm.tanh();
-    const Eigen::Map<const Eigen::VectorXf> w0(n.w2.data(), np), w1(n.w2.data() + np, np);
-    out0 += static_cast<double>(w0.dot(zm.matrix()) + n.b2[0]);
-    out1 += static_cast<double>(w1.dot(zm.matrix()) + n.b2[1]);
+    float out[2] = {0.0f, 0.0f};
+    simd::fused_net({n.w1t.data(), n.b1.data(), n.w2.data(), n.b2, n_in, n.n_pad}, x, out);
+    out0 += static_cast<double>(out[0]);
+    out1 += static_cast<double>(out[1]);
   }
   slots[agent_slot(unum)] = out0;
   slots[agent_slot(unum) + 1] = out1;

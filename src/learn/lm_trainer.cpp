@@ -3,7 +3,19 @@
 #include <cmath>
 #include <limits>
 
+#include "fs/learn/simd_kernels.h"
+
 namespace fs::learn {
+namespace {
+
+// Solves L L' x = b in place for the Cholesky factor L in the lower triangle of `l`.
+template <class Rhs>
+void cholesky_solve(const Eigen::MatrixXd& l, Rhs& b) {
+  l.triangularView<Eigen::Lower>().solveInPlace(b);
+  l.triangularView<Eigen::Lower>().adjoint().solveInPlace(b);
+}
+
+}  // namespace
 
 Status LmOptions::validate() const {
   auto bad = [](const std::string& field, double v, const std::string& rule) {
@@ -49,18 +61,15 @@ void LmTrainer::setup(const Mlp& net, Eigen::Index n, Eigen::Index nval) {
   bta_.resize(nh_ * (ni_ + 1), nh_ + 1);
   ata_.resize(nh_ + 1, nh_ + 1);
   ww_.resize(nh_, nh_);
-  bf_.resize(n, nh_ * (ni_ + 1));
-  atf_.resize(n, nh_ + 1);
-  btbf_.resize(nh_ * (ni_ + 1), nh_ * (ni_ + 1));
-  btaf_.resize(nh_ * (ni_ + 1), nh_ + 1);
-  ataf_.resize(nh_ + 1, nh_ + 1);
+  // bf_ holds M = [B A] zero-padded for the Gram kernel, btbf_ its Gram matrix.
+  bf_.setZero(simd::padded(n, simd::kRowPad), simd::padded(nh_ * (ni_ + 2) + 1, simd::kColPad));
+  btbf_.resize(bf_.cols(), bf_.cols());
   se_.resize(n, nh_);
   ge_.resize(nh_ + 1, no_);
   jtj_.resize(np_, np_);
   a_.resize(np_, np_);
   inv_.resize(np_, np_);
   a_.setIdentity();
-  llt_.compute(a_);  // sizes the factorisation buffers once
   g_.resize(np_);
   dw_.resize(np_);
   w_.resize(np_);
@@ -132,10 +141,11 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w, const Eigen::MatrixXd
     }
   }
   at_.col(nh_).setOnes();
-  // The three products dominate an epoch; for large problems they run in float, which halves their cost on
-  // SSE2 (4 lanes). J'J is only the curvature model of the step (a step is kept only if F decreases) and
-  // the gradient stays double. Small problems and the Bayesian trace (which needs J'J's small
-  // eigenvalues) use double.
+  // The three products dominate an epoch; for large problems they run in float, as one Gram matrix of
+  // M = [B A] (zero-padded for the SIMD kernel: AVX2+FMA when the CPU has it, 8 lanes), which is 4-8x
+  // cheaper than double on SSE2. J'J is only the curvature model of the step (a step is kept only if F
+  // decreases) and the gradient stays double. Small problems and the Bayesian trace (which needs J'J's
+  // small eigenvalues) use double.
   if (n < kFloatProductsMinSamples || options_.bayesian) {
     btb_.setZero();
     btb_.selfadjointView<Eigen::Lower>().rankUpdate(b_.transpose());
@@ -143,16 +153,12 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w, const Eigen::MatrixXd
     ata_.setZero();
     ata_.selfadjointView<Eigen::Lower>().rankUpdate(at_.transpose());
   } else {
-  bf_ = b_.cast<float>();
-  atf_ = at_.cast<float>();
-  btbf_.setZero();
-  btbf_.selfadjointView<Eigen::Lower>().rankUpdate(bf_.transpose());
-  btaf_.noalias() = bf_.transpose() * atf_;
-  ataf_.setZero();
-  ataf_.selfadjointView<Eigen::Lower>().rankUpdate(atf_.transpose());
-  btb_ = btbf_.cast<double>();
-  bta_ = btaf_.cast<double>();
-  ata_ = ataf_.cast<double>();
+    bf_.topLeftCorner(n, nhid) = b_.cast<float>();
+    bf_.block(0, nhid, n, nh_ + 1) = at_.cast<float>();
+    simd::gram_lower(bf_, btbf_);
+    btb_.triangularView<Eigen::Lower>() = btbf_.topLeftCorner(nhid, nhid).cast<double>();
+    bta_ = btbf_.block(nhid, 0, nh_ + 1, nhid).transpose().cast<double>();
+    ata_.triangularView<Eigen::Lower>() = btbf_.block(nhid, nhid, nh_ + 1, nh_ + 1).cast<double>();
   }
   ww_.noalias() = w2.transpose() * w2;
   // Lower triangle of J'J (row >= column), which is all the Cholesky reads.
@@ -243,10 +249,9 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
     while (mu <= op.mu_max) {
       a_.triangularView<Eigen::Lower>() = jtj_;
       a_.diagonal().array() += mu + lambda;
-      llt_.compute(a_);
-      if (llt_.info() == Eigen::Success) {
+      if (simd::cholesky_lower(a_)) {
         dw_ = -g_;
-        llt_.solveInPlace(dw_);
+        cholesky_solve(a_, dw_);
         wtry_ = w_ + dw_;
         ed_try = sse(wtry_, x, t, z_, y_);
         f_try = ed_try + lambda * wtry_.squaredNorm();
@@ -277,10 +282,9 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
         normal_equations(w_, x, t);
         a_.triangularView<Eigen::Lower>() = jtj_;
         a_.diagonal().array() += lambda;
-        llt_.compute(a_);
-        if (llt_.info() == Eigen::Success) {
+        if (simd::cholesky_lower(a_)) {
           inv_.setIdentity();
-          llt_.solveInPlace(inv_);
+          cholesky_solve(a_, inv_);
           gamma = np_ - lambda * inv_.trace();
         }
       }

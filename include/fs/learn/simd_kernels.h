@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// Hot kernels of LM training and inference with a runtime choice of instruction set: an AVX2+FMA version (compiled with a
+//// function target attribute, so the binary still runs on any x86-64) when the CPU has it, else a portable
+//// Eigen version. Internal to fs_learn (public only for its tests).
+
+#include <Eigen/Core>
+
+namespace fs::learn::simd {
+
+/// True when the AVX2+FMA kernels are used: the CPU has them and FS_LEARN_NO_AVX2 is not set (read once).
+bool use_avx2();
+/// Forces the portable kernels (tests of both paths; false restores the CPU detection).
+void force_portable(bool on);
+
+/// Row and column padding that `gram_lower` needs of its matrix (rows % kRowPad == 0, cols % kColPad == 0).
+inline constexpr int kRowPad = 8;
+inline constexpr int kColPad = 12;
+inline Eigen::Index padded(Eigen::Index n, int pad) { return (n + pad - 1) / pad * pad; }
+
+/// Lower triangle (row >= column) of G = A'A for a column-major float matrix A (rows x cols, both padded as
+/// above with zeros); G is cols x cols. The upper triangle of G is left unspecified.
+void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
+
+/// Cholesky factorisation in place: the lower triangle of the square `a` becomes L with L L' = A (read from
+/// the lower triangle); false when A is not positive definite (then `a` is garbage). The upper triangle is
+/// not touched.
+bool cholesky_lower(Eigen::MatrixXd& a);
+
+/// One fused inference net (float): out[o] += b2[o] + sum_h w2[o * n_pad + h] tanh(b1[h] + sum_i w1t[i * n_pad + h]
+/// x[i]) for o = 0, 1; n_pad % 8 == 0 with zero weights in the padding. AVX2 path: 8 lanes and `tanh8` below.
+struct FusedNet {
+  const float* w1t;
+  const float* b1;
+  const float* w2;
+  const float* b2;
+  int n_in;
+  int n_pad;
+};
+void fused_net(const FusedNet& net, const float* x, float out[2]);
+
+/// The AVX2 path's tanh on n floats (n % 8 == 0), for its accuracy test; false (nothing written) without AVX2.
+bool tanh_avx2(const float* in, float* out, int n);
+
+}  // namespace fs::learn::simd

@@ -1,0 +1,115 @@
+// The runtime-dispatched kernels: each against Eigen's (portable) result, on the CPU's path (AVX2+FMA where
+// the CPU has it) and on the forced portable path; the AVX2 tanh's error bound; inference on both paths.
+#include "fs/learn/simd_kernels.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <random>
+
+#include "fs/learn/formation_model.h"
+
+namespace fs::learn {
+namespace {
+
+class BothPaths : public ::testing::TestWithParam<bool> {
+ protected:
+  void SetUp() override { simd::force_portable(GetParam()); }
+  void TearDown() override { simd::force_portable(false); }
+};
+
+TEST_P(BothPaths, GramLowerEqualsTheProduct) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1, 1);
+  Eigen::MatrixXf a = Eigen::MatrixXf::Zero(48, 36);
+  for (int c = 0; c < 30; ++c)
+    for (int r = 0; r < 45; ++r) a(r, c) = u(rng);
+  Eigen::MatrixXf g;
+  simd::gram_lower(a, g);
+  const Eigen::MatrixXd ref = a.cast<double>().transpose() * a.cast<double>();
+  ASSERT_EQ(g.rows(), 36);
+  for (int q = 0; q < 36; ++q)
+    for (int r = q; r < 36; ++r) EXPECT_NEAR(g(r, q), ref(r, q), 1e-5) << r << "," << q;
+}
+
+TEST_P(BothPaths, CholeskyMatchesEigenAndRejectsIndefinite) {
+  std::mt19937 rng(9);
+  std::normal_distribution<double> nd;
+  for (int n : {1, 7, 23, 182}) {
+    Eigen::MatrixXd b(n, n + 3);
+    for (Eigen::Index i = 0; i < b.size(); ++i) b.data()[i] = nd(rng);
+    const Eigen::MatrixXd spd = b * b.transpose() + 1e-3 * Eigen::MatrixXd::Identity(n, n);
+    Eigen::MatrixXd l = spd;
+    ASSERT_TRUE(simd::cholesky_lower(l)) << n;
+    const Eigen::MatrixXd lo = l.triangularView<Eigen::Lower>();
+    EXPECT_LT((lo * lo.transpose() - spd).cwiseAbs().maxCoeff(), 1e-10 * spd.cwiseAbs().maxCoeff()) << n;
+    const Eigen::LLT<Eigen::MatrixXd> ref(spd);
+    EXPECT_LT((lo - Eigen::MatrixXd(ref.matrixL())).cwiseAbs().maxCoeff(), 1e-8) << n;
+    Eigen::MatrixXd bad = spd;
+    bad(n - 1, n - 1) = -1.0;
+    EXPECT_FALSE(simd::cholesky_lower(bad)) << n;
+  }
+}
+
+// Random 2-36-2 nets, as the benchmark: the dispatched inference (AVX2 tanh) and the portable one (Eigen's
+// tanh) give the same targets within 1e-4 m.
+TEST(SimdKernels, InferenceTargetsAgreeAcrossPaths) {
+  FormationWeights w;
+  w.context = "t";
+  w.scheme = *Scheme::builtin("modular");
+  std::mt19937_64 rng(1);
+  for (int u = 1; u <= kNumAgents; ++u) {
+    AgentWeights& a = w.agents[u - 1];
+    a.unum = u;
+    a.inputs = w.scheme.sources(u);
+    Mlp net(static_cast<int>(2 * a.inputs.size()), 36, 2);
+    net.init_nguyen_widrow(rng);
+    net.input_scaling().min = Eigen::Vector4d(-52.5, -34, -52.5, -34).head(net.inputs());
+    net.input_scaling().gain = Eigen::VectorXd::Constant(net.inputs(), 2.0 / 100.0);
+    net.output_scaling().min = Eigen::Vector2d(-52.5, -34);
+    net.output_scaling().gain = Eigen::Vector2d(2.0 / 105, 2.0 / 68);
+    a.nets.push_back(net);
+  }
+  const auto m = FormationModel::create(w);
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  double worst = 0.0;
+  for (double bx = -52; bx <= 52; bx += 2.6)
+    for (double by = -34; by <= 34; by += 1.7) {
+      simd::force_portable(true);
+      const Targets p = m->targets({Vector2D{bx, by}});
+      simd::force_portable(false);
+      const Targets d = m->targets({Vector2D{bx, by}});
+      for (int i = 0; i < kNumAgents; ++i) worst = std::max(worst, (p[i] - d[i]).length());
+    }
+  EXPECT_LT(worst, 1e-4);
+  RecordProperty("max_target_change_m", std::to_string(worst));
+  std::printf("max target change between the kernels: %.3g m (AVX2 %s)\n", worst, simd::use_avx2() ? "on" : "off");
+}
+
+// The AVX2 tanh against libm's double tanh on a dense grid: absolute error <= 1.5e-7, relative <= 4e-7.
+TEST(SimdKernels, Avx2TanhErrorBound) {
+  std::vector<float> x;
+  for (double v = -12.0; v <= 12.0; v += 1.0 / 4096) x.push_back(static_cast<float>(v));
+  for (float v = 1e-30f; v < 1e-2f; v *= 1.5f) x.push_back(v);
+  while (x.size() % 8) x.push_back(0.0f);
+  std::vector<float> y(x.size());
+  if (!simd::tanh_avx2(x.data(), y.data(), static_cast<int>(x.size()))) GTEST_SKIP() << "CPU without AVX2+FMA";
+  double abs_err = 0, rel_err = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double ref = std::tanh(static_cast<double>(x[i]));
+    const double e = std::abs(y[i] - ref);
+    abs_err = std::max(abs_err, e);
+    if (ref != 0) rel_err = std::max(rel_err, e / std::abs(ref));
+    EXPECT_EQ(std::signbit(y[i]), std::signbit(x[i])) << x[i];
+  }
+  std::printf("AVX2 tanh: max abs error %.3g, max rel error %.3g\n", abs_err, rel_err);
+  EXPECT_LT(abs_err, 1.5e-7);
+  EXPECT_LT(rel_err, 4e-7);
+}
+
+INSTANTIATE_TEST_SUITE_P(SimdKernels, BothPaths, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "portable" : "dispatched"; });
+
+}  // namespace
+}  // namespace fs::learn
