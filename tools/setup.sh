@@ -14,6 +14,8 @@ packages=(
   zlib1g-dev                          # gzip'd .rcg logs
   python3                             # small test drivers
   chromium                            # headless browser test of the fs_view replay page (big: ~300 MB)
+  xvfb xauth xdotool                  # edit_window_test: fs_edit's real window on a virtual X display, driven by
+                                      # xdotool; the screenshot is Xvfb's own -fbdir screen dump (no other tool)
 )
 
 missing=()

@@ -7,8 +7,6 @@
 namespace fs::learn {
 namespace {
 
-bool on_pitch(Vector2D p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) <= 57.5 && std::abs(p.y) <= 39.0; }
-
 std::string fmt(Vector2D p) {
   std::ostringstream os;
   os << "(" << p.x << ", " << p.y << ")";
@@ -16,6 +14,10 @@ std::string fmt(Vector2D p) {
 }
 
 }  // namespace
+
+bool SnapshotEditor::on_pitch(Vector2D p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) <= 57.5 && std::abs(p.y) <= 39.0;
+}
 
 PairTable SnapshotEditor::project_pairs() { return {1, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10}; }
 
@@ -107,6 +109,19 @@ void SnapshotEditor::mirror() {
   current_ = m;
 }
 
+Status SnapshotEditor::snap(double grid) {
+  if (!(grid >= 0.0) || !std::isfinite(grid)) return Error{"snap: grid " + std::to_string(grid) + " is not >= 0"};
+  auto onto = [grid](Vector2D p) {
+    p = {std::clamp(p.x, -52.5, 52.5), std::clamp(p.y, -34.0, 34.0)};
+    if (grid > 0) p = {std::round(p.x / grid) * grid, std::round(p.y / grid) * grid};
+    return p;
+  };
+  push();
+  current_.ball = onto(current_.ball);
+  for (Vector2D& p : current_.players) p = onto(p);
+  return ok_status();
+}
+
 Status SnapshotEditor::undo() {
   if (history_.empty()) return Error{"undo: nothing to undo"};
   rows_ = std::move(history_.back().rows);
@@ -141,6 +156,14 @@ Status SnapshotEditor::apply_script(const std::string& text, const std::string& 
     } else if (op == "step" || op == "select") {
       if (!(ls >> i) || !no_more()) return Error{where + "expected '" + op + " N'"};
       st = op == "step" ? step(i) : select(i);
+    } else if (op == "snap") {
+      double g = kSnapGrid;
+      if (ls >> g) {
+        if (!no_more()) return Error{where + "expected 'snap [GRID]'"};
+      } else if (!ls.eof()) {
+        return Error{where + "expected 'snap [GRID]'"};
+      }
+      st = snap(g);
     } else if (op == "add" || op == "replace" || op == "delete" || op == "mirror" || op == "undo") {
       if (!no_more()) return Error{where + "'" + op + "' takes no arguments"};
       if (op == "add") add();
@@ -149,7 +172,7 @@ Status SnapshotEditor::apply_script(const std::string& text, const std::string& 
       else if (op == "mirror") mirror();
       else st = undo();
     } else {
-      return Error{where + "unknown operation '" + op + "' (ball, move, add, replace, delete, step, select, mirror, undo)"};
+      return Error{where + "unknown operation '" + op + "' (ball, move, add, replace, delete, step, select, mirror, snap, undo)"};
     }
     if (!st) return Error{where + st.error().message};
   }

@@ -67,6 +67,11 @@ cv::Point2d FieldCanvas::to_pixel(const Vector2D& p) const {
           (p.y + kHalfWidth + options_.margin_m) * options_.scale_px_per_m};
 }
 
+Vector2D FieldCanvas::to_field(const cv::Point2d& px) const {
+  return {px.x / options_.scale_px_per_m - kHalfLength - options_.margin_m,
+          px.y / options_.scale_px_per_m - kHalfWidth - options_.margin_m};
+}
+
 cv::Point FieldCanvas::px(const Vector2D& p) const {
   const cv::Point2d d = to_pixel(p);
   // Pixel centres are at integer coordinates in OpenCV; to_pixel's continuous frame has them at +0.5.

@@ -1,6 +1,8 @@
 // SnapshotEditor (fs_edit's model): every operation, undo of each, script parsing and its errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fs/learn/snapshot_editor.h"
 #include "test_util.h"
 
@@ -101,6 +103,33 @@ TEST(SnapshotEditor, ScriptAppliesOperationsAndNamesTheBadLine) {
   auto off = e.apply_script("move 3 1 99\n", "s");
   ASSERT_FALSE(off.ok());
   EXPECT_NE(off.error().message.find("off the pitch"), std::string::npos);
+}
+
+TEST(SnapshotEditor, SnapPutsObjectsOntoTheFieldAndAGridThenUndo) {
+  SnapshotEditor e = editor_of(2);
+  ASSERT_TRUE(e.set_ball({55.2, -0.26}).ok());
+  ASSERT_TRUE(e.move(4, {-30.13, -38.0}).ok());
+  ASSERT_TRUE(e.move(9, {12.74, 20.2}).ok());
+  const Snapshot before = e.current();
+  ASSERT_TRUE(e.snap().ok());
+  EXPECT_EQ(e.current().ball, (Vector2D{52.5, -0.5}));       // onto the goal line; -0.26 -> -0.5
+  EXPECT_EQ(e.current().players[3], (Vector2D{-30.0, -34.0}));  // onto the touch line
+  EXPECT_EQ(e.current().players[8], (Vector2D{12.5, 20.0}));
+  for (const Vector2D& p : e.current().players) {
+    EXPECT_LE(std::abs(p.x), 52.5);
+    EXPECT_LE(std::abs(p.y), 34.0);
+    EXPECT_DOUBLE_EQ(p.x * 2, std::round(p.x * 2));
+  }
+  ASSERT_TRUE(e.undo().ok());
+  EXPECT_EQ(e.current(), before);
+  ASSERT_TRUE(e.apply_script("snap 2\n").ok());
+  EXPECT_EQ(e.current().players[8], (Vector2D{12.0, 20.0}));
+  ASSERT_TRUE(e.apply_script("undo\nsnap\n").ok());
+  EXPECT_EQ(e.current().players[8], (Vector2D{12.5, 20.0}));
+  EXPECT_FALSE(e.snap(-1).ok());
+  const auto bad = e.apply_script("snap x\n", "s.txt");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("s.txt:1"), std::string::npos);
 }
 
 }  // namespace

@@ -86,6 +86,9 @@ class FieldCanvas {
 
   /// Pixel position (sub-pixel) of a point of the global frame.
   cv::Point2d to_pixel(const Vector2D& p) const;
+  /// The point of the global frame at a (sub-pixel) picture position: the inverse of to_pixel. The centre of
+  /// pixel (i, j) is at (i + 0.5, j + 0.5).
+  Vector2D to_field(const cv::Point2d& px) const;
   int width_px() const { return image_.cols; }
   int height_px() const { return image_.rows; }
 
