@@ -94,6 +94,7 @@ int run_script(const std::string& data, const std::string& script, const std::st
   learn::SnapshotTable table;
   learn::PairTable pairs = learn::SnapshotEditor::project_pairs();
   if (!data.empty()) {
+    if (!std::filesystem::exists(data)) throw std::runtime_error(data + ": no such file");
     const edit::Document doc = value_or_throw(edit::Document::open(data));
     table = doc.table();
     pairs = doc.pairs();

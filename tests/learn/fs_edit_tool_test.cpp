@@ -48,6 +48,17 @@ TEST(FsEditTool, ScriptSavesRendersAndRefusesNewerOutput) {
   std::ofstream(script) << "ball 1 2\nteleport 3\n";
   EXPECT_NE(run_edit("--data " + in + " --script " + script + " --out " + out2), 0);
   EXPECT_FALSE(fsys::exists(out2));
+  // a missing --data file is an error, not an empty table
+  std::ofstream(script) << "add\n";
+  EXPECT_NE(run_edit("--data " + test::tmp_path("no_such.csv") + " --script " + script + " --out " + out2), 0);
+  EXPECT_FALSE(fsys::exists(out2));
+  // a HELIOS file opens through the importer; snap is a script operation too
+  std::ofstream(script) << "snap\nadd\n";
+  EXPECT_EQ(run_edit("--data " + test::test_data("tiny-v3.conf") + " --script " + script + " --out " + out2), 0);
+  auto h = SnapshotTable::load_csv(out2);
+  ASSERT_TRUE(h.ok()) << h.error().message;
+  EXPECT_EQ(h->rows(), 5);
+  fsys::remove(out2);
   for (const auto& p : {in, out, script, png}) fsys::remove(p);
 }
 
