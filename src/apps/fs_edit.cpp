@@ -89,13 +89,13 @@ int run_window(const std::string& file, const edit::OpenOptions& open, const std
   return 0;
 }
 
-int run_script(const std::string& data, const std::string& script, const std::string& out, const std::string& render,
-               const std::string& weights, bool force) {
+int run_script(const std::string& data, const std::string& pairs_file, const std::string& script,
+               const std::string& out, const std::string& render, const std::string& weights, bool force) {
   learn::SnapshotTable table;
   learn::PairTable pairs = learn::SnapshotEditor::project_pairs();
   if (!data.empty()) {
     if (!std::filesystem::exists(data)) throw std::runtime_error(data + ": no such file");
-    const edit::Document doc = value_or_throw(edit::Document::open(data));
+    const edit::Document doc = value_or_throw(edit::Document::open(data, {.pairs_file = pairs_file}));
     table = doc.table();
     pairs = doc.pairs();
   }
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
   try {
     if (!file.empty() && !data.empty() && file != data) throw std::runtime_error("give FILE or --data, not both");
     const std::string input = file.empty() ? data : file;
-    if (!script.empty()) return run_script(input, script, out, render, weights, force);
+    if (!script.empty()) return run_script(input, open.pairs_file, script, out, render, weights, force);
     if (input.empty()) throw std::runtime_error("window mode needs FILE (a new .csv name starts an empty table)");
     open.save_as = out;
     return run_window(input, open, weights, so);
