@@ -1,5 +1,6 @@
 // Runs the fs_tune binary on a tiny problem: it must write a loadable weight file and print the table.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -26,7 +27,7 @@ TEST(FsTuneTool, WritesLoadableWeightsAndPrintsTheComparison) {
   const std::string bin = bin_dir();
   if (!stdfs::exists(stdfs::path(bin) / "fs_tune")) GTEST_SKIP() << "fs_tune not built in " << bin;
   const char* bin_dir = bin.c_str();
-  const stdfs::path dir = stdfs::path(testing::TempDir()) / "fs_tune_tool";
+  const stdfs::path dir = stdfs::path(testing::TempDir()) / ("fs_tune_tool." + std::to_string(::getpid()));  // /tmp is shared by checkouts
   stdfs::remove_all(dir);
   stdfs::create_directories(dir);
   const std::string out = (dir / "w.json").string(), log = (dir / "log.txt").string();
@@ -59,7 +60,7 @@ TEST(FsTuneTool, WritesLoadableWeightsAndPrintsTheComparison) {
 TEST(FsTuneTool, EngineScenariosAreTheDefault) {
   const std::string bin = bin_dir();
   if (!stdfs::exists(stdfs::path(bin) / "fs_tune")) GTEST_SKIP() << "fs_tune not built in " << bin;
-  const stdfs::path dir = stdfs::path(testing::TempDir()) / "fs_tune_tool_engine";
+  const stdfs::path dir = stdfs::path(testing::TempDir()) / ("fs_tune_tool_engine." + std::to_string(::getpid()));
   stdfs::remove_all(dir);
   stdfs::create_directories(dir);
   const std::string out = (dir / "w.json").string(), log = (dir / "log.txt").string();
