@@ -1,6 +1,8 @@
 // Runs `fs_eval all --quick --check`: every experiment writes its files and its figures fall in sane ranges.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -69,7 +71,7 @@ Csv load(const stdfs::path& p) {
 TEST(FsEvalTool, QuickRunWritesEveryExperimentWithSaneFigures) {
   const stdfs::path exe = stdfs::path(bin_dir()) / "fs_eval";
   if (!stdfs::exists(exe)) GTEST_SKIP() << "fs_eval not built in " << bin_dir();
-  const stdfs::path dir = stdfs::path(testing::TempDir()) / "fs_eval_quick";
+  const stdfs::path dir = stdfs::path(testing::TempDir()) / ("fs_eval_quick_" + std::to_string(::getpid()));  // checkouts share /tmp
   stdfs::remove_all(dir);
   const std::string log = (dir.string() + ".log");
   // The project's shipped data, named explicitly: the test's working directory is not the source tree.
