@@ -4,7 +4,7 @@
 /// tools. Agents are evaluated in the scheme's learning order, so leaders are computed first and followers
 /// read the leaders' *estimated* positions (paper §4.2). Weights are compiled at load time into one fused
 /// affine-tanh-affine float net per ensemble member (input/output scaling and logistic units folded into the
-/// weights); `targets()` uses fixed-size stack buffers: no allocation, thread-safe, ~0.3 us for 11 2-36-2
+/// weights); `targets()` uses fixed-size stack buffers: no allocation, thread-safe, ~2 us for 11 2-36-2
 /// nets (bench/learn). Features: the ball, plus `extra_features()` in order.
 ///
 /// FormationSet loads one weight file per context and picks the model by context name.

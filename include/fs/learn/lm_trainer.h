@@ -9,7 +9,6 @@
 /// Data are given in *scaled* units (the net's MinMaxScaling already applied): X is inputs x samples, T is
 /// outputs x samples. The objective is F(w) = SSE(w) + lambda * |w|^2 (lambda = 0 without regularisation).
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -83,13 +82,12 @@ class LmTrainer {
   Activation act_ = Activation::kTanh;
   Eigen::MatrixXd jt_;       // np x (n*no): transposed Jacobian (tests only)
   Eigen::MatrixXd b_, at_, btb_, bta_, ata_, ww_, se_, ge_;  // structured normal equations
-  Eigen::MatrixXf bf_, atf_, btbf_, btaf_, ataf_;             // their float products
+  Eigen::MatrixXf bf_, btbf_;  // M = [B A] zero-padded in float, and its Gram matrix
   Eigen::MatrixXd jtj_, a_;  // np x np
   Eigen::MatrixXd inv_;      // np x np (Bayesian trace)
   Eigen::VectorXd g_, dw_, w_, wtry_, wbest_;
   Eigen::MatrixXd z_, y_, e_;        // training buffers
   Eigen::MatrixXd zv_, yv_;          // validation buffers
-  Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 
 }  // namespace fs::learn
