@@ -19,4 +19,12 @@ function(fs_gtest name)
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS "${ARG_LABELS}")
+  # `unit_tests` builds just the unit-test binaries (the sanitizer stage of tools/test.sh); ctest lists a test
+  # binary that was not built as <name>_NOT_BUILT, without labels, so `ctest -L unit` skips it.
+  if("unit" IN_LIST ARG_LABELS)
+    if(NOT TARGET unit_tests)
+      add_custom_target(unit_tests)
+    endif()
+    add_dependencies(unit_tests ${name})
+  endif()
 endfunction()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command: set up a fresh Debian machine, build, and run every test.
 #   1. Release build in build/: unit tests, regression matches, tool tests (ctest).
-#   2. Debug build with AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/: the unit tests.
+#   2. Debug build with AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/: the unit tests (only their
+#      binaries are built: target unit_tests).
 #   3. clang libFuzzer build in build-fuzz/: a replay of tests/fuzz/ corpora plus a short fuzz run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,7 +17,7 @@ ctest --test-dir build --output-on-failure -j "$jobs" --timeout 600
 
 echo "== asan/ubsan build and unit tests"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DFS_SANITIZE=ON -DFS_BUILD_BENCH=OFF >/dev/null
-cmake --build build-asan -j "$jobs"
+cmake --build build-asan -j "$jobs" --target unit_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit --timeout 600
 
