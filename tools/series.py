@@ -2,6 +2,7 @@
 """tools/series.py: play N full matches on fs_server with tools/match.sh and print one table.
 
   tools/series.py --left learned --right static -n 10 [--half-time 300] [--out out/series] [--port 6100]
+                  [--left-option ARG]... [--right-option ARG]... [--label NAME]
 
 Per match: the score from fs_server's result line; possession, the share of play_on cycles in which the
 player nearest to the ball (from the CSV trace) is the left team's; and each team's mean distance to its
@@ -104,13 +105,20 @@ def main():
     ap.add_argument("--half-time", type=int, default=300)
     ap.add_argument("--out", default="out/series")
     ap.add_argument("--port", type=int, default=6100)
+    ap.add_argument("--left-option", action="append", default=[], metavar="ARG",
+                    help="one more fs_player argument for the left team (repeat; match.sh --left-option)")
+    ap.add_argument("--right-option", action="append", default=[], metavar="ARG")
+    ap.add_argument("--label", help="name of the series in the table and its folders (default LEFT-vs-RIGHT)")
     ap.add_argument("--no-play", action="store_true",
                     help="do not play: recompute the table from the matches already in --out")
     a = ap.parse_args()
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    label = a.label or f"{a.left}-vs-{a.right}"
+    passthrough = [x for o in a.left_option for x in ("--left-option", o)] + \
+                  [x for o in a.right_option for x in ("--right-option", o)]
     rows = []
     for seed in range(1, a.n + 1):
-        out = os.path.join(a.out, f"{a.left}-vs-{a.right}-{seed}")
+        out = os.path.join(a.out, f"{label}-{seed}")
         if a.no_play:
             try:
                 with open(os.path.join(out, "server.log")) as f:
@@ -120,7 +128,7 @@ def main():
         else:
             r = subprocess.run(["bash", os.path.join(root, "tools/match.sh"), "--left", a.left, "--right", a.right,
                                 "--half-time", str(a.half_time), "--seed", str(seed), "--out", out,
-                                "--port", str(a.port)], capture_output=True, text=True)
+                                "--port", str(a.port)] + passthrough, capture_output=True, text=True)
             stdout, code, err = r.stdout, r.returncode, r.stderr
         m = re.search(r"^(\S+) (\d+) - (\d+) (\S+)$", stdout, re.M)
         if code != 0 or not m:
@@ -140,7 +148,7 @@ def main():
     print("| series | matches | won-drawn-lost | goals for | goals against | possession | "
           "distance to targets, left / right (m) | target step per cycle, left / right (m) |")
     print("|---|---|---|---|---|---|---|---|")
-    print(f"| {a.left} vs {a.right} | {len(rows)} | {w}-{d}-{l} | {gf} | {ga} | "
+    print(f"| {a.label or f'{a.left} vs {a.right}'} | {len(rows)} | {w}-{d}-{l} | {gf} | {ga} | "
           f"{mean(3):.0%} | {mean(4):.2f} / {mean(5):.2f} | {mean(6):.2f} ({mean(7):.1%} > 3 m) / "
           f"{mean(8):.2f} ({mean(9):.1%}) |")
     return 0

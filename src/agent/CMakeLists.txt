@@ -9,6 +9,7 @@ fs_library(fs_agent SOURCES
   sbsp_dump.cpp
   context_source.cpp
   team_assignment.cpp
+  context_blend.cpp
   decision.cpp
   player_agent.cpp
   udp_transport.cpp

@@ -41,7 +41,8 @@ std::string TraceRow::to_csv() const {
 }
 
 Decision::Decision(std::unique_ptr<Formation> formation, DecisionOptions options, ContextSource contexts)
-    : formation_(std::move(formation)), options_(options), contexts_(std::move(contexts)), team_(options.team) {}
+    : formation_(std::move(formation)), options_(options), contexts_(std::move(contexts)), team_(options.team),
+      blend_(options.context_blend_cycles) {}
 
 bool Decision::our_kickoff_expected(const world::WorldModel& wm) const {
   const auto& gm = wm.gameMode();
@@ -102,7 +103,8 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
     mode_start_cycle_ = wm.cycle();
   }
   const std::string context = contexts_.update(wm);
-  const Targets targets = formation_->targets_for(Formation::ball_or_centre(wm), context);
+  const Targets targets = blend_.apply(wm.cycle(), gm.type == GameType::PlayOn, context,
+                                       formation_->targets_for(Formation::ball_or_centre(wm), context));
 
   // Dynamic position assignment: the same computation every teammate makes from its own view (no messages).
   const bool may_chase = gm.type == GameType::PlayOn || wm.our_set_play() || gm.type == GameType::DropBall;
@@ -111,7 +113,7 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
   if (const Status st = team_.update(wm, targets, chaser, marking); !st) assignment_error_ = st.error().message;
   else assignment_error_.clear();
   const int me = std::clamp(wm.unum(), 1, 11);
-  const int role = wm.is_goalie() ? me : team_.role_of(me);
+  const int role = wm.is_goalie() ? me : team_.self_role();
   const TeamPlan& plan = team_.plan();
   const int marked = plan.mark_of[static_cast<std::size_t>(me)];
   Vector2D target = constrain_target(

@@ -1,6 +1,7 @@
 #include "fs/agent/team_assignment.h"
 
 #include <algorithm>
+#include <string>
 
 namespace fs::agent {
 
@@ -12,6 +13,14 @@ assign::PositionAssignerOptions assigner_options(const TeamAssignmentOptions& o)
   return p;
 }
 }  // namespace
+
+const char* to_string(RoleMemory m) { return m == RoleMemory::Home ? "home" : "previous"; }
+
+Result<RoleMemory> parse_role_memory(std::string_view s) {
+  if (s == "home") return RoleMemory::Home;
+  if (s == "previous") return RoleMemory::Previous;
+  return Error{"unknown role memory '" + std::string(s) + "' (expected home or previous)"};
+}
 
 TeamAssignment::TeamAssignment(TeamAssignmentOptions options)
     : options_(options), positions_(assigner_options(options)) {
@@ -41,7 +50,32 @@ Status TeamAssignment::update(const world::WorldModel& wm, const Targets& target
   Status st = ok_status();
   if (options_.assignment) st = assign_roles(wm, targets);
   if (st && mark && mark_weights_) st = assign_marks(wm);
+  confirm_self_role(std::clamp(wm.unum(), 1, 11));
   return st;
+}
+
+void TeamAssignment::confirm_self_role(int unum) {
+  const int planned = plan_.role_of[static_cast<std::size_t>(unum)];
+  if (planned == 0) {  // chasing the ball: no role this cycle; the one from before is kept for afterwards
+    if (self_role_ == 0) self_role_ = unum;
+    pending_count_ = 0;
+    return;
+  }
+  if (self_role_ == 0 || options_.confirm_cycles <= 1) {
+    self_role_ = planned;
+    pending_count_ = 0;
+    return;
+  }
+  if (planned == self_role_) {
+    pending_count_ = 0;
+    return;
+  }
+  pending_count_ = planned == pending_role_ ? pending_count_ + 1 : 1;
+  pending_role_ = planned;
+  if (pending_count_ >= options_.confirm_cycles) {
+    self_role_ = planned;
+    pending_count_ = 0;
+  }
 }
 
 Status TeamAssignment::assign_roles(const world::WorldModel& wm, const Targets& targets) {
@@ -54,11 +88,11 @@ Status TeamAssignment::assign_roles(const world::WorldModel& wm, const Targets& 
       a.pos = wm.self().pos;
     } else if (m.known(options_.seen_cycles)) {
       a.pos = m.pos;
-    } else if (!m.known(options_.missing_cycles)) {
+    } else if (m.pos_count > options_.missing_cycles) {
       a.excluded = true;
-    }
-    if (u == plan_.chaser) a.excluded = true;
-    const int last = last_role_[static_cast<std::size_t>(u)];
+    }  // else: position unknown (the world model may have forgotten it), assumed at its remembered role's target
+    if (u == plan_.chaser && options_.exclude_chaser) a.excluded = true;
+    const int last = options_.role_memory == RoleMemory::Home ? u : last_role_[static_cast<std::size_t>(u)];
     if (last >= 2) a.previous_role = last - 2;
     field_targets_[static_cast<std::size_t>(k)] = targets[static_cast<std::size_t>(k + 1)];
   }

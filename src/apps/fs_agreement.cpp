@@ -34,6 +34,20 @@ int run(int argc, char** argv) {
   app.add_option("--formations", left.formations_dir, "left team's formations directory (contexts, mark weights)");
   app.add_option("--right", right.formation, "right team formation: learned | static | sbsp");
   app.add_option("--right-formations", right.formations_dir, "right team's formations directory");
+  std::string assignment = "on", role_memory = "home";
+  app.add_option("--assignment", assignment, "left team's position assignment: on | off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--role-memory", role_memory, "left team's keep-bonus role: home | previous")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"home", "previous"}));
+  app.add_option("--keep-bonus", left.team.keep_bonus, "left team's keep bonus (m)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--confirm-cycles", left.team.confirm_cycles, "left team's role confirmation (cycles)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--exclude-chaser", left.team.exclude_chaser, "left team's ball chaser leaves the assignment");
   bool scripted = false;
   app.add_flag("--right-scripted-attack", scripted, "right team = fs_scenario's scripted attack (pressure)");
   try {
@@ -41,6 +55,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  left.team.assignment = assignment == "on";
+  left.team.role_memory = *fs::agent::parse_role_memory(role_memory);
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<fs::Result<fs::scenario::SeeingMatchResult>> results(static_cast<std::size_t>(matches),
                                                                    fs::Error{"not run"});

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::string log_file, trace_file, contexts_file;
   int dump_sbsp = -1;
-  std::string assignment = "on", mark_weights_file;
+  std::string assignment = "on", role_memory = "home", mark_weights_file;
   app.add_option("-h,--host", host, "Server host")->capture_default_str();
   app.add_option("-p,--port", port, "Server player port")->capture_default_str();
   app.add_option("-t,--team", opt.team, "Team name (1-15 chars of [-+_a-zA-Z0-9])")->capture_default_str();
@@ -42,6 +42,21 @@ int main(int argc, char** argv) {
   app.add_option("--assignment", assignment, "Dynamic position assignment (Hungarian, roles swap): on | off")
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--role-memory", role_memory,
+                 "Role the assignment's keep bonus rewards: home (own unum, stateless) | previous (last solution)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"home", "previous"}));
+  app.add_option("--keep-bonus", opt.decision.team.keep_bonus, "Keep bonus of the assignment (m)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--confirm-cycles", opt.decision.team.confirm_cycles,
+                 "A new role from the assignment is taken after this many cycles in a row (1 = at once)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--context-blend", opt.decision.context_blend_cycles,
+                 "Cycles over which a context switch's target jump is spread (0 = off)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--mark-weights", mark_weights_file,
                  "Marking weights (fs_assign JSON) for the mark context; default DIR/mark_weights.json of "
                  "--formations if present");
@@ -107,6 +122,7 @@ int main(int argc, char** argv) {
     contexts = std::move(*loaded);
   }
   opt.decision.team.assignment = assignment == "on";
+  opt.decision.team.role_memory = *fs::agent::parse_role_memory(role_memory);
   if (mark_weights_file.empty() && !formations_dir.empty() &&
       std::filesystem::exists(std::filesystem::path(formations_dir) / "mark_weights.json"))
     mark_weights_file = (std::filesystem::path(formations_dir) / "mark_weights.json").string();

@@ -39,7 +39,7 @@ Result<std::unique_ptr<agent::Decision>> make_decision(const SeeingTeamConfig& c
     }
   }
   agent::DecisionOptions o;
-  o.team.assignment = c.assignment;
+  o.team = c.team;
   auto d = std::make_unique<agent::Decision>(std::move(*formation), o, std::move(contexts));
   d->set_mark_weights(weights);
   return d;
@@ -69,7 +69,11 @@ void count_agreement(const SeeingTeam& team, Side side, const sim::Engine& eng, 
     const auto& plan = p->decision().team().plan();
     roles_same = roles_same && plan.role_of == first.role_of;
     marks_same = marks_same && plan.mark_of == first.mark_of;
-    const int role = p->decision().team().role_of(p->unum());
+    // the role the player takes: none while at the ball (intercept, kick) or excluded from its own plan
+    const agent::Intent intent = p->decision().intent();
+    const bool at_ball = intent == agent::Intent::Intercept || intent == agent::Intent::Kick;
+    const int role =
+        plan.role_of[static_cast<std::size_t>(p->unum())] > 0 && !at_ball ? p->decision().team().self_role() : 0;
     if (role >= 1 && role <= 11 && role_taken[static_cast<std::size_t>(role)]++) roles_distinct = false;
     const int mark = plan.mark_of[static_cast<std::size_t>(p->unum())];
     if (std::any_of(plan.mark_of.begin(), plan.mark_of.end(), [](int m) { return m > 0; })) any_mark = true;

@@ -57,6 +57,7 @@ TEST(TeamAssignment, ChaserLeavingItsRoleIsReplacedByTheNearestOther) {
   ps[2].pos = (t[2] + t[6]) * 0.5;
   auto wm = world_of(5, rcss::PlayMode::PlayOn, ball, ps);
   TeamAssignmentOptions o;
+  o.exclude_chaser = true;
   o.role_cover = 2.0;  // the role nearest the ball is the one left empty
   TeamAssignment ta(o);
   ASSERT_TRUE(ta.update(wm, t, 7, false));
@@ -100,6 +101,81 @@ TEST(TeamAssignment, OffKeepsUnumRoles) {
   EXPECT_EQ(off.role_of(4), 4);
   EXPECT_EQ(on.role_of(4), 5);  // standing on 5's target: swaps
   EXPECT_EQ(on.role_of(5), 4);
+}
+
+TEST(TeamAssignment, HomeMemoryMakesThePlanIndependentOfWhatWasSolvedBefore) {
+  StaticFormation f;
+  const Targets t = f.targets_for({}, "play_on");
+  auto swapped = team_on_targets(t);
+  std::swap(swapped[3].pos, swapped[4].pos);
+  // Now 4 and 5 stand halfway: a swap gains nothing, so only the memory decides.
+  auto halfway = team_on_targets(t);
+  halfway[3].pos = halfway[4].pos = (t[3] + t[4]) * 0.5;
+  const auto wm_swapped = world_of(8, rcss::PlayMode::PlayOn, {}, swapped);
+  const auto wm_halfway = world_of(8, rcss::PlayMode::PlayOn, {}, halfway);
+  for (RoleMemory memory : {RoleMemory::Home, RoleMemory::Previous}) {
+    SCOPED_TRACE(to_string(memory));
+    TeamAssignmentOptions o;
+    o.role_memory = memory;
+    TeamAssignment with_past(o), fresh(o);
+    ASSERT_TRUE(with_past.update(wm_swapped, t, 0, false));
+    EXPECT_EQ(with_past.role_of(4), 5);
+    ASSERT_TRUE(with_past.update(wm_halfway, t, 0, false));
+    ASSERT_TRUE(fresh.update(wm_halfway, t, 0, false));
+    EXPECT_EQ(fresh.role_of(4), 4);
+    if (memory == RoleMemory::Home) EXPECT_EQ(with_past.plan().role_of, fresh.plan().role_of);
+    else EXPECT_EQ(with_past.role_of(4), 5);  // the old solution is kept by its bonus
+  }
+}
+
+TEST(TeamAssignment, OwnNewRoleIsTakenAfterConfirmCyclesInARow) {
+  StaticFormation f;
+  const Targets t = f.targets_for({}, "play_on");
+  auto ps = team_on_targets(t);
+  std::swap(ps[3].pos, ps[4].pos);
+  const auto swapped = world_of(4, rcss::PlayMode::PlayOn, {}, ps);
+  const auto home = world_of(4, rcss::PlayMode::PlayOn, {}, team_on_targets(t));
+  TeamAssignmentOptions o;
+  o.confirm_cycles = 3;
+  TeamAssignment ta(o);
+  ASSERT_TRUE(ta.update(home, t, 0, false));
+  EXPECT_EQ(ta.self_role(), 4);
+  // One noisy cycle that plans the swap changes nothing ...
+  ASSERT_TRUE(ta.update(swapped, t, 0, false));
+  EXPECT_EQ(ta.role_of(4), 5);
+  EXPECT_EQ(ta.self_role(), 4);
+  ASSERT_TRUE(ta.update(home, t, 0, false));
+  // ... three in a row do.
+  for (int k = 1; k <= 3; ++k) {
+    ASSERT_TRUE(ta.update(swapped, t, 0, false));
+    EXPECT_EQ(ta.self_role(), k < 3 ? 4 : 5) << "cycle " << k;
+  }
+  // While chasing (excluded, no role) the role is kept for afterwards.
+  o.exclude_chaser = true;
+  TeamAssignment chasing(o);
+  ASSERT_TRUE(chasing.update(swapped, t, 4, false));
+  EXPECT_EQ(chasing.plan().role_of[4], 0);
+  EXPECT_EQ(chasing.self_role(), 4);
+}
+
+TEST(TeamAssignment, ChaserKeepsItsPlaceInTheAssignmentByDefault) {
+  StaticFormation f;
+  const Vector2D ball{-30.0, 25.0};
+  const Targets t = f.targets_for(ball, "play_on");
+  auto ps = team_on_targets(t);
+  ps[6].pos = ball;
+  TeamAssignment ta;
+  ASSERT_TRUE(ta.update(world_of(5, rcss::PlayMode::PlayOn, ball, ps), t, 7, false));
+  EXPECT_GT(ta.plan().role_of[7], 0);
+  for (int r = 2; r <= 11; ++r) EXPECT_GT(ta.plan().unum_of_role[static_cast<std::size_t>(r)], 0) << "role " << r;
+}
+
+TEST(TeamAssignment, RoleMemoryNamesParse) {
+  EXPECT_EQ(*parse_role_memory("home"), RoleMemory::Home);
+  EXPECT_EQ(*parse_role_memory("previous"), RoleMemory::Previous);
+  const auto bad = parse_role_memory("last");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("'last'"), std::string::npos);
 }
 
 TEST(TeamAssignment, NoisyWorldModelsMostlyAgree) {

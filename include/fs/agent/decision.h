@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fs/agent/body_command.h"
+#include "fs/agent/context_blend.h"
 #include "fs/agent/context_source.h"
 #include "fs/agent/formation.h"
 #include "fs/agent/team_assignment.h"
@@ -45,6 +46,9 @@ struct DecisionOptions {
   double positioning_power = 80.0;  ///< dash power when moving to a formation target
   double tired_stamina = 3200.0;    ///< below this stamina, positioning dashes are weak
   double tired_power = 35.0;
+  /// In play on, a context switch does not make the targets jump: the difference between the targets used
+  /// last cycle and the new context's is carried over and shrinks linearly to 0 in this many cycles (0 = off).
+  int context_blend_cycles = 10;
   /// Dynamic position assignment and marking (`assignment = false`: each player keeps its unum's role).
   TeamAssignmentOptions team;
   /// Name of the context in which field players other than the chaser mark (needs mark weights).
@@ -96,6 +100,7 @@ class Decision {
   world::GameType last_mode_type_ = world::GameType::BeforeKickOff;
   rcss::PlayMode last_play_mode_ = rcss::PlayMode::BeforeKickOff;
   int mode_start_cycle_ = 0;
+  ContextBlend blend_;
   int cooldown_until_ = -1;
   int last_catch_cycle_ = -1000;
 };

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "fs/agent/formation.h"
@@ -22,16 +23,38 @@
 
 namespace fs::agent {
 
+/// Which role the keep bonus rewards (see TeamAssignmentOptions::role_memory).
+enum class RoleMemory {
+  /// Each teammate's home role (its own unum): no state, so every player rewards the same roles whatever it
+  /// saw before. A swap happens when it gains more than 2 x keep_bonus in summed distance, and it keeps
+  /// itself: once the swapped players have run to their new targets, the swap is the shorter assignment.
+  Home,
+  /// The role this player's own last solution gave each teammate. Under the server's vision each player's
+  /// memory diverges (it solved a different, partial problem last cycle), so the bonus locks disagreements in.
+  Previous,
+};
+const char* to_string(RoleMemory m);
+/// Parses "home" | "previous".
+Result<RoleMemory> parse_role_memory(std::string_view s);
+
 struct TeamAssignmentOptions {
   bool assignment = true;       ///< false: every player keeps its own unum's role (the old behaviour)
+  RoleMemory role_memory = RoleMemory::Home;
   int seen_cycles = 20;         ///< a teammate seen within this many cycles is used at its position
-  int missing_cycles = 100;     ///< a teammate unseen for longer is excluded (assumed missing); in between it is
-                                ///< assumed at last cycle's role target (fs_assign's unknown-position rule)
+  int missing_cycles = 300;     ///< a teammate unseen for longer is excluded (assumed missing); in between it is
+                                ///< assumed at its remembered role's target (fs_assign's unknown-position rule),
+                                ///< also after the world model forgot its position
+  /// The ball chaser leaves the assignment (its role goes to the others). Off by default: the players' chaser
+  /// estimates differ, and an exclusion only some of them make changes everybody's problem.
+  bool exclude_chaser = false;
   /// weight per metre of a role's distance from the ball (see file doc), >= 0. Default 0: with 2 the sim match
   /// tests regress (seeds 5, 7 fail); with 0 the chaser's role simply stays empty.
   double role_cover = 0.0;
   double quantum = 0.05;        ///< fs_assign PositionAssigner quantum (m)
-  double keep_bonus = 1.0;      ///< fs_assign PositionAssigner keep bonus (m)
+  /// This player takes a new role only after its solutions gave it that role this many cycles in a row
+  /// (1 = at once): with the stateless home memory a swap near its threshold would otherwise flip on noise.
+  int confirm_cycles = 5;
+  double keep_bonus = 3.0;      ///< fs_assign PositionAssigner keep bonus (m) for the `role_memory` role
   int opponent_seen_cycles = 10;  ///< opponents seen within this many cycles can be marked
   double mark_half_x = 0.0;     ///< only opponents with x below this (own frame, m) are marked
   /// Baseline for comparisons: each marker takes the opponent nearest to it (fs_assign greedy_nearest_marking)
@@ -63,8 +86,10 @@ class TeamAssignment {
   Status update(const world::WorldModel& wm, const Targets& targets, int chaser, bool mark);
 
   const TeamPlan& plan() const { return plan_; }
-  /// The role `unum` plays this cycle (its own unum when assignment is off or it has none).
+  /// The role `unum` plays this cycle in this player's plan (its own unum when assignment is off or it has none).
   int role_of(int unum) const;
+  /// The role this player takes: its plan's role once confirmed (`confirm_cycles`), its unum while chasing.
+  int self_role() const { return self_role_; }
 
  private:
   Status assign_roles(const world::WorldModel& wm, const Targets& targets);
@@ -84,8 +109,13 @@ class TeamAssignment {
   assign::MarkingResult marks_;
   std::array<int, 12> last_role_{};
   std::array<int, 12> last_mark_{};
+  void confirm_self_role(int unum);
+
   Vector2D ball_;
   TeamPlan plan_;
+  int self_role_ = 0;
+  int pending_role_ = 0;
+  int pending_count_ = 0;
 };
 
 }  // namespace fs::agent

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "fs/agent/team_assignment.h"
 #include "fs/assign/mark_weights.h"
 #include "fs/common/result.h"
 
@@ -20,7 +21,7 @@ struct SeeingTeamConfig {
   std::string formation = "static";    ///< fs_player --formation
   std::string formations_dir;          ///< fs_player --formations (contexts.json, mark_weights.json inside)
   std::optional<assign::MarkWeights> mark_weights;  ///< overrides DIR/mark_weights.json
-  bool assignment = true;              ///< fs_player --assignment
+  agent::TeamAssignmentOptions team;   ///< fs_player --assignment, --role-memory, --keep-bonus
 };
 
 struct SeeingMatchOptions {
@@ -37,7 +38,8 @@ struct SeeingMatchOptions {
 struct AgreementCounts {
   long cycles = 0;
   long roles_identical = 0;   ///< all players' whole role plans identical
-  long roles_distinct = 0;    ///< the roles the players actually take are pairwise distinct
+  long roles_distinct = 0;    ///< the roles the players actually take are pairwise distinct (players at the
+                              ///< ball, intercepting or kicking, and those their own plan excludes take none)
   long mark_cycles = 0;       ///< cycles in which some player marks
   long marks_identical = 0;   ///< ... all players' whole marking plans identical
   long marks_distinct = 0;    ///< ... no two players mark the same opponent
