@@ -1,6 +1,7 @@
 // fs_edit: the snapshot editor. Thin main: options, errors and the OpenCV highgui window here; the document,
 // input handling and picture in fs_edit_lib (src/edit), the editing operations in fs_learn (SnapshotEditor).
-//   fs_edit FILE.csv|FILE.conf [--weights W.fsw] [--pairs ROLES.json] [--out OUT.csv] [--recover]    (window)
+//   fs_edit FILE.csv|FILE.conf [--weights W.fsw] [--pairs ROLES.json] [--out OUT.csv] [--recover]
+//           [--record EDITS.txt]                                                                     (window)
 //   fs_edit [--data IN] --script edits.txt [--out OUT.csv] [--render out.png] [--weights W.fsw] [--force]
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -16,6 +17,7 @@
 #include "fs/edit/editor_view.h"
 #include "fs/edit/preview.h"
 #include "fs/edit/session.h"
+#include "fs/learn/atomic_file.h"
 #include "fs/learn/formation_model.h"
 #include "fs/learn/snapshot_editor.h"
 #include "fs/viz/field_canvas.h"
@@ -54,8 +56,17 @@ void on_mouse(int event, int x, int y, int flags, void* user) {
   in->redraw = true;
 }
 
+// The window session's edits as a script that `fs_edit --data <opened rows> --script` replays.
+std::string record_text(const edit::Session& session, const std::string& opened) {
+  std::string t = "# fs_edit --record: the edits of a window session on " + opened + " (" +
+                  std::to_string(session.document().table().rows()) + " rows when opened)\n" +
+                  "# replay: fs_edit --data " + opened + " --script THIS_FILE --out OUT.csv\n";
+  for (const std::string& line : session.recorded()) t += line + "\n";
+  return t;
+}
+
 int run_window(const std::string& file, const edit::OpenOptions& open, const std::string& weights,
-               const edit::SessionOptions& so) {
+               const edit::SessionOptions& so, const std::string& record) {
   if (const char* d = std::getenv("DISPLAY"); !d || !*d)
     throw std::runtime_error("no DISPLAY for the window (use --script for the scripted mode)");
   edit::Document doc = value_or_throw(edit::Document::open(file, open));
@@ -65,6 +76,14 @@ int run_window(const std::string& file, const edit::OpenOptions& open, const std
   edit::Preview preview;
   if (!weights.empty())
     if (auto st = preview.load_nets(weights); !st) throw std::runtime_error(st.error().message);
+  // the rows the recorded script starts from: the autosave side file when recovering
+  const std::string opened = open.recover ? edit::Document::autosave_path_for(file) : file;
+  if (!record.empty()) {
+    if (std::filesystem::exists(record)) throw std::runtime_error(record + " exists: --record writes a new file");
+    if (auto st = learn::write_file_atomic(record, record_text(session, opened)); !st)
+      throw std::runtime_error(st.error().message);
+  }
+  std::size_t recorded = 0;
   const edit::EditorView view;
   const std::string title = "fs_edit - " + std::filesystem::path(session.document().save_path()).filename().string();
   cv::namedWindow(title, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
@@ -83,6 +102,11 @@ int run_window(const std::string& file, const edit::OpenOptions& open, const std
     session.tick();
     if (session.autosaves() != autosaves) input.redraw = true;
     if (!session.quit() && cv::getWindowProperty(title, cv::WND_PROP_VISIBLE) < 1) session.window_closed();
+    if (!record.empty() && session.recorded().size() != recorded) {
+      recorded = session.recorded().size();
+      if (auto st = learn::write_file_atomic(record, record_text(session, opened)); !st)
+        std::fprintf(stderr, "fs_edit: recording: %s\n", st.error().message.c_str());
+    }
   }
   cv::destroyAllWindows();
   std::printf("fs_edit: %s\n", session.message().c_str());
@@ -110,18 +134,17 @@ int run_script(const std::string& data, const std::string& pairs_file, const std
     if (auto st = ed.table().save_csv(out); !st) throw std::runtime_error(st.error().message);
   }
   if (!render.empty()) {
-    viz::FieldCanvas canvas(viz::FieldCanvasOptions{});
-    const learn::Snapshot& s = ed.current();
-    if (!weights.empty()) {
-      const auto m = value_or_throw(learn::FormationModel::load(weights));
-      const auto t = m.targets({s.ball});
-      for (int i = 0; i < learn::kNumAgents; ++i)
-        canvas.draw_player({.side = 'r', .unum = i + 1, .pos = t[i], .goalie = i == 0, .color = viz::Rgb{200, 200, 255}});
-    }
-    for (int i = 0; i < learn::kNumAgents; ++i)
-      canvas.draw_player({.side = 'l', .unum = i + 1, .pos = s.players[i], .goalie = i == 0});
-    canvas.draw_ball(s.ball);
-    if (auto st = canvas.save_png(render); !st) throw std::runtime_error(st.error().message);
+    // the window's picture: the snapshot, the nets' and the edited rows' Delaunay positions for its ball
+    edit::Preview preview;
+    if (!weights.empty())
+      if (auto st = preview.load_nets(weights); !st) throw std::runtime_error(st.error().message);
+    preview.update(ed, 0);
+    const std::string name = data.empty() ? "new table" : std::filesystem::path(data).filename().string();
+    const std::string row = ed.cursor() < 0 ? "no row" : "row " + std::to_string(ed.cursor() + 1) + "/" + std::to_string(ed.rows());
+    const bool stored = ed.cursor() >= 0 && ed.current() == ed.row(ed.cursor());
+    const cv::Mat img = edit::EditorView().render_snapshot(ed.current(), preview,
+                                                           name + " (" + script + ")  " + row + (stored ? "" : "  [not stored]"));
+    if (auto st = viz::save_png_atomically(img, render); !st) throw std::runtime_error(st.error().message);
   }
   std::printf("fs_edit: %d snapshots, cursor %d, %d operations undoable%s%s\n", ed.rows(), ed.cursor(),
               ed.undo_depth(), out.empty() ? "" : (" -> " + out).c_str(), render.empty() ? "" : (", " + render).c_str());
@@ -136,6 +159,7 @@ int main(int argc, char** argv) {
   edit::OpenOptions open;
   edit::SessionOptions so;
   bool force = false;
+  std::string record;
   app.add_option("file", file, "window mode: snapshot CSV to edit (a new name starts an empty table) or HELIOS .conf");
   app.add_option("--data", data, "snapshot CSV (or HELIOS file) to open; same as FILE");
   app.add_option("--script", script,
@@ -148,6 +172,8 @@ int main(int argc, char** argv) {
   app.add_flag("--recover", open.recover, "window: open FILE.autosave.csv (left by a session that did not save)");
   app.add_option("--autosave-edits", so.autosave_every_edits, "window: autosave after this many edits")->check(CLI::PositiveNumber);
   app.add_option("--autosave-seconds", so.autosave_after_s, "window: autosave this long after an edit")->check(CLI::PositiveNumber);
+  app.add_option("--record", record,
+                 "window: write the session's edits to this new file as a script (--script replays it on FILE)");
   app.add_flag("--force", force, "script: overwrite --out even when it is newer than --data");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -156,7 +182,7 @@ int main(int argc, char** argv) {
     if (!script.empty()) return run_script(input, open.pairs_file, script, out, render, weights, force);
     if (input.empty()) throw std::runtime_error("window mode needs FILE (a new .csv name starts an empty table)");
     open.save_as = out;
-    return run_window(input, open, weights, so);
+    return run_window(input, open, weights, so, record);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fs_edit: error: %s\n", e.what());
     return 1;

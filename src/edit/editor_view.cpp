@@ -36,13 +36,13 @@ EditorView::EditorView(viz::FieldCanvasOptions options) : field_([&] {
     return options;
   }()) {}
 
-cv::Mat EditorView::render(const Session& session, const Preview& preview) const {
+viz::FieldCanvas EditorView::draw_field(const learn::Snapshot& s, const Preview& preview, bool show_preview,
+                                        const std::string& snapshot_label) const {
   viz::FieldCanvasOptions o = field_.options();
   o.draw_field = true;
   viz::FieldCanvas canvas(o);
-  const learn::Snapshot s = session.shown();
-  std::vector<viz::LegendEntry> legend = {{"snapshot: drag ball and players", viz::TeamColors::kLeft}};
-  if (session.preview_shown()) {
+  std::vector<viz::LegendEntry> legend = {{snapshot_label, viz::TeamColors::kLeft}};
+  if (show_preview) {
     if (const auto t = preview.delaunay(s.ball)) {
       const double a = 0.9;  // cross half-size, metres
       for (int i = 0; i < learn::kNumAgents; ++i) {
@@ -63,6 +63,23 @@ cv::Mat EditorView::render(const Session& session, const Preview& preview) const
     canvas.draw_player({.side = 'l', .unum = i + 1, .pos = s.players[i], .goalie = i == 0});
   canvas.draw_ball(s.ball);
   canvas.draw_legend(legend);
+  return canvas;
+}
+
+cv::Mat EditorView::render_snapshot(const learn::Snapshot& s, const Preview& preview, const std::string& caption) const {
+  const viz::FieldCanvas canvas = draw_field(s, preview, true, "snapshot");
+  cv::Mat img(height_px(), width_px(), CV_8UC3, cv::Scalar(32, 32, 32));
+  canvas.image().copyTo(img(cv::Rect(0, 0, canvas.width_px(), canvas.height_px())));
+  char ball[48];
+  std::snprintf(ball, sizeof ball, "ball (%.1f, %.1f)", s.ball.x, s.ball.y);
+  text(img, caption + "  " + ball, {8, canvas.height_px() + 18}, 0.5, cv::Scalar(235, 235, 235));
+  return img;
+}
+
+cv::Mat EditorView::render(const Session& session, const Preview& preview) const {
+  const viz::FieldCanvasOptions o = field_.options();
+  const learn::Snapshot s = session.shown();
+  const viz::FieldCanvas canvas = draw_field(s, preview, session.preview_shown(), "snapshot: drag ball and players");
 
   cv::Mat img(height_px(), width_px(), CV_8UC3, cv::Scalar(32, 32, 32));
   canvas.image().copyTo(img(cv::Rect(0, 0, canvas.width_px(), canvas.height_px())));

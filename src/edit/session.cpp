@@ -1,6 +1,7 @@
 #include "fs/edit/session.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -56,6 +57,9 @@ void Session::mouse_up(Vector2D p, Clock::time_point now) {
   const Vector2D from = h.kind == Hit::kBall ? s.ball : s.players[h.unum - 1];
   if (from == drag_pos_) return;  // a click, not a drag
   const Status st = h.kind == Hit::kBall ? editor_.set_ball(drag_pos_) : editor_.move(h.unum, drag_pos_);
+  if (st)
+    recorded_.push_back((h.kind == Hit::kBall ? std::string("ball ") : "move " + std::to_string(h.unum) + " ") +
+                        script_number(drag_pos_.x) + " " + script_number(drag_pos_.y));
   char buf[96];
   std::snprintf(buf, sizeof buf, "%s to (%.1f, %.1f)",
                 h.kind == Hit::kBall ? "ball" : ("player " + std::to_string(h.unum)).c_str(), drag_pos_.x, drag_pos_.y);
@@ -112,7 +116,14 @@ bool Session::key(int code, Clock::time_point now) {
   return true;
 }
 
+std::string Session::script_number(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
+}
+
 void Session::run(Command c, Clock::time_point now) {
+  const int undo_before = editor_.undo_depth();
   const int rows_before = editor_.rows();
   const auto rows_were = editor_.all_rows();
   const std::string row_text = "row " + std::to_string(editor_.cursor() + 1) + "/" + std::to_string(editor_.rows());
@@ -158,6 +169,20 @@ void Session::run(Command c, Clock::time_point now) {
       break;
   }
   if (editor_.rows() != rows_before || editor_.all_rows() != rows_were) ++rows_revision_;
+  // an editing command that took effect changed the undo stack (pushed a step, or popped one)
+  if (editor_.undo_depth() != undo_before) {
+    switch (c) {
+      case Command::kAdd: recorded_.push_back("add"); break;
+      case Command::kReplace: recorded_.push_back("replace"); break;
+      case Command::kDelete: recorded_.push_back("delete"); break;
+      case Command::kPrev: recorded_.push_back("step -1"); break;
+      case Command::kNext: recorded_.push_back("step 1"); break;
+      case Command::kMirror: recorded_.push_back("mirror"); break;
+      case Command::kSnap: recorded_.push_back("snap"); break;
+      case Command::kUndo: recorded_.push_back("undo"); break;
+      default: break;
+    }
+  }
 }
 
 bool Session::autosave_now(const std::string& why) {

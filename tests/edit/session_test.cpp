@@ -257,5 +257,54 @@ TEST(Session, QuitWarnsAboutUnsavedChangesAndAForcedQuitKeepsThemInTheAutosave) 
   EXPECT_TRUE(std::filesystem::exists(w.dir / "snaps.autosave.csv"));
 }
 
+TEST(Session, RecordsItsEditsAsAScriptThatReplaysTheSession) {
+  auto f = open_fixture("record", 5);
+  Session& s = f.session;
+  const learn::Snapshot start = s.editor().current();
+  // drags with coordinates that need all their digits, keys for every editing command, and no-ops in between
+  s.mouse_down(start.players[6]);
+  s.mouse_move(start.players[6] + Vector2D{3.3333333333333335, -1.0 / 7.0});
+  s.mouse_up(start.players[6] + Vector2D{3.3333333333333335, -1.0 / 7.0});
+  s.mouse_down(start.ball);
+  s.mouse_up(start.ball);  // a click: no edit, nothing recorded
+  s.run(Command::kReplace);
+  s.run(Command::kNext);
+  s.mouse_down(s.editor().current().ball);
+  s.mouse_up(s.editor().current().ball + Vector2D{0.1, 0.2});
+  s.run(Command::kAdd);
+  s.run(Command::kMirror);
+  s.run(Command::kSnap);
+  s.run(Command::kAdd);
+  s.run(Command::kUndo);
+  s.run(Command::kPrev);
+  s.run(Command::kDelete);
+  s.run(Command::kTogglePreview);  // not an edit
+  s.run(Command::kSave);           // not an edit either
+  const std::vector<std::string> want_ops = {"move", "replace", "step", "ball", "add", "mirror", "snap", "add", "undo",
+                                             "step", "delete"};
+  ASSERT_EQ(s.recorded().size(), want_ops.size());
+  for (std::size_t i = 0; i < want_ops.size(); ++i)
+    EXPECT_EQ(s.recorded()[i].substr(0, s.recorded()[i].find(' ')), want_ops[i]) << s.recorded()[i];
+  EXPECT_EQ(s.recorded()[2], "step 1");
+  EXPECT_EQ(s.recorded()[9], "step -1");
+
+  // replayed by the scripted mode on the rows as opened: the same rows, the same current snapshot and cursor
+  auto replay = learn::SnapshotEditor::create(test::rows(5));
+  ASSERT_TRUE(replay.ok());
+  std::string script;
+  for (const std::string& line : s.recorded()) script += line + "\n";
+  ASSERT_TRUE(replay->apply_script(script).ok()) << script;
+  EXPECT_EQ(replay->all_rows(), s.editor().all_rows());
+  EXPECT_TRUE(replay->current() == s.editor().current());
+  EXPECT_EQ(replay->cursor(), s.editor().cursor());
+  EXPECT_EQ(s.editor().rows(), 5);  // +1 add, the second add undone, -1 delete
+}
+
+TEST(Session, ScriptNumbersReadBackToTheSameDouble) {
+  for (const double v : {0.1, -33.333333333333336, 1e-7, 52.5, -0.0, 12345.678901234567})
+    EXPECT_EQ(std::stod(Session::script_number(v)), v) << Session::script_number(v);
+  EXPECT_EQ(Session::script_number(52.5), "52.5");
+}
+
 }  // namespace
 }  // namespace fs::edit

@@ -162,9 +162,11 @@ TEST_F(EditWindow, DragKeysSaveAndScreenshotInARealWindow) {
   const std::string csv = (dir_ / "window.csv").string();
   const learn::SnapshotTable rows = test::rows(5);
   ASSERT_TRUE(rows.save_csv(csv).ok());
+  ASSERT_TRUE(rows.save_csv((dir_ / "opened.csv").string()).ok());  // what the recorded script starts from
+  const std::string record = (dir_ / "session.txt").string();
   std::filesystem::create_directories(dir_ / "xdg");
   std::filesystem::permissions(dir_ / "xdg", std::filesystem::perms::owner_all);
-  app_ = spawn({exe_, csv}, {"DISPLAY=" + display_, "QT_QPA_PLATFORM=xcb", "XDG_RUNTIME_DIR=" + (dir_ / "xdg").string()}, -1,
+  app_ = spawn({exe_, csv, "--record", record}, {"DISPLAY=" + display_, "QT_QPA_PLATFORM=xcb", "XDG_RUNTIME_DIR=" + (dir_ / "xdg").string()}, -1,
                (dir_ / "fs_edit.log").string());
   ASSERT_GT(app_, 0);
   std::string wid;
@@ -298,6 +300,18 @@ TEST_F(EditWindow, DragKeysSaveAndScreenshotInARealWindow) {
   ASSERT_TRUE(kept.ok()) << kept.error().message;
   EXPECT_EQ(kept->rows(), 6);
   EXPECT_EQ(learn::SnapshotTable::load_csv(csv)->rows(), 5);  // the file holds what was saved
+
+  // --record: the session's edits (drag, replace, drag, add) as a script; the scripted mode replays them on
+  // the rows as opened to exactly the rows the session ended with
+  const std::string recorded = *learn::read_file(record);
+  EXPECT_NE(recorded.find("\nmove 7 "), std::string::npos) << recorded;
+  EXPECT_NE(recorded.find("\nreplace\n"), std::string::npos) << recorded;
+  EXPECT_NE(recorded.find("\nadd\n"), std::string::npos) << recorded;
+  int code = -1;
+  const std::string replayed = (dir_ / "replayed.csv").string();
+  sh(exe_ + " --data " + (dir_ / "opened.csv").string() + " --script " + record + " --out " + replayed + " 2>&1", &code);
+  ASSERT_EQ(code, 0);
+  EXPECT_EQ(*learn::read_file(replayed), *learn::read_file((dir_ / "window.autosave.csv").string()));
 }
 
 }  // namespace

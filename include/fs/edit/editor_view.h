@@ -6,6 +6,8 @@
 /// field a status bar (file, row/count, edited and unsaved flags, ball, last message). Also maps window
 /// pixels back to field metres for the mouse.
 
+#include <string>
+
 #include <opencv2/core.hpp>
 
 #include "fs/edit/preview.h"
@@ -31,8 +33,13 @@ class EditorView {
 
   /// The whole window picture (BGR, width_px() x height_px()).
   cv::Mat render(const Session& session, const Preview& preview) const;
+  /// The same field picture for one snapshot with the preview at its ball (nets and Delaunay when `preview`
+  /// has them) and `caption` plus the ball in the status bar: fs_edit's scripted `--render`.
+  cv::Mat render_snapshot(const learn::Snapshot& s, const Preview& preview, const std::string& caption) const;
 
  private:
+  viz::FieldCanvas draw_field(const learn::Snapshot& s, const Preview& preview, bool show_preview,
+                              const std::string& snapshot_label) const;
   viz::FieldCanvas field_;  // geometry only; render() draws on a fresh canvas
 };
 

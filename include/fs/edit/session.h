@@ -10,10 +10,14 @@
 ///    edited and not added/replaced) until repeated with Q; a forced quit or a closed window autosaves first.
 ///  - Autosave: after `autosave_every_edits` edits, or `autosave_after_s` seconds after the first edit not yet
 ///    autosaved, the rows go to the Document's autosave side file (tick()).
+///  - Recording: every edit that succeeds is also kept as a line of the scripted mode's language (drag release:
+///    `ball X Y` / `move UNUM X Y` with the exact coordinates; keys: `add`, `replace`, `delete`, `step -1|1`,
+///    `mirror`, `snap`, `undo`), so `fs_edit --data FILE --script` on the opened rows replays the session.
 
 #include <chrono>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fs/common/result.h"
 #include "fs/edit/document.h"
@@ -72,6 +76,10 @@ class Session {
   int autosaves() const { return autosaves_; }
   /// Counts changes of the rows (not of the current snapshot): the Delaunay preview rebuilds on a change.
   int rows_revision() const { return rows_revision_; }
+  /// The session's edits as script lines, in order (see the file comment).
+  const std::vector<std::string>& recorded() const { return recorded_; }
+  /// A number as the script reads it back to the same double (shortest round-trip form).
+  static std::string script_number(double v);
 
  private:
   Session(Document d, learn::SnapshotEditor e, SessionOptions o);
@@ -88,6 +96,7 @@ class Session {
   std::string message_;
   int edits_since_autosave_ = 0, autosaves_ = 0, rows_revision_ = 0;
   std::optional<Clock::time_point> first_unsaved_edit_;
+  std::vector<std::string> recorded_;
 };
 
 }  // namespace fs::edit
