@@ -7,8 +7,9 @@
 # Usage: tools/train_all.sh [-o OUTDIR] [-c CONTEXT]... [--regenerate]
 #   -o OUTDIR      write weights to OUTDIR/weights and reports to OUTDIR/reports (default: formations/)
 #   -c CONTEXT     only this context (repeatable)
-#   --regenerate   first rebuild formations/data with tools/make_snapshots.py
-# Env: FS_TRAIN (default build/bin/fs_train), FS_HIDDEN (20), FS_EPOCHS (300).
+#   --regenerate   first rebuild formations/data with tools/make_data.sh (the rule generator's draft, then the
+#                  expert's fs_edit scripts formations/edits/<context>.txt)
+# Env: FS_TRAIN (default build/bin/fs_train), FS_EDIT (build/bin/fs_edit), FS_HIDDEN (20), FS_EPOCHS (300).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 fs_train="${FS_TRAIN:-$root/build/bin/fs_train}"
@@ -22,12 +23,12 @@ while [[ $# -gt 0 ]]; do
     -o) mkdir -p "$2"; out="$(cd "$2" && pwd)"; shift 2 ;;
     -c) only+=("$2"); shift 2 ;;
     --regenerate) regen=1; shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "train_all.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 [[ -x "$fs_train" ]] || { echo "train_all.sh: fs_train not found at $fs_train (build first or set FS_TRAIN)" >&2; exit 1; }
-if [[ $regen == 1 ]]; then python3 "$root/tools/make_snapshots.py" --out "$root/formations/data"; fi
+if [[ $regen == 1 ]]; then "$root/tools/make_data.sh"; fi
 cd "$root"  # relative paths in the reports
 mkdir -p "$out/weights/datasets" "$out/reports"
 

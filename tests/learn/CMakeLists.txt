@@ -12,6 +12,10 @@ fs_gtest(learn_formations_test
   SOURCES shipped_formations_test.cpp
   DEPS fs_learn
   LABELS tool)
+# the data pipeline test replays formations/edits/*.txt with fs_edit (it skips when fs_edit is not built)
+if(TARGET fs_edit)
+  add_dependencies(learn_formations_test fs_edit)
+endif()
 if(TARGET fs_edit)
   fs_gtest(learn_edit_tool_test
     SOURCES fs_edit_tool_test.cpp

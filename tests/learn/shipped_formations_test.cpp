@@ -1,4 +1,5 @@
-// The shipped formations (formations/: data, weights, reports): the generator reproduces the committed data,
+// The shipped formations (formations/: data, weights, reports): the data pipeline (rule draft, then the expert's
+// fs_edit scripts formations/edits/<context>.txt) reproduces the committed data byte for byte,
 // tools/train_all.sh reproduces the committed weights (predictions compared on a grid, not bytes), every
 // context's weights load, and the learned positions keep the expert rules they were trained on.
 #include <gtest/gtest.h>
@@ -26,10 +27,11 @@ fsys::path source_dir() {
   const char* d = std::getenv("FS_TEST_DATA");
   return fsys::path(d ? d : "tests/data").parent_path().parent_path();
 }
-std::string fs_train_bin() {
+std::string bin(const std::string& name) {
   const char* d = std::getenv("FS_BIN_DIR");
-  return std::string(d ? d : "build/bin") + "/fs_train";
+  return std::string(d ? d : "build/bin") + "/" + name;
 }
+std::string fs_train_bin() { return bin("fs_train"); }
 int sh(const std::string& cmd) {
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -76,19 +78,30 @@ TEST(ShippedFormations, EveryContextHasDataWeightsAndReport) {
   }
 }
 
-TEST(ShippedFormations, GeneratorReproducesTheCommittedData) {
+TEST(ShippedFormations, DataPipelineReproducesTheCommittedData) {
   if (sh("python3 --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "python3 not available";
-  const fsys::path out = test::tmp_path("gen");
-  fsys::create_directories(out);
-  ASSERT_EQ(sh("python3 " + (source_dir() / "tools/make_snapshots.py").string() + " --out " + out.string() +
-               " >/dev/null"),
+  if (!fsys::exists(bin("fs_edit"))) GTEST_SKIP() << "fs_edit not built";
+  const fsys::path out = test::tmp_path("data"), draft = test::tmp_path("draft");
+  ASSERT_EQ(sh("FS_EDIT=" + bin("fs_edit") + " " + (source_dir() / "tools/make_data.sh").string() + " -o " + out.string() +
+               " --draft " + draft.string() + " >/dev/null"),
             0);
+  int compared = 0, edited = 0;
   for (const auto& e : fsys::directory_iterator(source_dir() / "formations/data")) {
     if (e.path().extension() != ".csv") continue;
     SCOPED_TRACE(e.path().filename().string());
     EXPECT_EQ(slurp(out / e.path().filename()), slurp(e.path()));
+    ++compared;
+    const fsys::path script = source_dir() / "formations/edits" / e.path().filename().replace_extension(".txt");
+    if (fsys::exists(script)) {
+      ++edited;
+      // the edits changed the draft: the committed data is not the generator's output
+      EXPECT_NE(slurp(draft / e.path().filename()), slurp(e.path()));
+    }
   }
+  EXPECT_EQ(compared, 16);
+  EXPECT_EQ(edited, 14);  // every shipped context of contexts.json went through fs_edit
   fsys::remove_all(out);
+  fsys::remove_all(draft);
 }
 
 TEST(ShippedFormations, TrainAllReproducesTheShippedWeights) {
