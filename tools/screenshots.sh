@@ -3,7 +3,7 @@
 # edit_window_test drives it: Xvfb -fbdir mirrors the screen to an XWD file, xdotool sends the input, the window's
 # part of the dump is written as PNG), and fs_edit --script renders of a reviewed snapshot.
 #   fs_edit_window.png        formations/data/normal.csv, row 1, the ball dragged to (30, -20): the shipped nets
-#                             (blue) and the Delaunay of the 404 rows (orange) follow it
+#                             (blue) and the Delaunay of its rows (orange) follow it
 #   fs_edit_help.png          the same window with the help overlay (h)
 #   fs_edit_review_draft.png  an added mark snapshot (ball in our corner) against the nets trained on the draft
 #   fs_edit_review_after.png  the same snapshot against the shipped nets (trained on the reviewed data)
@@ -43,10 +43,10 @@ if [[ -z "$draft_weights" ]]; then
   draft_weights="$work/mark_draft.fsw"
 fi
 # the first snapshot formations/edits/mark.txt adds (rows appended after the draft's 250, less its 5 deletions)
-printf 'select 245\n' >"$work/show.txt"
-"$bin/fs_edit" --data formations/data/mark.csv --script "$work/show.txt" --weights "$draft_weights" \
+printf "select 245\n" >"$work/select_row_245.txt"
+"$bin/fs_edit" --data formations/data/mark.csv --script "$work/select_row_245.txt" --weights "$draft_weights" \
   --render "$work/review_draft.png" >/dev/null
-"$bin/fs_edit" --data formations/data/mark.csv --script "$work/show.txt" --weights formations/weights/mark.fsw \
+"$bin/fs_edit" --data formations/data/mark.csv --script "$work/select_row_245.txt" --weights formations/weights/mark.fsw \
   --render "$work/review_after.png" >/dev/null
 
 # --- the window on Xvfb

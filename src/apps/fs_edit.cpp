@@ -142,8 +142,9 @@ int run_script(const std::string& data, const std::string& pairs_file, const std
     const std::string name = data.empty() ? "new table" : std::filesystem::path(data).filename().string();
     const std::string row = ed.cursor() < 0 ? "no row" : "row " + std::to_string(ed.cursor() + 1) + "/" + std::to_string(ed.rows());
     const bool stored = ed.cursor() >= 0 && ed.current() == ed.row(ed.cursor());
-    const cv::Mat img = edit::EditorView().render_snapshot(ed.current(), preview,
-                                                           name + " (" + script + ")  " + row + (stored ? "" : "  [not stored]"));
+    const std::string caption = name + " (" + std::filesystem::path(script).filename().string() + ")  " + row +
+                                (stored ? "" : "  [not stored]");
+    const cv::Mat img = edit::EditorView().render_snapshot(ed.current(), preview, caption);
     if (auto st = viz::save_png_atomically(img, render); !st) throw std::runtime_error(st.error().message);
   }
   std::printf("fs_edit: %d snapshots, cursor %d, %d operations undoable%s%s\n", ed.rows(), ed.cursor(),
