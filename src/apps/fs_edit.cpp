@@ -79,7 +79,6 @@ int run_window(const std::string& file, const edit::OpenOptions& open, const std
   // the rows the recorded script starts from: the autosave side file when recovering
   const std::string opened = open.recover ? edit::Document::autosave_path_for(file) : file;
   if (!record.empty()) {
-    if (std::filesystem::exists(record)) throw std::runtime_error(record + " exists: --record writes a new file");
     if (auto st = learn::write_file_atomic(record, record_text(session, opened)); !st)
       throw std::runtime_error(st.error().message);
   }
@@ -180,6 +179,10 @@ int main(int argc, char** argv) {
   try {
     if (!file.empty() && !data.empty() && file != data) throw std::runtime_error("give FILE or --data, not both");
     const std::string input = file.empty() ? data : file;
+    if (!record.empty() && !script.empty()) throw std::runtime_error("--record records a window session, not --script");
+    // checked before the window opens: a session's record never overwrites an earlier one
+    if (!record.empty() && std::filesystem::exists(record))
+      throw std::runtime_error(record + " exists: --record writes a new file");
     if (!script.empty()) return run_script(input, open.pairs_file, script, out, render, weights, force);
     if (input.empty()) throw std::runtime_error("window mode needs FILE (a new .csv name starts an empty table)");
     open.save_as = out;

@@ -1,5 +1,5 @@
 // Runs the fs_edit binary in scripted mode: edits saved, PNG rendered (with a preview of trained nets), a newer
-// output file is not silently overwritten, a bad script fails without writing.
+// output file is not silently overwritten, a bad script fails without writing, --record refuses an existing file.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -10,6 +10,7 @@
 #include <fstream>
 #include <thread>
 
+#include "fs/learn/atomic_file.h"
 #include "test_util.h"
 
 namespace fs::learn {
@@ -59,6 +60,15 @@ TEST(FsEditTool, ScriptSavesRendersAndRefusesNewerOutput) {
   ASSERT_TRUE(h.ok()) << h.error().message;
   EXPECT_EQ(h->rows(), 5);
   fsys::remove(out2);
+  // --record never overwrites an earlier session's record (refused before any window opens), and is not for
+  // the scripted mode
+  const std::string record = test::tmp_path("ed_record.txt");
+  std::ofstream(record) << "move 7 1 2\n";
+  EXPECT_EQ(run_edit(in + " --record " + record), 1);
+  EXPECT_EQ(*read_file(record), "move 7 1 2\n");
+  fsys::remove(record);
+  EXPECT_EQ(run_edit("--data " + in + " --script " + script + " --record " + record), 1);
+  EXPECT_FALSE(fsys::exists(record));
   for (const auto& p : {in, out, script, png}) fsys::remove(p);
 }
 
