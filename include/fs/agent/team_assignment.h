@@ -2,14 +2,16 @@
 /// @file
 /// Dynamic position assignment and marking as one player computes them for the whole team, from its own world
 /// model and without communication (paper §5, §6 "Mark"). Every teammate runs the same computation on its own
-/// (noisy) view, so they mostly agree; fs_assign's quantisation, fixed tie order (uniform numbers, role
-/// indices) and keep bonus make the agreement robust. Own frame throughout (our goal at x = -52.5).
+/// (noisy, partial) view; what makes them agree: fs_assign's quantisation and fixed tie order (uniform
+/// numbers, role indices), a keep bonus on every teammate's home role (the same for every player, no state),
+/// forgotten teammates assumed at their home role rather than excluded, the ball chaser kept in the problem,
+/// and a confirmation delay before this player takes a new role. Own frame throughout (our goal at x = -52.5).
 ///
 /// Roles: role 1 stays with the goalie (unum 1). The field roles 2..11 go to the field players 2..11 that are
-/// available: the ball chaser and players unseen for `missing_cycles` are excluded. Weight of agent i for role
-/// j = -|pos_i - target_j| + role_cover * |target_j - ball|: when fewer agents than roles are available, the
-/// role left empty is the one nearest the ball (the chaser covers it); when all roles are filled the second
-/// term is a per-role constant and changes nothing.
+/// available (not missing; not the chaser with `exclude_chaser`). Weight of agent i for role j =
+/// -|pos_i - target_j| + role_cover * |target_j - ball|: when fewer agents than roles are available, the role
+/// left empty is the one nearest the ball (the chaser covers it); when all roles are filled the second term is
+/// a per-role constant and changes nothing.
 
 #include <array>
 #include <optional>
