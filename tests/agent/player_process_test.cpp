@@ -10,17 +10,17 @@
 #include <thread>
 #include <vector>
 
-#include "child_process.h"
+#include "../support/child_process.h"
 
 namespace {
 
 namespace fsys = std::filesystem;
 using namespace std::chrono_literals;
-using fs::agent::testing::bin_dir;
-using fs::agent::testing::Child;
-using fs::agent::testing::free_udp_port;
-using fs::agent::testing::slurp;
-using fs::agent::testing::wait_for_text;
+using fs::testing::bin_dir;
+using fs::testing::Child;
+using fs::testing::free_udp_port;
+using fs::testing::slurp;
+using fs::testing::wait_for_text;
 
 class PlayerProcess : public ::testing::Test {
  protected:

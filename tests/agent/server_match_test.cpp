@@ -13,14 +13,14 @@
 #include <thread>
 #include <vector>
 
-#include "child_process.h"
+#include "../support/child_process.h"
 
 namespace {
 
 namespace fsys = std::filesystem;
-using fs::agent::testing::bin_dir;
-using fs::agent::testing::Child;
-using fs::agent::testing::slurp;
+using fs::testing::bin_dir;
+using fs::testing::Child;
+using fs::testing::slurp;
 
 TEST(ServerMatch, StaticTeamAgainstItselfPlaysAFullGame) {
   const std::string server = bin_dir() + "/fs_server", player = bin_dir() + "/fs_player";

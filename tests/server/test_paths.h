@@ -1,20 +1,13 @@
 #pragma once
-// Where the process-level tests find fs_server and shared/: FS_BIN_DIR / FS_SHARED_DIR from cmake/FsTesting.cmake,
-// and when a binary is run by hand without them the same rules: the test binary sits in build/bin next to
-// fs_server, and shared/ is the sibling of the source tree (<source>/tests/data/../../../shared).
-
-#include <unistd.h>
+// Where the process-level tests find shared/: FS_SHARED_DIR from cmake/FsTesting.cmake, and when a binary is run
+// by hand without it the same rule: shared/ is the sibling of the source tree (<source>/tests/data/../../../shared).
+// (Binaries: bin_dir() in tests/support/child_process.h.)
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
 namespace fs::server::testing {
-
-inline std::string bin_dir() {
-  if (const char* d = std::getenv("FS_BIN_DIR")) return d;
-  return std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
-}
 
 inline std::string shared_dir() {
   if (const char* d = std::getenv("FS_SHARED_DIR"); d && std::filesystem::exists(d)) return d;

@@ -1,6 +1,6 @@
 #pragma once
-// A child process for the process-level agent tests (fs_server, fs_player): stdout and stderr to one file,
-// killed by its pid when still running at destruction.
+// A child process for the process-level tests (fs_server, fs_player): stdout and stderr to one file, killed by
+// its pid when still running at destruction; plus the small helpers those tests share.
 
 #include <fcntl.h>
 #include <netinet/in.h>
@@ -21,11 +21,12 @@
 
 extern char** environ;
 
-namespace fs::agent::testing {
+namespace fs::testing {
 
+/// FS_BIN_DIR (cmake/FsTesting.cmake), else the directory of the running test binary (build/bin).
 inline std::string bin_dir() {
-  const char* d = std::getenv("FS_BIN_DIR");
-  return d ? d : "build/bin";
+  if (const char* d = std::getenv("FS_BIN_DIR")) return d;
+  return std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
 }
 
 class Child {
@@ -112,4 +113,4 @@ inline bool wait_for_text(const std::filesystem::path& file, const std::string& 
   return false;
 }
 
-}  // namespace fs::agent::testing
+}  // namespace fs::testing
