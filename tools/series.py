@@ -2,7 +2,8 @@
 """tools/series.py: play N full matches on fs_server with tools/match.sh and print one table.
 
   tools/series.py --left learned --right static -n 10 [--half-time 300] [--out out/series] [--port 6100]
-                  [--left-option ARG]... [--right-option ARG]... [--label NAME]
+                  [--left-option=ARG]... [--right-option=ARG]... [--label NAME]
+  (write --left-option=--contexts with "=" when ARG starts with "-")
 
 Per match: the score from fs_server's result line; possession, the share of play_on cycles in which the
 player nearest to the ball (from the CSV trace) is the left team's; and each team's mean distance to its
