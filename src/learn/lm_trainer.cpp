@@ -8,11 +8,11 @@
 namespace fs::learn {
 namespace {
 
-// Solves L L' x = b in place for the Cholesky factor L in the lower triangle of `l`.
+// Solves U'U x = b in place for the Cholesky factor U in the upper triangle of `u`.
 template <class Rhs>
-void cholesky_solve(const Eigen::MatrixXd& l, Rhs& b) {
-  l.triangularView<Eigen::Lower>().solveInPlace(b);
-  l.triangularView<Eigen::Lower>().adjoint().solveInPlace(b);
+void cholesky_solve(const Eigen::MatrixXd& u, Rhs& b) {
+  u.triangularView<Eigen::Upper>().transpose().solveInPlace(b);
+  u.triangularView<Eigen::Upper>().solveInPlace(b);
 }
 
 }  // namespace
@@ -48,59 +48,59 @@ LmTrainer::LmTrainer(LmOptions options) : options_(options) {}
 
 void LmTrainer::setup(const Mlp& net, Eigen::Index n, Eigen::Index nval) {
   act_ = net.activation();
-  const bool same = ni_ == net.inputs() && nh_ == net.hidden() && no_ == net.outputs() && z_.cols() == n &&
-                    zv_.cols() == nval;
+  const bool same = ni_ == net.inputs() && nh_ == net.hidden() && no_ == net.outputs() && n_ == n && nval_ == nval;
   if (same) return;
   ni_ = net.inputs();
   nh_ = net.hidden();
   no_ = net.outputs();
   np_ = net.num_params();
-  b_.resize(n, nh_ * (ni_ + 1));
-  at_.resize(n, nh_ + 1);
-  btb_.resize(nh_ * (ni_ + 1), nh_ * (ni_ + 1));
-  bta_.resize(nh_ * (ni_ + 1), nh_ + 1);
-  ata_.resize(nh_ + 1, nh_ + 1);
-  ww_.resize(nh_, nh_);
-  // bf_ holds M = [B A] zero-padded for the Gram kernel, btbf_ its Gram matrix.
-  bf_.setZero(simd::padded(n, simd::kRowPad), simd::padded(nh_ * (ni_ + 2) + 1, simd::kColPad));
-  btbf_.resize(bf_.cols(), bf_.cols());
-  se_.resize(n, nh_);
-  ge_.resize(nh_ + 1, no_);
+  n_ = n;
+  nval_ = nval;
+  // Sample-contiguous buffers, rows padded to the float Gram kernel's 8 (padding rows stay zero).
+  const Eigen::Index ld = simd::padded(n, simd::kRowPad), ldv = simd::padded(nval, simd::kRowPad);
+  xt_.setZero(ld, ni_);
+  tt_.setZero(ld, no_);
+  z_.setZero(ld, nh_);
+  e_.setZero(ld, no_);
+  xvt_.setZero(ldv, ni_);
+  tvt_.setZero(ldv, no_);
+  zv_.setZero(ldv, nh_);
+  ev_.setZero(ldv, no_);
+  d_.setZero(ld);
+  u_.setZero(ld);
+  // M = [B A] (see normal_equations), zero-padded for the float Gram kernel, or plain in double.
+  const int ncols = nh_ * (ni_ + 2) + 1;
+  if (n >= kFloatProductsMinSamples) {
+    mf_.setZero(ld, simd::padded(ncols, simd::kColPad));
+    md_.resize(0, 0);
+  } else {
+    md_.setZero(n, ncols);
+    mf_.resize(0, 0);
+  }
   jtj_.resize(np_, np_);
   a_.resize(np_, np_);
   inv_.resize(np_, np_);
-  a_.setIdentity();
   g_.resize(np_);
   dw_.resize(np_);
   w_.resize(np_);
   wtry_.resize(np_);
   wbest_.resize(np_);
-  z_.resize(nh_, n);
-  y_.resize(no_, n);
-  e_.resize(no_, n);
-  zv_.resize(nh_, nval);
-  yv_.resize(no_, nval);
 }
 
-// Forward pass for parameter vector w; z receives the hidden activations, y the outputs. Returns the SSE.
-double LmTrainer::sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
-                      Eigen::MatrixXd& z, Eigen::MatrixXd& y) {
-  if (x.cols() == 0) return 0.0;
-  const Eigen::Map<const Eigen::MatrixXd> w1(w.data(), nh_, ni_);
-  const Eigen::Map<const Eigen::VectorXd> b1(w.data() + nh_ * ni_, nh_);
-  const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
-  const Eigen::Map<const Eigen::VectorXd> b2(w.data() + nh_ * (ni_ + 1) + no_ * nh_, no_);
-  z.noalias() = w1 * x;
-  z.colwise() += b1;
-  if (act_ == Activation::kTanh) {
-    // tanh via Eigen's vectorised exp (libm's scalar tanh was ~25% of an epoch); exact to ~1e-16 absolute.
-    z.array() = 1.0 - 2.0 / ((2.0 * z.array()).exp() + 1.0);
-  } else {
-    z.array() = (1.0 + (-z.array()).exp()).inverse();
-  }
-  y.noalias() = w2 * z;
-  y.colwise() += b2;
-  return (y - t).squaredNorm();
+void LmTrainer::load(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t, Eigen::MatrixXd& xt, Eigen::MatrixXd& tt) {
+  xt.topRows(x.cols()) = x.transpose();
+  tt.topRows(t.cols()) = t.transpose();
+}
+
+// Forward pass for parameter vector w on sample-contiguous data; z receives the hidden activations, e the
+// errors y - t. Returns the SSE.
+double LmTrainer::sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& xt, const Eigen::MatrixXd& tt, Eigen::Index n,
+                      Eigen::MatrixXd& z, Eigen::MatrixXd& e) {
+  if (n == 0) return 0.0;
+  const simd::TrainNet net{w.data(),        w.data() + nh_ * ni_, w.data() + nh_ * (ni_ + 1),
+                           w.data() + nh_ * (ni_ + 1) + no_ * nh_, ni_, nh_, no_, act_ == Activation::kLogistic};
+  return simd::forward(net, xt.data(), tt.data(), static_cast<int>(n), static_cast<int>(xt.rows()), z.data(),
+                       e.data());
 }
 
 void LmTrainer::fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x) {
@@ -111,7 +111,7 @@ void LmTrainer::fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x
     for (int o = 0; o < no_; ++o) {
       double* col = jt_.col(s * no_ + o).data();
       for (int h = 0; h < nh_; ++h) {
-        const double a = z_(h, s);
+        const double a = z_(s, h);
         const double c = w2(o, h) * Mlp::act_deriv_from_value(act_, a);
         for (int i = 0; i < ni_; ++i) col[h + nh_ * i] = c * x(i, s);
         col[nh_ * ni_ + h] = c;
@@ -124,71 +124,91 @@ void LmTrainer::fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x
 
 // J'J and J'e without forming J: a row of J for (sample n, output o) is
 //   hidden part (h, i):  w2(o,h) f'(z_nh) xt_ni   (xt = [x; 1])      output part (o, h'): at_nh' (at = [a; 1])
-// so with B(n, h + H i) = f'(z_nh) xt_ni and A = [a 1]:
+// so with B(n, h + H i) = f'(z_nh) xt_ni and A = [a 1], and G = [B A]'[B A]:
 //   hid-hid = (W2'W2)(h,h') .* (B'B),  hid-out(o) = w2(o,h) .* (B'A),  out(o)-out(o') = delta_oo' A'A.
 // This needs ~3x fewer flops than the dense J'J (and no J), which dominates an epoch.
-void LmTrainer::normal_equations(const Eigen::VectorXd& w, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t) {
-  const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
-  const Eigen::Index n = x.cols();
-  const int nhid = nh_ * (ni_ + 1), p1 = nhid;
+template <class MatM>
+void LmTrainer::build_m(MatM& m) {
+  using S = typename MatM::Scalar;
+  const Eigen::Index n = n_;
+  const int nhid = nh_ * (ni_ + 1);
   for (int h = 0; h < nh_; ++h) {
-    for (Eigen::Index s = 0; s < n; ++s) {
-      const double a = z_(h, s);
-      const double d = Mlp::act_deriv_from_value(act_, a);
-      for (int i = 0; i < ni_; ++i) b_(s, h + nh_ * i) = d * x(i, s);
-      b_(s, h + nh_ * ni_) = d;
-      at_(s, h) = a;
+    const auto a = z_.col(h).head(n).array();
+    if (act_ == Activation::kTanh) {
+      d_.head(n).array() = 1.0 - a.square();
+    } else {
+      d_.head(n).array() = a * (1.0 - a);
     }
+    for (int i = 0; i < ni_; ++i) m.col(h + nh_ * i).head(n) = (d_.head(n).array() * xt_.col(i).head(n).array()).template cast<S>();
+    m.col(h + nh_ * ni_).head(n) = d_.head(n).template cast<S>();
+    m.col(nhid + h).head(n) = a.template cast<S>();
   }
-  at_.col(nh_).setOnes();
-  // The three products dominate an epoch; for large problems they run in float, as one Gram matrix of
-  // M = [B A] (zero-padded for the SIMD kernel: AVX2+FMA when the CPU has it, 8 lanes), which is 4-8x
-  // cheaper than double on SSE2. J'J is only the curvature model of the step (a step is kept only if F
-  // decreases) and the gradient stays double. Small problems and the Bayesian trace (which needs J'J's
-  // small eigenvalues) use double.
-  if (n < kFloatProductsMinSamples || options_.bayesian) {
-    btb_.setZero();
-    btb_.selfadjointView<Eigen::Lower>().rankUpdate(b_.transpose());
-    bta_.noalias() = b_.transpose() * at_;
-    ata_.setZero();
-    ata_.selfadjointView<Eigen::Lower>().rankUpdate(at_.transpose());
-  } else {
-    bf_.topLeftCorner(n, nhid) = b_.cast<float>();
-    bf_.block(0, nhid, n, nh_ + 1) = at_.cast<float>();
-    simd::gram_lower(bf_, btbf_);
-    btb_.triangularView<Eigen::Lower>() = btbf_.topLeftCorner(nhid, nhid).cast<double>();
-    bta_ = btbf_.block(nhid, 0, nh_ + 1, nhid).transpose().cast<double>();
-    ata_.triangularView<Eigen::Lower>() = btbf_.block(nhid, nhid, nh_ + 1, nh_ + 1).cast<double>();
-  }
+  m.col(nhid + nh_).head(n).setOnes();
+}
+
+template <class MatG>
+void LmTrainer::assemble_jtj(const MatG& gm, const Eigen::VectorXd& w) {
+  const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
+  const int nhid = nh_ * (ni_ + 1), p1 = nhid;
+  // ww = W2'W2 (H x H); G's lower triangle (row >= column) is what the Gram kernels write.
   ww_.noalias() = w2.transpose() * w2;
-  // Lower triangle of J'J (row >= column), which is all the Cholesky reads.
-  for (int q = 0; q < nhid; ++q) {
-    const int hq = q % nh_;
-    for (int r = q; r < nhid; ++r) jtj_(r, q) = ww_(r % nh_, hq) * btb_(r, q);
-    for (int o = 0; o < no_; ++o)
-      for (int hp = 0; hp <= nh_; ++hp) jtj_(p1 + o + no_ * hp, q) = w2(o, hq) * bta_(q, hp);
+  // Upper triangle of J'J (row <= column), which is all the Cholesky reads.
+  for (int c = 0; c < nhid; ++c) {
+    const int hc = c % nh_;
+    double* col = jtj_.col(c).data();
+    for (int r = 0; r <= c; ++r) col[r] = ww_(r % nh_, hc) * static_cast<double>(gm(c, r));
   }
   for (int hp = 0; hp <= nh_; ++hp)
     for (int o = 0; o < no_; ++o) {
-      const int q = p1 + o + no_ * hp;
-      for (int hr = hp; hr <= nh_; ++hr)
-        for (int o2 = (hr == hp ? o : 0); o2 < no_; ++o2) jtj_(p1 + o2 + no_ * hr, q) = o2 == o ? ata_(hr, hp) : 0.0;
+      const int c = p1 + o + no_ * hp;
+      double* col = jtj_.col(c).data();
+      for (int q = 0; q < nhid; ++q) col[q] = w2(o, q % nh_) * static_cast<double>(gm(nhid + hp, q));
+      for (int hr = 0; hr <= hp; ++hr)
+        for (int o2 = 0; o2 < no_ && p1 + o2 + no_ * hr <= c; ++o2)
+          col[p1 + o2 + no_ * hr] = o2 == o ? static_cast<double>(gm(nhid + hp, nhid + hr)) : 0.0;
     }
-  // Gradient J'e: hidden part sum_n B(n,(h,i)) (E'W2)(n,h); output part A'E'.
-  e_.noalias() = y_ - t;
-  se_.noalias() = e_.transpose() * w2;
-  for (int i = 0; i <= ni_; ++i)
-    for (int h = 0; h < nh_; ++h) g_[h + nh_ * i] = b_.col(h + nh_ * i).dot(se_.col(h));
-  ge_.noalias() = at_.transpose() * e_.transpose();
-  for (int hp = 0; hp <= nh_; ++hp)
-    for (int o = 0; o < no_; ++o) g_[p1 + o + no_ * hp] = ge_(hp, o);
+}
+
+void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
+  // The Gram matrix dominates an epoch; for large problems it runs in float, zero-padded for the SIMD
+  // kernel (AVX2+FMA when the CPU has it, 8 lanes), which is 4-8x cheaper than double on SSE2. J'J is only
+  // the curvature model of the step (a step is kept only if F decreases) and the gradient stays double.
+  // Small problems and the Bayesian trace (which needs J'J's small eigenvalues) use double.
+  if (n_ < kFloatProductsMinSamples || options_.bayesian) {
+    if (md_.rows() != n_) md_.setZero(n_, nh_ * (ni_ + 2) + 1);
+    build_m(md_);
+    gd_.setZero(md_.cols(), md_.cols());
+    gd_.selfadjointView<Eigen::Lower>().rankUpdate(md_.transpose());
+    assemble_jtj(gd_, w);
+  } else {
+    build_m(mf_);
+    simd::gram_lower(mf_, gf_);
+    assemble_jtj(gf_, w);
+  }
+  // Gradient J'e: hidden part sum_n B(n,(h,i)) (E W2)(n,h); output part A'E.
+  const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
+  const Eigen::Index n = n_;
+  const int p1 = nh_ * (ni_ + 1);
+  for (int h = 0; h < nh_; ++h) {
+    const auto a = z_.col(h).head(n).array();
+    u_.head(n).noalias() = e_.topRows(n) * w2.col(h);
+    if (act_ == Activation::kTanh) {
+      u_.head(n).array() *= 1.0 - a.square();
+    } else {
+      u_.head(n).array() *= a * (1.0 - a);
+    }
+    for (int i = 0; i < ni_; ++i) g_[h + nh_ * i] = xt_.col(i).head(n).dot(u_.head(n));
+    g_[h + nh_ * ni_] = u_.head(n).sum();
+    for (int o = 0; o < no_; ++o) g_[p1 + o + no_ * h] = z_.col(h).head(n).dot(e_.col(o).head(n));
+  }
+  for (int o = 0; o < no_; ++o) g_[p1 + o + no_ * nh_] = e_.col(o).head(n).sum();
 }
 
 Eigen::MatrixXd LmTrainer::jacobian(const Mlp& net, const Eigen::MatrixXd& x) {
   setup(net, x.cols(), 0);
   net.get_params(w_);
-  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(no_, x.cols());
-  sse(w_, x, t, z_, y_);
+  load(x, Eigen::MatrixXd::Zero(no_, x.cols()), xt_, tt_);
+  sse(w_, xt_, tt_, n_, z_, e_);
   jt_ = Eigen::MatrixXd::Zero(np_, x.cols() * no_);
   fill_jacobian(w_, x);
   return jt_.transpose();
@@ -198,9 +218,10 @@ void LmTrainer::normal_equations_for_test(const Mlp& net, const Eigen::MatrixXd&
                                           Eigen::MatrixXd& jtj, Eigen::VectorXd& g) {
   setup(net, x.cols(), 0);
   net.get_params(w_);
-  sse(w_, x, t, z_, y_);
-  normal_equations(w_, x, t);
-  jtj = jtj_.selfadjointView<Eigen::Lower>();
+  load(x, t, xt_, tt_);
+  sse(w_, xt_, tt_, n_, z_, e_);
+  normal_equations(w_);
+  jtj = jtj_.selfadjointView<Eigen::Upper>();
   g = g_;
 }
 
@@ -210,6 +231,9 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
   FS_DEMAND(xval.cols() == tval.cols());
   const LmOptions& op = options_;
   setup(net, x.cols(), xval.cols());
+  load(x, t, xt_, tt_);
+  load(xval, tval, xvt_, tvt_);
+  const Eigen::Index nv = xval.cols();
   LmSummary sum;
   if (op.record_history) sum.objective_history.reserve(static_cast<size_t>(op.max_epochs) + 1);
   const double n_err = static_cast<double>(x.cols() * no_);
@@ -217,12 +241,12 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
 
   net.get_params(w_);
   double lambda = op.bayesian ? 0.0 : op.weight_decay;
-  double e_d = sse(w_, x, t, z_, y_);
+  double e_d = sse(w_, xt_, tt_, n_, z_, e_);
   double f = e_d + lambda * w_.squaredNorm();
   sum.initial_mse = e_d / n_err;
   if (op.record_history) sum.objective_history.push_back(f);
   double mu = op.mu;
-  double best_val = use_val ? sse(w_, xval, tval, zv_, yv_) : 0.0;
+  double best_val = use_val ? sse(w_, xvt_, tvt_, nv, zv_, ev_) : 0.0;
   wbest_ = w_;
   int fails = 0;
   sum.status = LmStatus::kMaxEpochs;
@@ -237,7 +261,7 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
       break;
     }
     // z_ holds the activations at w_ (the last sse() call on the training set was for w_).
-    normal_equations(w_, x, t);
+    normal_equations(w_);
     if (lambda > 0) g_ += lambda * w_;
     if (g_.norm() < op.min_grad) {
       sum.status = LmStatus::kMinGrad;
@@ -247,13 +271,13 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
     bool accepted = false;
     double f_try = f, ed_try = e_d;
     while (mu <= op.mu_max) {
-      a_.triangularView<Eigen::Lower>() = jtj_;
+      a_.triangularView<Eigen::Upper>() = jtj_;
       a_.diagonal().array() += mu + lambda;
-      if (simd::cholesky_lower(a_)) {
+      if (simd::cholesky_upper(a_)) {
         dw_ = -g_;
         cholesky_solve(a_, dw_);
         wtry_ = w_ + dw_;
-        ed_try = sse(wtry_, x, t, z_, y_);
+        ed_try = sse(wtry_, xt_, tt_, n_, z_, e_);
         f_try = ed_try + lambda * wtry_.squaredNorm();
         if (f_try < f) {
           accepted = true;
@@ -263,7 +287,7 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
       mu *= op.mu_inc;
     }
     if (!accepted) {
-      sse(w_, x, t, z_, y_);  // restore activations/outputs at w_
+      sse(w_, xt_, tt_, n_, z_, e_);  // restore activations/outputs at w_
       sum.status = LmStatus::kMuMax;
       sum.message = "maximum mu reached";
       break;
@@ -279,10 +303,10 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
       // lambda = alpha / beta = gamma E_D / ((N - gamma) E_W); F is re-based on the new lambda.
       // First update as trainbr (gamma = P, from alpha = 0), then the trace at the current lambda.
       if (lambda > 0) {
-        normal_equations(w_, x, t);
-        a_.triangularView<Eigen::Lower>() = jtj_;
+        normal_equations(w_);
+        a_.triangularView<Eigen::Upper>() = jtj_;
         a_.diagonal().array() += lambda;
-        if (simd::cholesky_lower(a_)) {
+        if (simd::cholesky_upper(a_)) {
           inv_.setIdentity();
           cholesky_solve(a_, inv_);
           gamma = np_ - lambda * inv_.trace();
@@ -295,7 +319,7 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
     }
 
     if (use_val) {
-      const double v = sse(w_, xval, tval, zv_, yv_);
+      const double v = sse(w_, xvt_, tvt_, nv, zv_, ev_);
       if (v < best_val) {
         best_val = v;
         wbest_ = w_;
@@ -314,7 +338,7 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
     sum.best_val_mse = best_val / static_cast<double>(xval.cols() * no_);
   }
   net.set_params(w_);
-  sum.final_mse = sse(w_, x, t, z_, y_) / n_err;
+  sum.final_mse = sse(w_, xt_, tt_, n_, z_, e_) / n_err;
   sum.lambda = lambda;
   sum.effective_params = gamma;
   return sum;

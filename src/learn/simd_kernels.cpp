@@ -162,7 +162,165 @@ __attribute__((target("avx2,fma"))) void fused_net_avx2(const FusedNet& n, const
 __attribute__((target("avx2,fma"))) void tanh_avx2_impl(const float* in, float* out, int n) {
   for (int i = 0; i < n; i += 8) _mm256_storeu_ps(out + i, tanh8(_mm256_loadu_ps(in + i)));
 }
+
+// Upper Cholesky, left-looking dot-product form: U(j, i) = (A(j, i) - sum_{k<j} U(k, j) U(k, i)) / U(j, j).
+// U's columns are contiguous in k, so the sums over k < jb (jb = start of a block of 4 rows) are tiles of
+// 4 rows j x 3 columns i (12 ymm accumulators, 7 loads per 12 FMAs, 4 k per vector); the few terms with
+// k inside the block are then applied row by row. Fixed order: deterministic.
+template <int NC>
+__attribute__((target("avx2,fma"))) inline void chol_tile(double* m, Eigen::Index ld, int jb, int i) {
+  const double* uj = m + jb * ld;  // column jb; columns jb+r at uj + r * ld
+  __m256d acc[NC][4];
+  for (auto& c : acc)
+    for (auto& v : c) v = _mm256_setzero_pd();
+  for (int k = 0; k < jb; k += 4) {
+    const __m256d r0 = _mm256_loadu_pd(uj + k), r1 = _mm256_loadu_pd(uj + ld + k),
+                  r2 = _mm256_loadu_pd(uj + 2 * ld + k), r3 = _mm256_loadu_pd(uj + 3 * ld + k);
+    for (int c = 0; c < NC; ++c) {
+      const __m256d v = _mm256_loadu_pd(m + (i + c) * ld + k);
+      acc[c][0] = _mm256_fmadd_pd(r0, v, acc[c][0]);
+      acc[c][1] = _mm256_fmadd_pd(r1, v, acc[c][1]);
+      acc[c][2] = _mm256_fmadd_pd(r2, v, acc[c][2]);
+      acc[c][3] = _mm256_fmadd_pd(r3, v, acc[c][3]);
+    }
+  }
+  for (int c = 0; c < NC; ++c) {
+    // [sum acc0, sum acc1, sum acc2, sum acc3]
+    const __m256d t0 = _mm256_hadd_pd(acc[c][0], acc[c][1]), t1 = _mm256_hadd_pd(acc[c][2], acc[c][3]);
+    const __m256d sum = _mm256_add_pd(_mm256_permute2f128_pd(t0, t1, 0x20), _mm256_permute2f128_pd(t0, t1, 0x31));
+    double* col = m + (i + c) * ld + jb;
+    if (i + c >= jb + 3) {
+      _mm256_storeu_pd(col, _mm256_sub_pd(_mm256_loadu_pd(col), sum));
+    } else {
+      alignas(32) double sv[4];
+      _mm256_store_pd(sv, sum);
+      for (int r = 0; jb + r <= i + c; ++r) col[r] -= sv[r];
+    }
+  }
+}
+
+__attribute__((target("avx2,fma"))) bool cholesky_upper_avx2(Eigen::MatrixXd& a) {
+  const int n = static_cast<int>(a.rows());
+  const Eigen::Index ld = a.rows();
+  double* m = a.data();
+  for (int jb = 0; jb < n; jb += 4) {
+    const int nb = std::min(4, n - jb);
+    if (jb > 0) {
+      if (nb == 4) {
+        int i = jb;
+        for (; i + 3 <= n; i += 3) chol_tile<3>(m, ld, jb, i);
+        if (n - i == 2) chol_tile<2>(m, ld, jb, i);
+        if (n - i == 1) chol_tile<1>(m, ld, jb, i);
+      } else {
+        // last partial block (rows jb..n-1): plain dots
+        for (int j = jb; j < n; ++j)
+          for (int i = j; i < n; ++i) {
+            double s = 0.0;
+            for (int k = 0; k < jb; ++k) s += m[k + j * ld] * m[k + i * ld];
+            m[j + i * ld] -= s;
+          }
+      }
+    }
+    for (int j = jb; j < jb + nb; ++j) {
+      double d = m[j + j * ld];
+      for (int k = jb; k < j; ++k) d -= m[k + j * ld] * m[k + j * ld];
+      if (!(d > 0.0) || !std::isfinite(d)) return false;
+      const double u = std::sqrt(d), inv = 1.0 / u;
+      m[j + j * ld] = u;
+      for (int i = j + 1; i < n; ++i) {
+        double s = m[j + i * ld];
+        for (int k = jb; k < j; ++k) s -= m[k + j * ld] * m[k + i * ld];
+        m[j + i * ld] = s * inv;
+      }
+    }
+  }
+  return true;
+}
+
+// Double tanh(x) = sign(x) em1 / (em1 + 2), em1 = exp(2|x|) - 1 = 2^k (1 + q) - 1, q = exp(r) - 1 by its
+// Taylor series to r^13 (|r| <= ln2/2: truncation < 1e-17), so small |x| keeps its relative accuracy; |x|
+// clamped at 20 (tanh = 1 in double).
+__attribute__((target("avx2,fma"))) inline __m256d tanh4d(__m256d x) {
+  const __m256d sign_mask = _mm256_set1_pd(-0.0);
+  const __m256d sign = _mm256_and_pd(x, sign_mask);
+  const __m256d a = _mm256_min_pd(_mm256_andnot_pd(sign_mask, x), _mm256_set1_pd(20.0));
+  const __m256d y = _mm256_add_pd(a, a);
+  const __m256d k = _mm256_round_pd(_mm256_mul_pd(y, _mm256_set1_pd(1.4426950408889634)),
+                                    _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  __m256d r = _mm256_fnmadd_pd(k, _mm256_set1_pd(6.93147180369123816490e-01), y);
+  r = _mm256_fnmadd_pd(k, _mm256_set1_pd(1.90821492927058770002e-10), r);
+  static constexpr double kInvFact[] = {1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0,
+                                        1.0 / 362880.0,     1.0 / 40320.0,     1.0 / 5040.0,      1.0 / 720.0,
+                                        1.0 / 120.0,        1.0 / 24.0,        1.0 / 6.0,         0.5,
+                                        1.0};
+  __m256d p = _mm256_set1_pd(kInvFact[0]);
+  for (int c = 1; c < 13; ++c) p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(kInvFact[c]));
+  const __m256d q = _mm256_mul_pd(p, r);
+  const __m256i ki = _mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(k));
+  const __m256d two_k = _mm256_castsi256_pd(_mm256_slli_epi64(_mm256_add_epi64(ki, _mm256_set1_epi64x(1023)), 52));
+  const __m256d em1 = _mm256_fmadd_pd(two_k, q, _mm256_sub_pd(two_k, _mm256_set1_pd(1.0)));
+  const __m256d t = _mm256_div_pd(em1, _mm256_add_pd(em1, _mm256_set1_pd(2.0)));
+  return _mm256_or_pd(t, sign);
+}
+
+__attribute__((target("avx2,fma"))) void tanh_avx2_double_impl(const double* in, double* out, int n) {
+  for (int i = 0; i < n; i += 4) _mm256_storeu_pd(out + i, tanh4d(_mm256_loadu_pd(in + i)));
+}
+
+__attribute__((target("avx2,fma"))) double forward_avx2(const TrainNet& net, const double* xt, const double* t,
+                                                         int n, int ld, double* z, double* e) {
+  const int H = net.n_hidden, I = net.n_in, O = net.n_out;
+  const __m256d half = _mm256_set1_pd(0.5);
+  __m256d sse = _mm256_setzero_pd();
+  for (int s = 0; s < n; s += 4) {
+    __m256d y[4];
+    for (int o = 0; o < O; ++o) y[o] = _mm256_set1_pd(net.b2[o]);
+    for (int h = 0; h < H; ++h) {
+      __m256d v = _mm256_set1_pd(net.b1[h]);
+      for (int i = 0; i < I; ++i) v = _mm256_fmadd_pd(_mm256_set1_pd(net.w1[h + H * i]), _mm256_loadu_pd(xt + i * ld + s), v);
+      // logistic(v) = 0.5 + 0.5 tanh(v / 2)
+      const __m256d act = net.logistic ? _mm256_fmadd_pd(half, tanh4d(_mm256_mul_pd(half, v)), half) : tanh4d(v);
+      _mm256_storeu_pd(z + h * ld + s, act);
+      for (int o = 0; o < O; ++o) y[o] = _mm256_fmadd_pd(_mm256_set1_pd(net.w2[o + O * h]), act, y[o]);
+    }
+    // lanes s + l >= n are padding: error 0
+    const __m256d lane = _mm256_add_pd(_mm256_set1_pd(static_cast<double>(s)), _mm256_setr_pd(0, 1, 2, 3));
+    const __m256d valid = _mm256_cmp_pd(lane, _mm256_set1_pd(static_cast<double>(n)), _CMP_LT_OQ);
+    for (int o = 0; o < O; ++o) {
+      const __m256d err = _mm256_and_pd(_mm256_sub_pd(y[o], _mm256_loadu_pd(t + o * ld + s)), valid);
+      _mm256_storeu_pd(e + o * ld + s, err);
+      sse = _mm256_fmadd_pd(err, err, sse);
+    }
+  }
+  alignas(32) double v[4];
+  _mm256_store_pd(v, sse);
+  return (v[0] + v[1]) + (v[2] + v[3]);
+}
 #endif
+
+double forward_portable(const TrainNet& net, const double* xt, const double* t, int n, int ld, double* z, double* e) {
+  const int H = net.n_hidden, I = net.n_in, O = net.n_out;
+  for (int o = 0; o < O; ++o) Eigen::Map<Eigen::ArrayXd>(e + o * ld, n).setConstant(net.b2[o]);
+  for (int h = 0; h < H; ++h) {
+    Eigen::Map<Eigen::ArrayXd> a(z + h * ld, n);
+    a.setConstant(net.b1[h]);
+    for (int i = 0; i < I; ++i) a += net.w1[h + H * i] * Eigen::Map<const Eigen::ArrayXd>(xt + i * ld, n);
+    if (net.logistic) {
+      a = (1.0 + (-a).exp()).inverse();
+    } else {
+      a = 1.0 - 2.0 / ((2.0 * a).exp() + 1.0);  // exact to ~1e-16 absolute
+    }
+    for (int o = 0; o < O; ++o) Eigen::Map<Eigen::ArrayXd>(e + o * ld, n) += net.w2[o + O * h] * a;
+  }
+  double sse = 0.0;
+  for (int o = 0; o < O; ++o) {
+    Eigen::Map<Eigen::ArrayXd> eo(e + o * ld, n);
+    eo -= Eigen::Map<const Eigen::ArrayXd>(t + o * ld, n);
+    sse += eo.square().sum();
+    std::fill(e + o * ld + n, e + o * ld + ld, 0.0);
+  }
+  return sse;
+}
 
 void fused_net_portable(const FusedNet& n, const float* x, float out[2]) {
   alignas(32) float z[512];
@@ -225,6 +383,31 @@ bool cholesky_lower(Eigen::MatrixXd& a) {
   // Eigen's in-place LLT on the lower triangle (no copy, no allocation).
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(a);
   return llt.info() == Eigen::Success;
+}
+
+bool cholesky_upper(Eigen::MatrixXd& a) {
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+  if (use_avx2()) return cholesky_upper_avx2(a);
+#endif
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Upper> llt(a);
+  return llt.info() == Eigen::Success;
+}
+
+double forward(const TrainNet& net, const double* xt, const double* t, int n, int ld, double* z, double* e) {
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+  if (use_avx2() && net.n_out <= 4 && ld % 4 == 0) return forward_avx2(net, xt, t, n, ld, z, e);
+#endif
+  return forward_portable(net, xt, t, n, ld, z, e);
+}
+
+bool tanh_avx2_double(const double* in, double* out, int n) {
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+  if (use_avx2()) {
+    tanh_avx2_double_impl(in, out, n);
+    return true;
+  }
+#endif
+  return false;
 }
 
 }  // namespace fs::learn::simd

@@ -72,22 +72,31 @@ class LmTrainer {
 
  private:
   void setup(const Mlp& net, Eigen::Index n, Eigen::Index nval);
-  double sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t, Eigen::MatrixXd& z,
-             Eigen::MatrixXd& y);
+  static void load(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t, Eigen::MatrixXd& xt, Eigen::MatrixXd& tt);
+  double sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& xt, const Eigen::MatrixXd& tt, Eigen::Index n,
+             Eigen::MatrixXd& z, Eigen::MatrixXd& e);
   void fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x);
-  void normal_equations(const Eigen::VectorXd& w, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t);
+  template <class MatM>
+  void build_m(MatM& m);
+  template <class MatG>
+  void assemble_jtj(const MatG& gm, const Eigen::VectorXd& w);
+  void normal_equations(const Eigen::VectorXd& w);
 
   LmOptions options_;
   int ni_ = 0, nh_ = 0, no_ = 0, np_ = 0;
+  Eigen::Index n_ = -1, nval_ = -1;
   Activation act_ = Activation::kTanh;
-  Eigen::MatrixXd jt_;       // np x (n*no): transposed Jacobian (tests only)
-  Eigen::MatrixXd b_, at_, btb_, bta_, ata_, ww_, se_, ge_;  // structured normal equations
-  Eigen::MatrixXf bf_, btbf_;  // M = [B A] zero-padded in float, and its Gram matrix
-  Eigen::MatrixXd jtj_, a_;  // np x np
-  Eigen::MatrixXd inv_;      // np x np (Bayesian trace)
+  Eigen::MatrixXd jt_;               // np x (n*no): transposed Jacobian (tests only)
+  // Samples are rows (padded with zero rows): inputs, targets, activations, errors y - t.
+  Eigen::MatrixXd xt_, tt_, z_, e_;  // training
+  Eigen::MatrixXd xvt_, tvt_, zv_, ev_;  // validation
+  Eigen::VectorXd d_, u_;            // activation derivatives, gradient terms (one hidden unit)
+  Eigen::MatrixXf mf_, gf_;          // M = [B A] zero-padded in float, and its Gram matrix
+  Eigen::MatrixXd md_, gd_;          // the same in double (small problems, Bayesian)
+  Eigen::MatrixXd ww_;               // W2'W2
+  Eigen::MatrixXd jtj_, a_;          // np x np (upper triangles)
+  Eigen::MatrixXd inv_;              // np x np (Bayesian trace)
   Eigen::VectorXd g_, dw_, w_, wtry_, wbest_;
-  Eigen::MatrixXd z_, y_, e_;        // training buffers
-  Eigen::MatrixXd zv_, yv_;          // validation buffers
 };
 
 }  // namespace fs::learn

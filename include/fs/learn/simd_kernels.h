@@ -27,6 +27,29 @@ void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
 /// not touched.
 bool cholesky_lower(Eigen::MatrixXd& a);
 
+/// The same for the upper triangle: U with U'U = A (read from the upper triangle), lower triangle untouched.
+/// The AVX2 path is a left-looking dot-product (Crout) form whose inner loops run down contiguous columns.
+bool cholesky_upper(Eigen::MatrixXd& a);
+
+/// A one-hidden-layer net in double for the training forward pass (Mlp's parameter layout: w1 hidden x
+/// inputs and w2 outputs x hidden, column-major).
+struct TrainNet {
+  const double* w1;
+  const double* b1;
+  const double* w2;
+  const double* b2;
+  int n_in, n_hidden, n_out;
+  bool logistic;
+};
+/// Forward pass over n samples stored sample-contiguous with leading dimension ld (>= padded(n, 4)):
+/// xt[i * ld + s] inputs, t[o * ld + s] targets; writes the activations z[h * ld + s] and the errors
+/// e[o * ld + s] = y - t (0 for s >= n) and returns the SSE. AVX2 path (n_out <= 4): 4 samples per vector and
+/// a double tanh from exp(2|x|) - 1 (max abs error vs libm ~4e-16, tested); portable: Eigen's exp.
+double forward(const TrainNet& net, const double* xt, const double* t, int n, int ld, double* z, double* e);
+
+/// The AVX2 path's double tanh on n values (n % 4 == 0), for its accuracy test; false without AVX2.
+bool tanh_avx2_double(const double* in, double* out, int n);
+
 /// One fused inference net (float): out[o] += b2[o] + sum_h w2[o * n_pad + h] tanh(b1[h] + sum_i w1t[i * n_pad + h]
 /// x[i]) for o = 0, 1; n_pad % 8 == 0 with zero weights in the padding. AVX2 path: 8 lanes and `tanh8` below.
 struct FusedNet {
