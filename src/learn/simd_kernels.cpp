@@ -164,74 +164,102 @@ __attribute__((target("avx2,fma"))) void tanh_avx2_impl(const float* in, float* 
 }
 
 // Upper Cholesky, left-looking dot-product form: U(j, i) = (A(j, i) - sum_{k<j} U(k, j) U(k, i)) / U(j, j).
-// U's columns are contiguous in k, so the sums over k < jb (jb = start of a block of 4 rows) are tiles of
-// 4 rows j x 3 columns i (12 ymm accumulators, 7 loads per 12 FMAs, 4 k per vector); the few terms with
-// k inside the block are then applied row by row. Fixed order: deterministic.
+// U's columns are contiguous in k, so for a block of 4 rows jb..jb+3 the sums over k < jb are tiles of
+// 4 rows j x 3 columns i (12 ymm accumulators, 7 loads per 12 FMAs, 4 k per vector); the terms with k inside
+// the block are then a 4x4 forward substitution on the column's 4 contiguous entries. Fixed order:
+// deterministic.
+struct DiagBlock {
+  double u01, u02, u03, u12, u13, u23;  // U(jb + r, jb + c)
+  double inv0, inv1, inv2, inv3;        // 1 / U(jb + r, jb + r)
+  void solve(double* x) const {  // x = U_bb'^-1 x for the 4 entries of a column
+    const double x0 = x[0] * inv0;
+    const double x1 = (x[1] - u01 * x0) * inv1;
+    const double x2 = (x[2] - u02 * x0 - u12 * x1) * inv2;
+    const double x3 = (x[3] - u03 * x0 - u13 * x1 - u23 * x2) * inv3;
+    x[0] = x0;
+    x[1] = x1;
+    x[2] = x2;
+    x[3] = x3;
+  }
+};
+
 template <int NC>
-__attribute__((target("avx2,fma"))) inline void chol_tile(double* m, Eigen::Index ld, int jb, int i) {
-  const double* uj = m + jb * ld;  // column jb; columns jb+r at uj + r * ld
-  __m256d acc[NC][4];
-  for (auto& c : acc)
-    for (auto& v : c) v = _mm256_setzero_pd();
-  for (int k = 0; k < jb; k += 4) {
-    const __m256d r0 = _mm256_loadu_pd(uj + k), r1 = _mm256_loadu_pd(uj + ld + k),
-                  r2 = _mm256_loadu_pd(uj + 2 * ld + k), r3 = _mm256_loadu_pd(uj + 3 * ld + k);
+__attribute__((target("avx2,fma"))) inline void chol_tile(double* m, Eigen::Index ld, int jb, int i,
+                                                          const DiagBlock* db) {
+  if (jb > 0) {
+    const double* uj = m + jb * ld;  // column jb; columns jb+r at uj + r * ld
+    __m256d acc[NC][4];
+    for (auto& c : acc)
+      for (auto& v : c) v = _mm256_setzero_pd();
+    for (int k = 0; k < jb; k += 4) {
+      const __m256d r0 = _mm256_loadu_pd(uj + k), r1 = _mm256_loadu_pd(uj + ld + k),
+                    r2 = _mm256_loadu_pd(uj + 2 * ld + k), r3 = _mm256_loadu_pd(uj + 3 * ld + k);
+      for (int c = 0; c < NC; ++c) {
+        const __m256d v = _mm256_loadu_pd(m + (i + c) * ld + k);
+        acc[c][0] = _mm256_fmadd_pd(r0, v, acc[c][0]);
+        acc[c][1] = _mm256_fmadd_pd(r1, v, acc[c][1]);
+        acc[c][2] = _mm256_fmadd_pd(r2, v, acc[c][2]);
+        acc[c][3] = _mm256_fmadd_pd(r3, v, acc[c][3]);
+      }
+    }
     for (int c = 0; c < NC; ++c) {
-      const __m256d v = _mm256_loadu_pd(m + (i + c) * ld + k);
-      acc[c][0] = _mm256_fmadd_pd(r0, v, acc[c][0]);
-      acc[c][1] = _mm256_fmadd_pd(r1, v, acc[c][1]);
-      acc[c][2] = _mm256_fmadd_pd(r2, v, acc[c][2]);
-      acc[c][3] = _mm256_fmadd_pd(r3, v, acc[c][3]);
+      // [sum acc0, sum acc1, sum acc2, sum acc3]
+      const __m256d t0 = _mm256_hadd_pd(acc[c][0], acc[c][1]), t1 = _mm256_hadd_pd(acc[c][2], acc[c][3]);
+      const __m256d sum = _mm256_add_pd(_mm256_permute2f128_pd(t0, t1, 0x20), _mm256_permute2f128_pd(t0, t1, 0x31));
+      double* col = m + (i + c) * ld + jb;
+      if (i + c >= jb + 3) {
+        _mm256_storeu_pd(col, _mm256_sub_pd(_mm256_loadu_pd(col), sum));
+      } else {
+        alignas(32) double sv[4];
+        _mm256_store_pd(sv, sum);
+        for (int r = 0; jb + r <= i + c; ++r) col[r] -= sv[r];
+      }
     }
   }
-  for (int c = 0; c < NC; ++c) {
-    // [sum acc0, sum acc1, sum acc2, sum acc3]
-    const __m256d t0 = _mm256_hadd_pd(acc[c][0], acc[c][1]), t1 = _mm256_hadd_pd(acc[c][2], acc[c][3]);
-    const __m256d sum = _mm256_add_pd(_mm256_permute2f128_pd(t0, t1, 0x20), _mm256_permute2f128_pd(t0, t1, 0x31));
-    double* col = m + (i + c) * ld + jb;
-    if (i + c >= jb + 3) {
-      _mm256_storeu_pd(col, _mm256_sub_pd(_mm256_loadu_pd(col), sum));
-    } else {
-      alignas(32) double sv[4];
-      _mm256_store_pd(sv, sum);
-      for (int r = 0; jb + r <= i + c; ++r) col[r] -= sv[r];
-    }
-  }
+  if (db)
+    for (int c = 0; c < NC; ++c) db->solve(m + (i + c) * ld + jb);
 }
 
 __attribute__((target("avx2,fma"))) bool cholesky_upper_avx2(Eigen::MatrixXd& a) {
   const int n = static_cast<int>(a.rows());
   const Eigen::Index ld = a.rows();
   double* m = a.data();
-  for (int jb = 0; jb < n; jb += 4) {
-    const int nb = std::min(4, n - jb);
-    if (jb > 0) {
-      if (nb == 4) {
-        int i = jb;
-        for (; i + 3 <= n; i += 3) chol_tile<3>(m, ld, jb, i);
-        if (n - i == 2) chol_tile<2>(m, ld, jb, i);
-        if (n - i == 1) chol_tile<1>(m, ld, jb, i);
-      } else {
-        // last partial block (rows jb..n-1): plain dots
-        for (int j = jb; j < n; ++j)
-          for (int i = j; i < n; ++i) {
-            double s = 0.0;
-            for (int k = 0; k < jb; ++k) s += m[k + j * ld] * m[k + i * ld];
-            m[j + i * ld] -= s;
-          }
+  auto at = [&](int r, int c) -> double& { return m[r + c * ld]; };
+  int jb = 0;
+  for (; jb + 4 <= n; jb += 4) {
+    // the diagonal block's columns, then its 4x4 factor
+    chol_tile<3>(m, ld, jb, jb, nullptr);
+    chol_tile<1>(m, ld, jb, jb + 3, nullptr);
+    double inv[4];
+    for (int j = jb; j < jb + 4; ++j) {
+      double d = at(j, j);
+      for (int k = jb; k < j; ++k) d -= at(k, j) * at(k, j);
+      if (!(d > 0.0) || !std::isfinite(d)) return false;
+      at(j, j) = std::sqrt(d);
+      inv[j - jb] = 1.0 / at(j, j);
+      for (int i = j + 1; i < jb + 4; ++i) {
+        double v = at(j, i);
+        for (int k = jb; k < j; ++k) v -= at(k, j) * at(k, i);
+        at(j, i) = v * inv[j - jb];
       }
     }
-    for (int j = jb; j < jb + nb; ++j) {
-      double d = m[j + j * ld];
-      for (int k = jb; k < j; ++k) d -= m[k + j * ld] * m[k + j * ld];
-      if (!(d > 0.0) || !std::isfinite(d)) return false;
-      const double u = std::sqrt(d), inv = 1.0 / u;
-      m[j + j * ld] = u;
-      for (int i = j + 1; i < n; ++i) {
-        double s = m[j + i * ld];
-        for (int k = jb; k < j; ++k) s -= m[k + j * ld] * m[k + i * ld];
-        m[j + i * ld] = s * inv;
-      }
+    const DiagBlock db{at(jb, jb + 1), at(jb, jb + 2), at(jb, jb + 3), at(jb + 1, jb + 2), at(jb + 1, jb + 3),
+                       at(jb + 2, jb + 3), inv[0], inv[1], inv[2], inv[3]};
+    int i = jb + 4;
+    for (; i + 3 <= n; i += 3) chol_tile<3>(m, ld, jb, i, &db);
+    if (n - i == 2) chol_tile<2>(m, ld, jb, i, &db);
+    if (n - i == 1) chol_tile<1>(m, ld, jb, i, &db);
+  }
+  // last partial block (rows jb..n-1, fewer than 4): plain dots
+  for (int j = jb; j < n; ++j) {
+    double d = at(j, j);
+    for (int k = 0; k < j; ++k) d -= at(k, j) * at(k, j);
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    at(j, j) = std::sqrt(d);
+    for (int i = j + 1; i < n; ++i) {
+      double v = at(j, i);
+      for (int k = 0; k < j; ++k) v -= at(k, j) * at(k, i);
+      at(j, i) = v / at(j, j);
     }
   }
   return true;

@@ -52,6 +52,88 @@ TEST_P(BothPaths, CholeskyMatchesEigenAndRejectsIndefinite) {
   }
 }
 
+TEST_P(BothPaths, UpperCholeskyMatchesEigenAndRejectsIndefinite) {
+  std::mt19937 rng(10);
+  std::normal_distribution<double> nd;
+  for (int n : {1, 3, 4, 5, 8, 23, 37, 182}) {
+    Eigen::MatrixXd b(n, n + 3);
+    for (Eigen::Index i = 0; i < b.size(); ++i) b.data()[i] = nd(rng);
+    const Eigen::MatrixXd spd = b * b.transpose() + 1e-3 * Eigen::MatrixXd::Identity(n, n);
+    Eigen::MatrixXd u = spd;
+    u.triangularView<Eigen::StrictlyLower>().setConstant(7.0);  // must stay untouched
+    ASSERT_TRUE(simd::cholesky_upper(u)) << n;
+    const Eigen::MatrixXd up = u.triangularView<Eigen::Upper>();
+    EXPECT_LT((up.transpose() * up - spd).cwiseAbs().maxCoeff(), 1e-10 * spd.cwiseAbs().maxCoeff()) << n;
+    const Eigen::LLT<Eigen::MatrixXd> ref(spd);
+    EXPECT_LT((up - Eigen::MatrixXd(ref.matrixU())).cwiseAbs().maxCoeff(), 1e-8) << n;
+    for (int c = 0; c < n; ++c)
+      for (int r = c + 1; r < n; ++r) ASSERT_EQ(u(r, c), 7.0) << n;
+    for (int k : {0, n / 2, n - 1}) {
+      Eigen::MatrixXd bad = spd;
+      bad(k, k) = -1.0;
+      EXPECT_FALSE(simd::cholesky_upper(bad)) << n << " " << k;
+    }
+  }
+}
+
+// The training forward pass against Mlp::forward_scaled sample by sample (activations, errors, SSE; the
+// padding lanes get error 0), for tanh and logistic units and a sample count that is not a multiple of 4.
+TEST_P(BothPaths, TrainingForwardPassEqualsTheMlp) {
+  for (const Activation act : {Activation::kTanh, Activation::kLogistic}) {
+    const int n = 23, ld = 24, ni = 3, nh = 9, no = 2;
+    Mlp net(ni, nh, no, act);
+    std::mt19937_64 rng(4);
+    net.init_nguyen_widrow(rng);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    std::vector<double> xt(ni * ld, 0.0), t(no * ld, 0.0), z(nh * ld), e(no * ld, 9.0);
+    for (int s = 0; s < n; ++s) {
+      for (int i = 0; i < ni; ++i) xt[i * ld + s] = u(rng);
+      for (int o = 0; o < no; ++o) t[o * ld + s] = u(rng);
+    }
+    const Eigen::VectorXd w = net.params();
+    const simd::TrainNet tn{w.data(), w.data() + nh * ni, w.data() + nh * (ni + 1), w.data() + nh * (ni + 1) + no * nh,
+                            ni, nh, no, act == Activation::kLogistic};
+    const double sse = simd::forward(tn, xt.data(), t.data(), n, ld, z.data(), e.data());
+    double ref_sse = 0.0;
+    for (int s = 0; s < n; ++s) {
+      double x[ni], y[no];
+      for (int i = 0; i < ni; ++i) x[i] = xt[i * ld + s];
+      net.forward_scaled(x, y);
+      for (int o = 0; o < no; ++o) {
+        EXPECT_NEAR(e[o * ld + s], y[o] - t[o * ld + s], 1e-14);
+        ref_sse += (y[o] - t[o * ld + s]) * (y[o] - t[o * ld + s]);
+      }
+      for (int h = 0; h < nh; ++h) {
+        double zz = net.b1()[h];
+        for (int i = 0; i < ni; ++i) zz += net.w1()(h, i) * x[i];
+        EXPECT_NEAR(z[h * ld + s], Mlp::act(act, zz), 1e-15);
+      }
+    }
+    for (int o = 0; o < no; ++o) EXPECT_EQ(e[o * ld + n], 0.0);
+    EXPECT_NEAR(sse, ref_sse, 1e-13 * ref_sse);
+  }
+}
+
+// The AVX2 path's double tanh against libm: absolute error <= 5e-16, relative <= 1e-15 (small |x| too).
+TEST(SimdKernels, Avx2DoubleTanhErrorBound) {
+  std::vector<double> x;
+  for (double v = -25.0; v <= 25.0; v += 1.0 / 8192) x.push_back(v);
+  for (double v = 1e-300; v < 1e-2; v *= 1.37) x.push_back(v);
+  while (x.size() % 4) x.push_back(0.0);
+  std::vector<double> y(x.size());
+  if (!simd::tanh_avx2_double(x.data(), y.data(), static_cast<int>(x.size()))) GTEST_SKIP() << "CPU without AVX2+FMA";
+  double abs_err = 0, rel_err = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double ref = std::tanh(x[i]);
+    const double e = std::abs(y[i] - ref);
+    abs_err = std::max(abs_err, e);
+    if (ref != 0) rel_err = std::max(rel_err, e / std::abs(ref));
+  }
+  std::printf("AVX2 double tanh: max abs error %.3g, max rel error %.3g\n", abs_err, rel_err);
+  EXPECT_LT(abs_err, 5e-16);
+  EXPECT_LT(rel_err, 1e-15);
+}
+
 // Random 2-36-2 nets, as the benchmark: the dispatched inference (AVX2 tanh) and the portable one (Eigen's
 // tanh) give the same targets within 1e-4 m.
 TEST(SimdKernels, InferenceTargetsAgreeAcrossPaths) {
