@@ -26,21 +26,23 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
   auto extra_slot = [&](const std::string& col) {
     return 2 + static_cast<int>(std::find(m.extra_.begin(), m.extra_.end(), col) - m.extra_.begin());
   };
-  for (int u = 1; u <= kNumAgents; ++u) {
+  if (m.extra_.size() > static_cast<size_t>(kMaxInputs))
+    return Error{"more than " + std::to_string(kMaxInputs) + " extra feature columns"};
+  for (const int u : m.order_) {
     const AgentWeights& aw = weights.agents[u - 1];
-    Agent& a = m.agents_[u - 1];
+    std::vector<int> slots;
     for (const auto& s : aw.inputs) {
       if (s.is_agent()) {
-        a.slots.push_back(m.agent_slot(s.agent));
-        a.slots.push_back(m.agent_slot(s.agent) + 1);
+        slots.push_back(m.agent_slot(s.agent));
+        slots.push_back(m.agent_slot(s.agent) + 1);
       } else if (s.feature == "ball") {
-        a.slots.push_back(0);
-        a.slots.push_back(1);
+        slots.push_back(0);
+        slots.push_back(1);
       } else if (weights.feature_width(s.feature) == 2) {
-        a.slots.push_back(extra_slot(s.feature + "_x"));
-        a.slots.push_back(extra_slot(s.feature + "_y"));
+        slots.push_back(extra_slot(s.feature + "_x"));
+        slots.push_back(extra_slot(s.feature + "_y"));
       } else {
-        a.slots.push_back(extra_slot(s.feature));
+        slots.push_back(extra_slot(s.feature));
       }
     }
     const double inv_k = 1.0 / static_cast<double>(aw.nets.size());
@@ -49,36 +51,43 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
         return Error{"agent " + std::to_string(u) + ": net " + std::to_string(mlp.inputs()) + "-" +
                      std::to_string(mlp.hidden()) + "-2 exceeds the inference limits (" + std::to_string(kMaxInputs) +
                      " inputs, " + std::to_string(kMaxHidden) + " hidden)"};
-      Net n;
-      n.n_in = mlp.inputs();
-      n.n_hidden = mlp.hidden();
-      n.n_pad = (n.n_hidden + 7) / 8 * 8;
-      n.w1t.assign(static_cast<size_t>(n.n_in * n.n_pad), 0.0f);
-      n.b1.assign(static_cast<size_t>(n.n_pad), 0.0f);
-      n.w2.assign(static_cast<size_t>(2 * n.n_pad), 0.0f);
+      simd::InferStep st{};
+      st.n_in = mlp.inputs();
+      st.n_pad = (mlp.hidden() + 7) / 8 * 8;
+      st.w_off = static_cast<int>(m.plan_weights_.size());
+      st.in_off = static_cast<int>(m.plan_inputs_.size());
+      st.out_slot = m.agent_slot(u);
+      m.plan_inputs_.insert(m.plan_inputs_.end(), slots.begin(), slots.end());
+      const size_t np = static_cast<size_t>(st.n_pad);
+      m.plan_weights_.resize(m.plan_weights_.size() + (static_cast<size_t>(st.n_in) + 3) * np + 2, 0.0f);
+      float* w1t = m.plan_weights_.data() + st.w_off;
+      float* b1 = w1t + st.n_in * np;
+      float* w2 = b1 + np;
+      float* b2 = w2 + 2 * np;
       const bool logistic = mlp.activation() == Activation::kLogistic;
       const double zscale = logistic ? 0.5 : 1.0;  // logistic(z) = 0.5 + 0.5 tanh(z / 2)
       const auto& is = mlp.input_scaling();
       const auto& os = mlp.output_scaling();
-      for (int h = 0; h < n.n_hidden; ++h) {
+      for (int h = 0; h < mlp.hidden(); ++h) {
         double b = mlp.b1()[h];
-        for (int i = 0; i < n.n_in; ++i) {
-          n.w1t[static_cast<size_t>(i * n.n_pad + h)] = static_cast<float>(zscale * mlp.w1()(h, i) * is.gain[i]);
+        for (int i = 0; i < st.n_in; ++i) {
+          w1t[i * np + h] = static_cast<float>(zscale * mlp.w1()(h, i) * is.gain[i]);
           b += mlp.w1()(h, i) * (-is.min[i] * is.gain[i] - 1.0);
         }
-        n.b1[static_cast<size_t>(h)] = static_cast<float>(zscale * b);
+        b1[h] = static_cast<float>(zscale * b);
       }
       for (int o = 0; o < 2; ++o) {
         double b = mlp.b2()[o];
-        for (int h = 0; h < n.n_hidden; ++h) {
+        for (int h = 0; h < mlp.hidden(); ++h) {
           const double w = logistic ? 0.5 * mlp.w2()(o, h) : mlp.w2()(o, h);
           if (logistic) b += 0.5 * mlp.w2()(o, h);
-          n.w2[static_cast<size_t>(o * n.n_pad + h)] = static_cast<float>(inv_k * w / os.gain[o]);
+          w2[o * np + h] = static_cast<float>(inv_k * w / os.gain[o]);
         }
-        n.b2[o] = static_cast<float>(inv_k * ((b + 1.0) / os.gain[o] + os.min[o]));
+        b2[o] = static_cast<float>(inv_k * ((b + 1.0) / os.gain[o] + os.min[o]));
       }
-      a.nets.push_back(std::move(n));
+      m.plan_.push_back(st);
     }
+    m.steps_through_[u - 1] = static_cast<int>(m.plan_.size());
   }
   return m;
 }
@@ -91,39 +100,18 @@ Result<FormationModel> FormationModel::load(const std::string& path) {
   return m;
 }
 
-void FormationModel::eval_agent(int unum, double* slots) const {
-  const Agent& a = agents_[unum - 1];
-  alignas(32) float x[kMaxInputs];
-  const int n_in = static_cast<int>(a.slots.size());
-  for (int i = 0; i < n_in; ++i) x[i] = static_cast<float>(slots[a.slots[i]]);
-  double out0 = 0.0, out1 = 0.0;
-  for (const Net& n : a.nets) {
-    float out[2] = {0.0f, 0.0f};
-    simd::fused_net({n.w1t.data(), n.b1.data(), n.w2.data(), n.b2, n_in, n.n_pad}, x, out);
-    out0 += static_cast<double>(out[0]);
-    out1 += static_cast<double>(out[1]);
-  }
-  slots[agent_slot(unum)] = out0;
-  slots[agent_slot(unum) + 1] = out1;
-}
-
-int FormationModel::run(const FormationFeatures& f, double* slots, int stop_after) const {
-  slots[0] = f.ball.x;
-  slots[1] = f.ball.y;
-  const size_t n_extra = std::min(f.extra.size(), extra_.size());
-  for (size_t i = 0; i < extra_.size(); ++i) slots[2 + i] = i < n_extra ? f.extra[i] : 0.0;
-  for (int u : order_) {
-    eval_agent(u, slots);
-    if (u == stop_after) return u;
-  }
-  return 0;
+void FormationModel::run(const FormationFeatures& f, float* slots, int n_steps) const {
+  slots[0] = static_cast<float>(f.ball.x);
+  slots[1] = static_cast<float>(f.ball.y);
+  for (size_t i = 0; i < extra_.size(); ++i) slots[2 + i] = static_cast<float>(f.extra[i]);
+  std::fill(slots + agent_slot(1), slots + n_slots(), 0.0f);
+  simd::run_plan(plan_.data(), n_steps, plan_weights_.data(), plan_inputs_.data(), slots);
 }
 
 Targets FormationModel::targets(const FormationFeatures& f) const {
   FS_DEMAND(f.extra.size() >= extra_.size());
-  double slots[2 + kMaxInputs + 2 * kNumAgents];
-  FS_DEMAND(extra_.size() <= static_cast<size_t>(kMaxInputs));
-  run(f, slots, 0);
+  float slots[2 + kMaxInputs + 2 * kNumAgents];
+  run(f, slots, static_cast<int>(plan_.size()));
   Targets t;
   for (int u = 1; u <= kNumAgents; ++u) t[u - 1] = {slots[agent_slot(u)], slots[agent_slot(u) + 1]};
   return t;
@@ -132,8 +120,8 @@ Targets FormationModel::targets(const FormationFeatures& f) const {
 Vector2D FormationModel::target(int unum, const FormationFeatures& f) const {
   FS_DEMAND(unum >= 1 && unum <= kNumAgents);
   FS_DEMAND(f.extra.size() >= extra_.size());
-  double slots[2 + kMaxInputs + 2 * kNumAgents];
-  run(f, slots, unum);
+  float slots[2 + kMaxInputs + 2 * kNumAgents];
+  run(f, slots, steps_through_[unum - 1]);
   return {slots[agent_slot(unum)], slots[agent_slot(unum) + 1]};
 }
 

@@ -146,17 +146,27 @@ __attribute__((target("avx2,fma"))) inline __m256 tanh8(__m256 x) {
   return _mm256_or_ps(t, sign);
 }
 
-__attribute__((target("avx2,fma"))) void fused_net_avx2(const FusedNet& n, const float* x, float out[2]) {
-  __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
-  for (int h = 0; h < n.n_pad; h += 8) {
-    __m256 z = _mm256_loadu_ps(n.b1 + h);
-    for (int i = 0; i < n.n_in; ++i) z = _mm256_fmadd_ps(_mm256_loadu_ps(n.w1t + i * n.n_pad + h), _mm256_set1_ps(x[i]), z);
-    z = tanh8(z);
-    o0 = _mm256_fmadd_ps(_mm256_loadu_ps(n.w2 + h), z, o0);
-    o1 = _mm256_fmadd_ps(_mm256_loadu_ps(n.w2 + n.n_pad + h), z, o1);
+__attribute__((target("avx2,fma"))) void run_plan_avx2(const InferStep* steps, int n_steps, const float* weights,
+                                                         const int* in_slots, float* slots) {
+  for (int k = 0; k < n_steps; ++k) {
+    const InferStep& st = steps[k];
+    const float* w1t = weights + st.w_off;
+    const float* b1 = w1t + st.n_in * st.n_pad;
+    const float* w2 = b1 + st.n_pad;
+    const float* b2 = w2 + 2 * st.n_pad;
+    float x[kMaxInferInputs];
+    for (int i = 0; i < st.n_in; ++i) x[i] = slots[in_slots[st.in_off + i]];
+    __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
+    for (int h = 0; h < st.n_pad; h += 8) {
+      __m256 z = _mm256_loadu_ps(b1 + h);
+      for (int i = 0; i < st.n_in; ++i) z = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * st.n_pad + h), _mm256_broadcast_ss(x + i), z);
+      z = tanh8(z);
+      o0 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + h), z, o0);
+      o1 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + st.n_pad + h), z, o1);
+    }
+    slots[st.out_slot] += hsum(o0) + b2[0];
+    slots[st.out_slot + 1] += hsum(o1) + b2[1];
   }
-  out[0] += hsum(o0) + n.b2[0];
-  out[1] += hsum(o1) + n.b2[1];
 }
 
 __attribute__((target("avx2,fma"))) void tanh_avx2_impl(const float* in, float* out, int n) {
@@ -350,20 +360,27 @@ double forward_portable(const TrainNet& net, const double* xt, const double* t, 
   return sse;
 }
 
-void fused_net_portable(const FusedNet& n, const float* x, float out[2]) {
-  alignas(32) float z[512];
-  const int np = n.n_pad;
-  std::copy(n.b1, n.b1 + np, z);
-  for (int i = 0; i < n.n_in; ++i) {
-    const float xi = x[i];
-    const float* w = n.w1t + i * np;
-    for (int h = 0; h < np; ++h) z[h] += w[h] * xi;
+void run_plan_portable(const InferStep* steps, int n_steps, const float* weights, const int* in_slots, float* slots) {
+  for (int k = 0; k < n_steps; ++k) {
+    const InferStep& st = steps[k];
+    const int np = st.n_pad;
+    const float* w1t = weights + st.w_off;
+    const float* b1 = w1t + st.n_in * np;
+    const float* w2 = b1 + np;
+    const float* b2 = w2 + 2 * np;
+    alignas(32) float z[512];
+    std::copy(b1, b1 + np, z);
+    for (int i = 0; i < st.n_in; ++i) {
+      const float xi = slots[in_slots[st.in_off + i]];
+      const float* w = w1t + i * np;
+      for (int h = 0; h < np; ++h) z[h] += w[h] * xi;
+    }
+    Eigen::Map<Eigen::ArrayXf> zm(z, np);
+    zm = zm.tanh();
+    const Eigen::Map<const Eigen::VectorXf> w0(w2, np), w1(w2 + np, np);
+    slots[st.out_slot] += w0.dot(zm.matrix()) + b2[0];
+    slots[st.out_slot + 1] += w1.dot(zm.matrix()) + b2[1];
   }
-  Eigen::Map<Eigen::ArrayXf> zm(z, np);
-  zm = zm.tanh();
-  const Eigen::Map<const Eigen::VectorXf> w0(n.w2, np), w1(n.w2 + np, np);
-  out[0] += w0.dot(zm.matrix()) + n.b2[0];
-  out[1] += w1.dot(zm.matrix()) + n.b2[1];
 }
 
 }  // namespace
@@ -387,11 +404,11 @@ void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
 
 namespace fs::learn::simd {
 
-void fused_net(const FusedNet& net, const float* x, float out[2]) {
+void run_plan(const InferStep* steps, int n_steps, const float* weights, const int* in_slots, float* slots) {
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  if (use_avx2()) return fused_net_avx2(net, x, out);
+  if (use_avx2()) return run_plan_avx2(steps, n_steps, weights, in_slots, slots);
 #endif
-  fused_net_portable(net, x, out);
+  run_plan_portable(steps, n_steps, weights, in_slots, slots);
 }
 
 bool tanh_avx2(const float* in, float* out, int n) {

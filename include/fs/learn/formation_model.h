@@ -4,8 +4,8 @@
 /// tools. Agents are evaluated in the scheme's learning order, so leaders are computed first and followers
 /// read the leaders' *estimated* positions (paper §4.2). Weights are compiled at load time into one fused
 /// affine-tanh-affine float net per ensemble member (input/output scaling and logistic units folded into the
-/// weights); `targets()` uses fixed-size stack buffers: no allocation, thread-safe, ~2 us for 11 2-36-2
-/// nets (bench/learn). Features: the ball, plus `extra_features()` in order.
+/// weights) and laid out as one flat plan run by a single kernel call; `targets()` uses fixed-size stack
+/// buffers: no allocation, thread-safe (bench/learn times it). Features: the ball, plus `extra_features()` in order.
 ///
 /// FormationSet loads one weight file per context and picks the model by context name.
 
@@ -17,6 +17,7 @@
 #include "fs/common/result.h"
 #include "fs/learn/formation_function.h"
 #include "fs/learn/formation_weights.h"
+#include "fs/learn/simd_kernels.h"
 
 namespace fs::learn {
 
@@ -41,27 +42,20 @@ class FormationModel final : public FormationFunction {
   const FormationWeights& weights() const { return weights_; }
 
  private:
-  struct Net {
-    int n_in = 0, n_hidden = 0, n_pad = 0;  // n_pad: hidden rounded up to a multiple of 4
-    std::vector<float> w1t;                 // n_in x n_pad (input-major), raw-input weights
-    std::vector<float> b1;                  // n_pad
-    std::vector<float> w2;                  // 2 x n_pad (row-major), raw-output weights incl. 1/ensemble
-    float b2[2] = {0, 0};
-  };
-  struct Agent {
-    std::vector<int> slots;  // input value slots, in net input order
-    std::vector<Net> nets;
-  };
   // Slot layout: [0..1] ball, [2..2+n_extra) extra features, then 2 per agent (estimated positions).
   int agent_slot(int unum) const { return 2 + static_cast<int>(extra_.size()) + 2 * (unum - 1); }
-  void eval_agent(int unum, double* slots) const;
-  int run(const FormationFeatures& f, double* slots, int stop_after) const;
+  int n_slots() const { return agent_slot(kNumAgents + 1); }
+  void run(const FormationFeatures& f, float* slots, int n_steps) const;
 
   FormationWeights weights_;
   std::string context_;
   std::vector<int> order_;
   std::vector<std::string> extra_;
-  std::array<Agent, kNumAgents> agents_;
+  // The compiled plan: every net of every agent in learning order (leaders first), weights back to back.
+  std::vector<float> plan_weights_;
+  std::vector<int> plan_inputs_;
+  std::vector<simd::InferStep> plan_;
+  std::array<int, kNumAgents> steps_through_{};  // plan steps up to and including agent u's nets
 };
 
 /// One FormationModel per context, loaded from weight files.

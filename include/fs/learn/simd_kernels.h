@@ -50,17 +50,17 @@ double forward(const TrainNet& net, const double* xt, const double* t, int n, in
 /// The AVX2 path's double tanh on n values (n % 4 == 0), for its accuracy test; false without AVX2.
 bool tanh_avx2_double(const double* in, double* out, int n);
 
-/// One fused inference net (float): out[o] += b2[o] + sum_h w2[o * n_pad + h] tanh(b1[h] + sum_i w1t[i * n_pad + h]
-/// x[i]) for o = 0, 1; n_pad % 8 == 0 with zero weights in the padding. AVX2 path: 8 lanes and `tanh8` below.
-struct FusedNet {
-  const float* w1t;
-  const float* b1;
-  const float* w2;
-  const float* b2;
-  int n_in;
-  int n_pad;
+/// A compiled inference plan: fused affine-tanh-affine float nets with 2 outputs, run in order on a flat
+/// slot array. Net k reads slots[in_slots[in_off + i]] (i < n_in) and adds
+///   b2[o] + sum_h w2[o * n_pad + h] tanh(b1[h] + sum_i w1t[i * n_pad + h] x[i])   (o = 0, 1)
+/// to slots[out_slot + o]; its weights are w1t, b1, w2, b2 back to back at weights + w_off, n_pad % 8 == 0
+/// with zero weights in the padding. One call runs all nets (no per-net dispatch). AVX2 path: 8 lanes and
+/// `tanh8` below; portable: Eigen's tanh.
+struct InferStep {
+  int w_off, n_in, n_pad, in_off, out_slot;
 };
-void fused_net(const FusedNet& net, const float* x, float out[2]);
+inline constexpr int kMaxInferInputs = 64;
+void run_plan(const InferStep* steps, int n_steps, const float* weights, const int* in_slots, float* slots);
 
 /// The AVX2 path's tanh on n floats (n % 8 == 0), for its accuracy test; false (nothing written) without AVX2.
 bool tanh_avx2(const float* in, float* out, int n);
