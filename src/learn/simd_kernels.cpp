@@ -146,26 +146,94 @@ __attribute__((target("avx2,fma"))) inline __m256 tanh8(__m256 x) {
   return _mm256_or_ps(t, sign);
 }
 
+// tanh8 on G vectors at once, each step for all G before the next: G independent dependency chains in
+// program order, so the out-of-order core overlaps them (one chain is ~80 cycles of latency). Same
+// arithmetic as tanh8, lane for lane.
+template <int G>
+__attribute__((target("avx2,fma"))) inline void tanh8x(__m256* x) {
+  const __m256 sign_mask = _mm256_set1_ps(-0.0f);
+  __m256 sign[G], y[G], k[G], r[G], p[G];
+  for (int g = 0; g < G; ++g) {
+    sign[g] = _mm256_and_ps(x[g], sign_mask);
+    const __m256 a = _mm256_min_ps(_mm256_andnot_ps(sign_mask, x[g]), _mm256_set1_ps(9.0f));
+    y[g] = _mm256_add_ps(a, a);
+  }
+  for (int g = 0; g < G; ++g)
+    k[g] = _mm256_round_ps(_mm256_mul_ps(y[g], _mm256_set1_ps(1.44269504088896341f)),
+                           _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  for (int g = 0; g < G; ++g) r[g] = _mm256_fnmadd_ps(k[g], _mm256_set1_ps(0.693145751953125f), y[g]);
+  for (int g = 0; g < G; ++g) r[g] = _mm256_fnmadd_ps(k[g], _mm256_set1_ps(1.42860682030941723e-6f), r[g]);
+  static constexpr float kCoef[] = {1.0f / 720, 1.0f / 120, 1.0f / 24, 1.0f / 6, 0.5f, 1.0f};
+  for (int g = 0; g < G; ++g) p[g] = _mm256_fmadd_ps(_mm256_set1_ps(1.0f / 5040), r[g], _mm256_set1_ps(kCoef[0]));
+  for (int c = 1; c < 6; ++c)
+    for (int g = 0; g < G; ++g) p[g] = _mm256_fmadd_ps(p[g], r[g], _mm256_set1_ps(kCoef[c]));
+  for (int g = 0; g < G; ++g) {
+    const __m256 q = _mm256_mul_ps(p[g], r[g]);
+    const __m256 two_k =
+        _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvtps_epi32(k[g]), _mm256_set1_epi32(127)), 23));
+    y[g] = _mm256_fmadd_ps(two_k, q, _mm256_sub_ps(two_k, _mm256_set1_ps(1.0f)));  // em1
+  }
+  for (int g = 0; g < G; ++g) x[g] = _mm256_or_ps(_mm256_div_ps(y[g], _mm256_add_ps(y[g], _mm256_set1_ps(2.0f))), sign[g]);
+}
+
+// One net of the plan; NI > 0: that many inputs, held in registers (the ball and ball+leader schemes);
+// NI == 0: any count, broadcast from memory.
+template <int NI>
+__attribute__((target("avx2,fma"))) inline void plan_net_avx2(const float* __restrict w1t, int n_in, int n_pad,
+                                                              const float* __restrict x, float out[2]) {
+  const float* b1 = w1t + n_in * n_pad;
+  const float* w2 = b1 + n_pad;
+  const float* b2 = w2 + 2 * n_pad;
+  __m256 xb[NI > 0 ? NI : 1];
+  for (int i = 0; i < NI; ++i) xb[i] = _mm256_set1_ps(x[i]);
+  __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
+  // G groups of 8 hidden units per batch (see tanh8x)
+  auto batch = [&]<int G>(int h) __attribute__((target("avx2,fma"))) {
+    __m256 z[G];
+    for (int g = 0; g < G; ++g) {
+      const int hg = h + 8 * g;
+      z[g] = _mm256_loadu_ps(b1 + hg);
+      if constexpr (NI > 0) {
+        for (int i = 0; i < NI; ++i) z[g] = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * n_pad + hg), xb[i], z[g]);
+      } else {
+        for (int i = 0; i < n_in; ++i)
+          z[g] = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * n_pad + hg), _mm256_broadcast_ss(x + i), z[g]);
+      }
+    }
+    tanh8x<G>(z);
+    for (int g = 0; g < G; ++g) {
+      o0 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + h + 8 * g), z[g], o0);
+      o1 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + n_pad + h + 8 * g), z[g], o1);
+    }
+  };
+  int h = 0;
+  for (; h + 32 <= n_pad; h += 32) batch.template operator()<4>(h);
+  switch ((n_pad - h) / 8) {
+    case 3: batch.template operator()<3>(h); break;
+    case 2: batch.template operator()<2>(h); break;
+    case 1: batch.template operator()<1>(h); break;
+    default: break;
+  }
+  out[0] = hsum(o0) + b2[0];
+  out[1] = hsum(o1) + b2[1];
+}
+
 __attribute__((target("avx2,fma"))) void run_plan_avx2(const InferStep* steps, int n_steps, const float* weights,
                                                          const int* in_slots, float* slots) {
   for (int k = 0; k < n_steps; ++k) {
-    const InferStep& st = steps[k];
-    const float* w1t = weights + st.w_off;
-    const float* b1 = w1t + st.n_in * st.n_pad;
-    const float* w2 = b1 + st.n_pad;
-    const float* b2 = w2 + 2 * st.n_pad;
+    const InferStep st = steps[k];
+    const int* in = in_slots + st.in_off;
     float x[kMaxInferInputs];
-    for (int i = 0; i < st.n_in; ++i) x[i] = slots[in_slots[st.in_off + i]];
-    __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
-    for (int h = 0; h < st.n_pad; h += 8) {
-      __m256 z = _mm256_loadu_ps(b1 + h);
-      for (int i = 0; i < st.n_in; ++i) z = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * st.n_pad + h), _mm256_broadcast_ss(x + i), z);
-      z = tanh8(z);
-      o0 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + h), z, o0);
-      o1 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + st.n_pad + h), z, o1);
+    for (int i = 0; i < st.n_in; ++i) x[i] = slots[in[i]];
+    float out[2];
+    const float* w = weights + st.w_off;
+    switch (st.n_in) {
+      case 2: plan_net_avx2<2>(w, 2, st.n_pad, x, out); break;
+      case 4: plan_net_avx2<4>(w, 4, st.n_pad, x, out); break;
+      default: plan_net_avx2<0>(w, st.n_in, st.n_pad, x, out); break;
     }
-    slots[st.out_slot] += hsum(o0) + b2[0];
-    slots[st.out_slot + 1] += hsum(o1) + b2[1];
+    slots[st.out_slot] += out[0];
+    slots[st.out_slot + 1] += out[1];
   }
 }
 
