@@ -28,6 +28,8 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
   };
   if (m.extra_.size() > static_cast<size_t>(kMaxInputs))
     return Error{"more than " + std::to_string(kMaxInputs) + " extra feature columns"};
+  std::vector<int> chunk_writes;  // output slots written in the current chunk
+  int chunk_units = 0;
   for (const int u : m.order_) {
     const AgentWeights& aw = weights.agents[u - 1];
     std::vector<int> slots;
@@ -57,6 +59,18 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
       st.w_off = static_cast<int>(m.plan_weights_.size());
       st.in_off = static_cast<int>(m.plan_inputs_.size());
       st.out_slot = m.agent_slot(u);
+      // a new chunk when this net reads an estimate computed in the current chunk, or the chunk is full
+      const bool reads_chunk = std::any_of(slots.begin(), slots.end(), [&](int sl) {
+        return std::find(chunk_writes.begin(), chunk_writes.end(), sl) != chunk_writes.end();
+      });
+      st.chunk_start = m.plan_.empty() || reads_chunk || chunk_units + st.n_pad > simd::kChunkUnits;
+      if (st.chunk_start) {
+        chunk_writes.clear();
+        chunk_units = 0;
+      }
+      chunk_writes.push_back(st.out_slot);
+      chunk_writes.push_back(st.out_slot + 1);
+      chunk_units += st.n_pad;
       m.plan_inputs_.insert(m.plan_inputs_.end(), slots.begin(), slots.end());
       const size_t np = static_cast<size_t>(st.n_pad);
       m.plan_weights_.resize(m.plan_weights_.size() + (static_cast<size_t>(st.n_in) + 3) * np + 2, 0.0f);

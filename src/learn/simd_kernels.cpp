@@ -123,32 +123,8 @@ __attribute__((target("avx2,fma"))) bool cholesky_lower_avx2(Eigen::MatrixXd& a)
 
 // tanh(x) = sign(x) em1 / (em1 + 2), em1 = exp(2|x|) - 1 = 2^k (1 + q) - 1 with q = exp(r) - 1 (Taylor to r^7,
 // |r| <= ln2/2) so that small |x| keeps its relative accuracy; |x| clamped at 9 (tanh = 1 in float).
-__attribute__((target("avx2,fma"))) inline __m256 tanh8(__m256 x) {
-  const __m256 sign_mask = _mm256_set1_ps(-0.0f);
-  const __m256 sign = _mm256_and_ps(x, sign_mask);
-  const __m256 a = _mm256_min_ps(_mm256_andnot_ps(sign_mask, x), _mm256_set1_ps(9.0f));
-  const __m256 y = _mm256_add_ps(a, a);
-  const __m256 k = _mm256_round_ps(_mm256_mul_ps(y, _mm256_set1_ps(1.44269504088896341f)),
-                                   _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-  __m256 r = _mm256_fnmadd_ps(k, _mm256_set1_ps(0.693145751953125f), y);
-  r = _mm256_fnmadd_ps(k, _mm256_set1_ps(1.42860682030941723e-6f), r);
-  __m256 p = _mm256_set1_ps(1.0f / 5040);
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f / 720));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f / 120));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f / 24));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f / 6));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.5f));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f));
-  const __m256 q = _mm256_mul_ps(p, r);
-  const __m256 two_k = _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvtps_epi32(k), _mm256_set1_epi32(127)), 23));
-  const __m256 em1 = _mm256_fmadd_ps(two_k, q, _mm256_sub_ps(two_k, _mm256_set1_ps(1.0f)));
-  const __m256 t = _mm256_div_ps(em1, _mm256_add_ps(em1, _mm256_set1_ps(2.0f)));
-  return _mm256_or_ps(t, sign);
-}
-
-// tanh8 on G vectors at once, each step for all G before the next: G independent dependency chains in
-// program order, so the out-of-order core overlaps them (one chain is ~80 cycles of latency). Same
-// arithmetic as tanh8, lane for lane.
+// On G vectors at once, each step for all G before the next: G independent dependency chains in program
+// order, so the out-of-order core overlaps them (one chain is ~80 cycles of latency).
 template <int G>
 __attribute__((target("avx2,fma"))) inline void tanh8x(__m256* x) {
   const __m256 sign_mask = _mm256_set1_ps(-0.0f);
@@ -176,64 +152,80 @@ __attribute__((target("avx2,fma"))) inline void tanh8x(__m256* x) {
   for (int g = 0; g < G; ++g) x[g] = _mm256_or_ps(_mm256_div_ps(y[g], _mm256_add_ps(y[g], _mm256_set1_ps(2.0f))), sign[g]);
 }
 
-// One net of the plan; NI > 0: that many inputs, held in registers (the ball and ball+leader schemes);
-// NI == 0: any count, broadcast from memory.
+__attribute__((target("avx2,fma"))) inline __m256 tanh8(__m256 x) {
+  tanh8x<1>(&x);
+  return x;
+}
+
+// Pre-activations of one net into z (n_pad floats); NI > 0: that many inputs, held in registers (the ball
+// and ball+leader schemes); NI == 0: any count, broadcast from memory.
 template <int NI>
-__attribute__((target("avx2,fma"))) inline void plan_net_avx2(const float* __restrict w1t, int n_in, int n_pad,
-                                                              const float* __restrict x, float out[2]) {
+__attribute__((target("avx2,fma"))) inline void plan_z_avx2(const float* __restrict w1t, int n_in, int n_pad,
+                                                            const float* __restrict x, float* __restrict z) {
   const float* b1 = w1t + n_in * n_pad;
-  const float* w2 = b1 + n_pad;
-  const float* b2 = w2 + 2 * n_pad;
   __m256 xb[NI > 0 ? NI : 1];
   for (int i = 0; i < NI; ++i) xb[i] = _mm256_set1_ps(x[i]);
-  __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
-  // G groups of 8 hidden units per batch (see tanh8x)
-  auto batch = [&]<int G>(int h) __attribute__((target("avx2,fma"))) {
-    __m256 z[G];
-    for (int g = 0; g < G; ++g) {
-      const int hg = h + 8 * g;
-      z[g] = _mm256_loadu_ps(b1 + hg);
-      if constexpr (NI > 0) {
-        for (int i = 0; i < NI; ++i) z[g] = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * n_pad + hg), xb[i], z[g]);
-      } else {
-        for (int i = 0; i < n_in; ++i)
-          z[g] = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * n_pad + hg), _mm256_broadcast_ss(x + i), z[g]);
-      }
+  for (int h = 0; h < n_pad; h += 8) {
+    __m256 v = _mm256_loadu_ps(b1 + h);
+    if constexpr (NI > 0) {
+      for (int i = 0; i < NI; ++i) v = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * n_pad + h), xb[i], v);
+    } else {
+      for (int i = 0; i < n_in; ++i) v = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * n_pad + h), _mm256_broadcast_ss(x + i), v);
     }
-    tanh8x<G>(z);
-    for (int g = 0; g < G; ++g) {
-      o0 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + h + 8 * g), z[g], o0);
-      o1 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + n_pad + h + 8 * g), z[g], o1);
-    }
-  };
-  int h = 0;
-  for (; h + 32 <= n_pad; h += 32) batch.template operator()<4>(h);
-  switch ((n_pad - h) / 8) {
-    case 3: batch.template operator()<3>(h); break;
-    case 2: batch.template operator()<2>(h); break;
-    case 1: batch.template operator()<1>(h); break;
-    default: break;
+    _mm256_store_ps(z + h, v);
   }
-  out[0] = hsum(o0) + b2[0];
-  out[1] = hsum(o1) + b2[1];
 }
 
 __attribute__((target("avx2,fma"))) void run_plan_avx2(const InferStep* steps, int n_steps, const float* weights,
                                                          const int* in_slots, float* slots) {
-  for (int k = 0; k < n_steps; ++k) {
-    const InferStep st = steps[k];
-    const int* in = in_slots + st.in_off;
-    float x[kMaxInferInputs];
-    for (int i = 0; i < st.n_in; ++i) x[i] = slots[in[i]];
-    float out[2];
-    const float* w = weights + st.w_off;
-    switch (st.n_in) {
-      case 2: plan_net_avx2<2>(w, 2, st.n_pad, x, out); break;
-      case 4: plan_net_avx2<4>(w, 4, st.n_pad, x, out); break;
-      default: plan_net_avx2<0>(w, st.n_in, st.n_pad, x, out); break;
+  alignas(32) float z[kChunkUnits];
+  for (int k0 = 0; k0 < n_steps;) {
+    int k1 = k0 + 1;
+    while (k1 < n_steps && !steps[k1].chunk_start) ++k1;
+    // 1. pre-activations of the chunk's nets, back to back
+    int units = 0;
+    for (int k = k0; k < k1; ++k) {
+      const InferStep& st = steps[k];
+      const int* in = in_slots + st.in_off;
+      float x[kMaxInferInputs];
+      for (int i = 0; i < st.n_in; ++i) x[i] = slots[in[i]];
+      const float* w = weights + st.w_off;
+      switch (st.n_in) {
+        case 2: plan_z_avx2<2>(w, 2, st.n_pad, x, z + units); break;
+        case 4: plan_z_avx2<4>(w, 4, st.n_pad, x, z + units); break;
+        default: plan_z_avx2<0>(w, st.n_in, st.n_pad, x, z + units); break;
+      }
+      units += st.n_pad;
     }
-    slots[st.out_slot] += out[0];
-    slots[st.out_slot + 1] += out[1];
+    // 2. all tanh: independent vectors, 4 interleaved (tanh8x)
+    int h = 0;
+    for (; h + 32 <= units; h += 32) {
+      __m256 v[4] = {_mm256_load_ps(z + h), _mm256_load_ps(z + h + 8), _mm256_load_ps(z + h + 16),
+                     _mm256_load_ps(z + h + 24)};
+      tanh8x<4>(v);
+      for (int g = 0; g < 4; ++g) _mm256_store_ps(z + h + 8 * g, v[g]);
+    }
+    for (; h < units; h += 8) {
+      __m256 v[1] = {_mm256_load_ps(z + h)};
+      tanh8x<1>(v);
+      _mm256_store_ps(z + h, v[0]);
+    }
+    // 3. outputs
+    units = 0;
+    for (int k = k0; k < k1; ++k) {
+      const InferStep& st = steps[k];
+      const float* w2 = weights + st.w_off + (st.n_in + 1) * st.n_pad;
+      __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
+      for (int j = 0; j < st.n_pad; j += 8) {
+        const __m256 a = _mm256_load_ps(z + units + j);
+        o0 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + j), a, o0);
+        o1 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + st.n_pad + j), a, o1);
+      }
+      slots[st.out_slot] += hsum(o0) + w2[2 * st.n_pad];
+      slots[st.out_slot + 1] += hsum(o1) + w2[2 * st.n_pad + 1];
+      units += st.n_pad;
+    }
+    k0 = k1;
   }
 }
 

@@ -54,12 +54,16 @@ bool tanh_avx2_double(const double* in, double* out, int n);
 /// slot array. Net k reads slots[in_slots[in_off + i]] (i < n_in) and adds
 ///   b2[o] + sum_h w2[o * n_pad + h] tanh(b1[h] + sum_i w1t[i * n_pad + h] x[i])   (o = 0, 1)
 /// to slots[out_slot + o]; its weights are w1t, b1, w2, b2 back to back at weights + w_off, n_pad % 8 == 0
-/// with zero weights in the padding. One call runs all nets (no per-net dispatch). AVX2 path: 8 lanes and
-/// `tanh8` below; portable: Eigen's tanh.
+/// with zero weights in the padding. One call runs all nets (no per-net dispatch). `chunk_start` marks the
+/// first net of a chunk of consecutive nets that read no slot written inside the chunk and have at most
+/// kChunkUnits padded hidden units together: the AVX2 path computes a chunk's pre-activations first, then
+/// all its tanh as one stream of independent 8-lane vectors, then the outputs. Portable: Eigen's tanh.
 struct InferStep {
   int w_off, n_in, n_pad, in_off, out_slot;
+  bool chunk_start;
 };
 inline constexpr int kMaxInferInputs = 64;
+inline constexpr int kChunkUnits = 2048;
 void run_plan(const InferStep* steps, int n_steps, const float* weights, const int* in_slots, float* slots);
 
 /// The AVX2 path's tanh on n floats (n % 8 == 0), for its accuracy test; false (nothing written) without AVX2.
