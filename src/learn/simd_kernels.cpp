@@ -74,52 +74,6 @@ __attribute__((target("avx2,fma"))) void gram_lower_avx2(const Eigen::MatrixXf& 
   }
 }
 
-// Left-looking (column) Cholesky: column j of L is A(j:, j) - L(j:, :j) L(j, :j)', then scaled. Rows in
-// chunks of 16 (4 ymm accumulators), each k a broadcast of L(j, k) and 4 FMAs. Fixed order: deterministic.
-__attribute__((target("avx2,fma"))) bool cholesky_lower_avx2(Eigen::MatrixXd& a) {
-  const int n = static_cast<int>(a.rows());
-  const Eigen::Index ld = a.rows();
-  double* m = a.data();
-  for (int j = 0; j < n; ++j) {
-    const double* rowj = m + j;  // L(j, k) = rowj[k * ld]
-    int i = j;
-    for (; i + 16 <= n; i += 16) {
-      double* c = m + i + j * ld;
-      __m256d s0 = _mm256_loadu_pd(c), s1 = _mm256_loadu_pd(c + 4), s2 = _mm256_loadu_pd(c + 8),
-              s3 = _mm256_loadu_pd(c + 12);
-      for (int k = 0; k < j; ++k) {
-        const __m256d b = _mm256_broadcast_sd(rowj + k * ld);
-        const double* l = m + i + k * ld;
-        s0 = _mm256_fnmadd_pd(_mm256_loadu_pd(l), b, s0);
-        s1 = _mm256_fnmadd_pd(_mm256_loadu_pd(l + 4), b, s1);
-        s2 = _mm256_fnmadd_pd(_mm256_loadu_pd(l + 8), b, s2);
-        s3 = _mm256_fnmadd_pd(_mm256_loadu_pd(l + 12), b, s3);
-      }
-      _mm256_storeu_pd(c, s0);
-      _mm256_storeu_pd(c + 4, s1);
-      _mm256_storeu_pd(c + 8, s2);
-      _mm256_storeu_pd(c + 12, s3);
-    }
-    for (; i + 4 <= n; i += 4) {
-      double* c = m + i + j * ld;
-      __m256d s0 = _mm256_loadu_pd(c);
-      for (int k = 0; k < j; ++k) s0 = _mm256_fnmadd_pd(_mm256_loadu_pd(m + i + k * ld), _mm256_broadcast_sd(rowj + k * ld), s0);
-      _mm256_storeu_pd(c, s0);
-    }
-    for (; i < n; ++i) {
-      double s = m[i + j * ld];
-      for (int k = 0; k < j; ++k) s -= m[i + k * ld] * rowj[k * ld];
-      m[i + j * ld] = s;
-    }
-    const double d = m[j + j * ld];
-    if (!(d > 0.0) || !std::isfinite(d)) return false;
-    const double r = std::sqrt(d);
-    m[j + j * ld] = r;
-    const double inv = 1.0 / r;
-    for (int q = j + 1; q < n; ++q) m[q + j * ld] *= inv;
-  }
-  return true;
-}
 
 // tanh(x) = sign(x) em1 / (em1 + 2), em1 = exp(2|x|) - 1 = 2^k (1 + q) - 1 with q = exp(r) - 1 (Taylor to r^7,
 // |r| <= ln2/2) so that small |x| keeps its relative accuracy; |x| clamped at 9 (tanh = 1 in float).
@@ -481,14 +435,6 @@ bool tanh_avx2(const float* in, float* out, int n) {
   return false;
 }
 
-bool cholesky_lower(Eigen::MatrixXd& a) {
-#ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  if (use_avx2()) return cholesky_lower_avx2(a);
-#endif
-  // Eigen's in-place LLT on the lower triangle (no copy, no allocation).
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(a);
-  return llt.info() == Eigen::Success;
-}
 
 bool cholesky_upper(Eigen::MatrixXd& a) {
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS

@@ -33,25 +33,6 @@ TEST_P(BothPaths, GramLowerEqualsTheProduct) {
     for (int r = q; r < 36; ++r) EXPECT_NEAR(g(r, q), ref(r, q), 1e-5) << r << "," << q;
 }
 
-TEST_P(BothPaths, CholeskyMatchesEigenAndRejectsIndefinite) {
-  std::mt19937 rng(9);
-  std::normal_distribution<double> nd;
-  for (int n : {1, 7, 23, 182}) {
-    Eigen::MatrixXd b(n, n + 3);
-    for (Eigen::Index i = 0; i < b.size(); ++i) b.data()[i] = nd(rng);
-    const Eigen::MatrixXd spd = b * b.transpose() + 1e-3 * Eigen::MatrixXd::Identity(n, n);
-    Eigen::MatrixXd l = spd;
-    ASSERT_TRUE(simd::cholesky_lower(l)) << n;
-    const Eigen::MatrixXd lo = l.triangularView<Eigen::Lower>();
-    EXPECT_LT((lo * lo.transpose() - spd).cwiseAbs().maxCoeff(), 1e-10 * spd.cwiseAbs().maxCoeff()) << n;
-    const Eigen::LLT<Eigen::MatrixXd> ref(spd);
-    EXPECT_LT((lo - Eigen::MatrixXd(ref.matrixL())).cwiseAbs().maxCoeff(), 1e-8) << n;
-    Eigen::MatrixXd bad = spd;
-    bad(n - 1, n - 1) = -1.0;
-    EXPECT_FALSE(simd::cholesky_lower(bad)) << n;
-  }
-}
-
 TEST_P(BothPaths, UpperCholeskyMatchesEigenAndRejectsIndefinite) {
   std::mt19937 rng(10);
   std::normal_distribution<double> nd;

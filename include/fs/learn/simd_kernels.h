@@ -22,13 +22,10 @@ inline Eigen::Index padded(Eigen::Index n, int pad) { return (n + pad - 1) / pad
 /// above with zeros); G is cols x cols. The upper triangle of G is left unspecified.
 void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
 
-/// Cholesky factorisation in place: the lower triangle of the square `a` becomes L with L L' = A (read from
-/// the lower triangle); false when A is not positive definite (then `a` is garbage). The upper triangle is
-/// not touched.
-bool cholesky_lower(Eigen::MatrixXd& a);
-
-/// The same for the upper triangle: U with U'U = A (read from the upper triangle), lower triangle untouched.
-/// The AVX2 path is a left-looking dot-product (Crout) form whose inner loops run down contiguous columns.
+/// Cholesky factorisation in place: the upper triangle of the square `a` becomes U with U'U = A (read from
+/// the upper triangle); false when A is not positive definite (then `a` is garbage). The lower triangle is not
+/// touched. The AVX2 path is a left-looking dot-product (Crout) form whose inner loops run down contiguous
+/// columns.
 bool cholesky_upper(Eigen::MatrixXd& a);
 
 /// A one-hidden-layer net in double for the training forward pass (Mlp's parameter layout: w1 hidden x
