@@ -74,110 +74,327 @@ __attribute__((target("avx2,fma"))) void gram_lower_avx2(const Eigen::MatrixXf& 
   }
 }
 
-// Left-looking (column) Cholesky: column j of L is A(j:, j) - L(j:, :j) L(j, :j)', then scaled. Rows in
-// chunks of 16 (4 ymm accumulators), each k a broadcast of L(j, k) and 4 FMAs. Fixed order: deterministic.
-__attribute__((target("avx2,fma"))) bool cholesky_lower_avx2(Eigen::MatrixXd& a) {
-  const int n = static_cast<int>(a.rows());
-  const Eigen::Index ld = a.rows();
-  double* m = a.data();
-  for (int j = 0; j < n; ++j) {
-    const double* rowj = m + j;  // L(j, k) = rowj[k * ld]
-    int i = j;
-    for (; i + 16 <= n; i += 16) {
-      double* c = m + i + j * ld;
-      __m256d s0 = _mm256_loadu_pd(c), s1 = _mm256_loadu_pd(c + 4), s2 = _mm256_loadu_pd(c + 8),
-              s3 = _mm256_loadu_pd(c + 12);
-      for (int k = 0; k < j; ++k) {
-        const __m256d b = _mm256_broadcast_sd(rowj + k * ld);
-        const double* l = m + i + k * ld;
-        s0 = _mm256_fnmadd_pd(_mm256_loadu_pd(l), b, s0);
-        s1 = _mm256_fnmadd_pd(_mm256_loadu_pd(l + 4), b, s1);
-        s2 = _mm256_fnmadd_pd(_mm256_loadu_pd(l + 8), b, s2);
-        s3 = _mm256_fnmadd_pd(_mm256_loadu_pd(l + 12), b, s3);
-      }
-      _mm256_storeu_pd(c, s0);
-      _mm256_storeu_pd(c + 4, s1);
-      _mm256_storeu_pd(c + 8, s2);
-      _mm256_storeu_pd(c + 12, s3);
-    }
-    for (; i + 4 <= n; i += 4) {
-      double* c = m + i + j * ld;
-      __m256d s0 = _mm256_loadu_pd(c);
-      for (int k = 0; k < j; ++k) s0 = _mm256_fnmadd_pd(_mm256_loadu_pd(m + i + k * ld), _mm256_broadcast_sd(rowj + k * ld), s0);
-      _mm256_storeu_pd(c, s0);
-    }
-    for (; i < n; ++i) {
-      double s = m[i + j * ld];
-      for (int k = 0; k < j; ++k) s -= m[i + k * ld] * rowj[k * ld];
-      m[i + j * ld] = s;
-    }
-    const double d = m[j + j * ld];
-    if (!(d > 0.0) || !std::isfinite(d)) return false;
-    const double r = std::sqrt(d);
-    m[j + j * ld] = r;
-    const double inv = 1.0 / r;
-    for (int q = j + 1; q < n; ++q) m[q + j * ld] *= inv;
-  }
-  return true;
-}
 
 // tanh(x) = sign(x) em1 / (em1 + 2), em1 = exp(2|x|) - 1 = 2^k (1 + q) - 1 with q = exp(r) - 1 (Taylor to r^7,
 // |r| <= ln2/2) so that small |x| keeps its relative accuracy; |x| clamped at 9 (tanh = 1 in float).
-__attribute__((target("avx2,fma"))) inline __m256 tanh8(__m256 x) {
+// On G vectors at once, each step for all G before the next: G independent dependency chains in program
+// order, so the out-of-order core overlaps them (one chain is ~80 cycles of latency).
+template <int G>
+__attribute__((target("avx2,fma"))) inline void tanh8x(__m256* x) {
   const __m256 sign_mask = _mm256_set1_ps(-0.0f);
-  const __m256 sign = _mm256_and_ps(x, sign_mask);
-  const __m256 a = _mm256_min_ps(_mm256_andnot_ps(sign_mask, x), _mm256_set1_ps(9.0f));
-  const __m256 y = _mm256_add_ps(a, a);
-  const __m256 k = _mm256_round_ps(_mm256_mul_ps(y, _mm256_set1_ps(1.44269504088896341f)),
-                                   _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-  __m256 r = _mm256_fnmadd_ps(k, _mm256_set1_ps(0.693145751953125f), y);
-  r = _mm256_fnmadd_ps(k, _mm256_set1_ps(1.42860682030941723e-6f), r);
-  __m256 p = _mm256_set1_ps(1.0f / 5040);
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f / 720));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f / 120));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f / 24));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f / 6));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.5f));
-  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f));
-  const __m256 q = _mm256_mul_ps(p, r);
-  const __m256 two_k = _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvtps_epi32(k), _mm256_set1_epi32(127)), 23));
-  const __m256 em1 = _mm256_fmadd_ps(two_k, q, _mm256_sub_ps(two_k, _mm256_set1_ps(1.0f)));
-  const __m256 t = _mm256_div_ps(em1, _mm256_add_ps(em1, _mm256_set1_ps(2.0f)));
-  return _mm256_or_ps(t, sign);
+  __m256 sign[G], y[G], k[G], r[G], p[G];
+  for (int g = 0; g < G; ++g) {
+    sign[g] = _mm256_and_ps(x[g], sign_mask);
+    const __m256 a = _mm256_min_ps(_mm256_andnot_ps(sign_mask, x[g]), _mm256_set1_ps(9.0f));
+    y[g] = _mm256_add_ps(a, a);
+  }
+  for (int g = 0; g < G; ++g)
+    k[g] = _mm256_round_ps(_mm256_mul_ps(y[g], _mm256_set1_ps(1.44269504088896341f)),
+                           _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  for (int g = 0; g < G; ++g) r[g] = _mm256_fnmadd_ps(k[g], _mm256_set1_ps(0.693145751953125f), y[g]);
+  for (int g = 0; g < G; ++g) r[g] = _mm256_fnmadd_ps(k[g], _mm256_set1_ps(1.42860682030941723e-6f), r[g]);
+  static constexpr float kCoef[] = {1.0f / 720, 1.0f / 120, 1.0f / 24, 1.0f / 6, 0.5f, 1.0f};
+  for (int g = 0; g < G; ++g) p[g] = _mm256_fmadd_ps(_mm256_set1_ps(1.0f / 5040), r[g], _mm256_set1_ps(kCoef[0]));
+  for (int c = 1; c < 6; ++c)
+    for (int g = 0; g < G; ++g) p[g] = _mm256_fmadd_ps(p[g], r[g], _mm256_set1_ps(kCoef[c]));
+  for (int g = 0; g < G; ++g) {
+    const __m256 q = _mm256_mul_ps(p[g], r[g]);
+    const __m256 two_k =
+        _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvtps_epi32(k[g]), _mm256_set1_epi32(127)), 23));
+    y[g] = _mm256_fmadd_ps(two_k, q, _mm256_sub_ps(two_k, _mm256_set1_ps(1.0f)));  // em1
+  }
+  for (int g = 0; g < G; ++g) x[g] = _mm256_or_ps(_mm256_div_ps(y[g], _mm256_add_ps(y[g], _mm256_set1_ps(2.0f))), sign[g]);
 }
 
-__attribute__((target("avx2,fma"))) void fused_net_avx2(const FusedNet& n, const float* x, float out[2]) {
-  __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
-  for (int h = 0; h < n.n_pad; h += 8) {
-    __m256 z = _mm256_loadu_ps(n.b1 + h);
-    for (int i = 0; i < n.n_in; ++i) z = _mm256_fmadd_ps(_mm256_loadu_ps(n.w1t + i * n.n_pad + h), _mm256_set1_ps(x[i]), z);
-    z = tanh8(z);
-    o0 = _mm256_fmadd_ps(_mm256_loadu_ps(n.w2 + h), z, o0);
-    o1 = _mm256_fmadd_ps(_mm256_loadu_ps(n.w2 + n.n_pad + h), z, o1);
+__attribute__((target("avx2,fma"))) inline __m256 tanh8(__m256 x) {
+  tanh8x<1>(&x);
+  return x;
+}
+
+// Pre-activations of one net into z (n_pad floats); NI > 0: that many inputs, held in registers (the ball
+// and ball+leader schemes); NI == 0: any count, broadcast from memory.
+template <int NI>
+__attribute__((target("avx2,fma"))) inline void plan_z_avx2(const float* __restrict w1t, int n_in, int n_pad,
+                                                            const float* __restrict x, float* __restrict z) {
+  const float* b1 = w1t + n_in * n_pad;
+  __m256 xb[NI > 0 ? NI : 1];
+  for (int i = 0; i < NI; ++i) xb[i] = _mm256_set1_ps(x[i]);
+  for (int h = 0; h < n_pad; h += 8) {
+    __m256 v = _mm256_loadu_ps(b1 + h);
+    if constexpr (NI > 0) {
+      for (int i = 0; i < NI; ++i) v = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * n_pad + h), xb[i], v);
+    } else {
+      for (int i = 0; i < n_in; ++i) v = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * n_pad + h), _mm256_broadcast_ss(x + i), v);
+    }
+    _mm256_store_ps(z + h, v);
   }
-  out[0] += hsum(o0) + n.b2[0];
-  out[1] += hsum(o1) + n.b2[1];
+}
+
+__attribute__((target("avx2,fma"))) void run_plan_avx2(const InferStep* steps, int n_steps, const float* weights,
+                                                         const int* in_slots, float* slots) {
+  alignas(32) float z[kChunkUnits];
+  for (int k0 = 0; k0 < n_steps;) {
+    int k1 = k0 + 1;
+    while (k1 < n_steps && !steps[k1].chunk_start) ++k1;
+    // 1. pre-activations of the chunk's nets, back to back
+    int units = 0;
+    for (int k = k0; k < k1; ++k) {
+      const InferStep& st = steps[k];
+      const int* in = in_slots + st.in_off;
+      float x[kMaxInferInputs];
+      for (int i = 0; i < st.n_in; ++i) x[i] = slots[in[i]];
+      const float* w = weights + st.w_off;
+      switch (st.n_in) {
+        case 2: plan_z_avx2<2>(w, 2, st.n_pad, x, z + units); break;
+        case 4: plan_z_avx2<4>(w, 4, st.n_pad, x, z + units); break;
+        default: plan_z_avx2<0>(w, st.n_in, st.n_pad, x, z + units); break;
+      }
+      units += st.n_pad;
+    }
+    // 2. all tanh: independent vectors, 4 interleaved (tanh8x)
+    int h = 0;
+    for (; h + 32 <= units; h += 32) {
+      __m256 v[4] = {_mm256_load_ps(z + h), _mm256_load_ps(z + h + 8), _mm256_load_ps(z + h + 16),
+                     _mm256_load_ps(z + h + 24)};
+      tanh8x<4>(v);
+      for (int g = 0; g < 4; ++g) _mm256_store_ps(z + h + 8 * g, v[g]);
+    }
+    for (; h < units; h += 8) {
+      __m256 v[1] = {_mm256_load_ps(z + h)};
+      tanh8x<1>(v);
+      _mm256_store_ps(z + h, v[0]);
+    }
+    // 3. outputs
+    units = 0;
+    for (int k = k0; k < k1; ++k) {
+      const InferStep& st = steps[k];
+      const float* w2 = weights + st.w_off + (st.n_in + 1) * st.n_pad;
+      __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
+      for (int j = 0; j < st.n_pad; j += 8) {
+        const __m256 a = _mm256_load_ps(z + units + j);
+        o0 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + j), a, o0);
+        o1 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + st.n_pad + j), a, o1);
+      }
+      slots[st.out_slot] += hsum(o0) + w2[2 * st.n_pad];
+      slots[st.out_slot + 1] += hsum(o1) + w2[2 * st.n_pad + 1];
+      units += st.n_pad;
+    }
+    k0 = k1;
+  }
 }
 
 __attribute__((target("avx2,fma"))) void tanh_avx2_impl(const float* in, float* out, int n) {
   for (int i = 0; i < n; i += 8) _mm256_storeu_ps(out + i, tanh8(_mm256_loadu_ps(in + i)));
 }
+
+// Upper Cholesky, left-looking dot-product form: U(j, i) = (A(j, i) - sum_{k<j} U(k, j) U(k, i)) / U(j, j).
+// U's columns are contiguous in k, so for a block of 4 rows jb..jb+3 the sums over k < jb are tiles of
+// 4 rows j x 3 columns i (12 ymm accumulators, 7 loads per 12 FMAs, 4 k per vector); the terms with k inside
+// the block are then a 4x4 forward substitution on the column's 4 contiguous entries. Fixed order:
+// deterministic.
+struct DiagBlock {
+  double u01, u02, u03, u12, u13, u23;  // U(jb + r, jb + c)
+  double inv0, inv1, inv2, inv3;        // 1 / U(jb + r, jb + r)
+  void solve(double* x) const {  // x = U_bb'^-1 x for the 4 entries of a column
+    const double x0 = x[0] * inv0;
+    const double x1 = (x[1] - u01 * x0) * inv1;
+    const double x2 = (x[2] - u02 * x0 - u12 * x1) * inv2;
+    const double x3 = (x[3] - u03 * x0 - u13 * x1 - u23 * x2) * inv3;
+    x[0] = x0;
+    x[1] = x1;
+    x[2] = x2;
+    x[3] = x3;
+  }
+};
+
+template <int NC>
+__attribute__((target("avx2,fma"))) inline void chol_tile(double* m, Eigen::Index ld, int jb, int i,
+                                                          const DiagBlock* db) {
+  if (jb > 0) {
+    const double* uj = m + jb * ld;  // column jb; columns jb+r at uj + r * ld
+    __m256d acc[NC][4];
+    for (auto& c : acc)
+      for (auto& v : c) v = _mm256_setzero_pd();
+    for (int k = 0; k < jb; k += 4) {
+      const __m256d r0 = _mm256_loadu_pd(uj + k), r1 = _mm256_loadu_pd(uj + ld + k),
+                    r2 = _mm256_loadu_pd(uj + 2 * ld + k), r3 = _mm256_loadu_pd(uj + 3 * ld + k);
+      for (int c = 0; c < NC; ++c) {
+        const __m256d v = _mm256_loadu_pd(m + (i + c) * ld + k);
+        acc[c][0] = _mm256_fmadd_pd(r0, v, acc[c][0]);
+        acc[c][1] = _mm256_fmadd_pd(r1, v, acc[c][1]);
+        acc[c][2] = _mm256_fmadd_pd(r2, v, acc[c][2]);
+        acc[c][3] = _mm256_fmadd_pd(r3, v, acc[c][3]);
+      }
+    }
+    for (int c = 0; c < NC; ++c) {
+      // [sum acc0, sum acc1, sum acc2, sum acc3]
+      const __m256d t0 = _mm256_hadd_pd(acc[c][0], acc[c][1]), t1 = _mm256_hadd_pd(acc[c][2], acc[c][3]);
+      const __m256d sum = _mm256_add_pd(_mm256_permute2f128_pd(t0, t1, 0x20), _mm256_permute2f128_pd(t0, t1, 0x31));
+      double* col = m + (i + c) * ld + jb;
+      if (i + c >= jb + 3) {
+        _mm256_storeu_pd(col, _mm256_sub_pd(_mm256_loadu_pd(col), sum));
+      } else {
+        alignas(32) double sv[4];
+        _mm256_store_pd(sv, sum);
+        for (int r = 0; jb + r <= i + c; ++r) col[r] -= sv[r];
+      }
+    }
+  }
+  if (db)
+    for (int c = 0; c < NC; ++c) db->solve(m + (i + c) * ld + jb);
+}
+
+__attribute__((target("avx2,fma"))) bool cholesky_upper_avx2(Eigen::MatrixXd& a) {
+  const int n = static_cast<int>(a.rows());
+  const Eigen::Index ld = a.rows();
+  double* m = a.data();
+  auto at = [&](int r, int c) -> double& { return m[r + c * ld]; };
+  int jb = 0;
+  for (; jb + 4 <= n; jb += 4) {
+    // the diagonal block's columns, then its 4x4 factor
+    chol_tile<3>(m, ld, jb, jb, nullptr);
+    chol_tile<1>(m, ld, jb, jb + 3, nullptr);
+    double inv[4];
+    for (int j = jb; j < jb + 4; ++j) {
+      double d = at(j, j);
+      for (int k = jb; k < j; ++k) d -= at(k, j) * at(k, j);
+      if (!(d > 0.0) || !std::isfinite(d)) return false;
+      at(j, j) = std::sqrt(d);
+      inv[j - jb] = 1.0 / at(j, j);
+      for (int i = j + 1; i < jb + 4; ++i) {
+        double v = at(j, i);
+        for (int k = jb; k < j; ++k) v -= at(k, j) * at(k, i);
+        at(j, i) = v * inv[j - jb];
+      }
+    }
+    const DiagBlock db{at(jb, jb + 1), at(jb, jb + 2), at(jb, jb + 3), at(jb + 1, jb + 2), at(jb + 1, jb + 3),
+                       at(jb + 2, jb + 3), inv[0], inv[1], inv[2], inv[3]};
+    int i = jb + 4;
+    for (; i + 3 <= n; i += 3) chol_tile<3>(m, ld, jb, i, &db);
+    if (n - i == 2) chol_tile<2>(m, ld, jb, i, &db);
+    if (n - i == 1) chol_tile<1>(m, ld, jb, i, &db);
+  }
+  // last partial block (rows jb..n-1, fewer than 4): plain dots
+  for (int j = jb; j < n; ++j) {
+    double d = at(j, j);
+    for (int k = 0; k < j; ++k) d -= at(k, j) * at(k, j);
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    at(j, j) = std::sqrt(d);
+    for (int i = j + 1; i < n; ++i) {
+      double v = at(j, i);
+      for (int k = 0; k < j; ++k) v -= at(k, j) * at(k, i);
+      at(j, i) = v / at(j, j);
+    }
+  }
+  return true;
+}
+
+// Double tanh(x) = sign(x) em1 / (em1 + 2), em1 = exp(2|x|) - 1 = 2^k (1 + q) - 1, q = exp(r) - 1 by its
+// Taylor series to r^13 (|r| <= ln2/2: truncation < 1e-17), so small |x| keeps its relative accuracy; |x|
+// clamped at 20 (tanh = 1 in double).
+__attribute__((target("avx2,fma"))) inline __m256d tanh4d(__m256d x) {
+  const __m256d sign_mask = _mm256_set1_pd(-0.0);
+  const __m256d sign = _mm256_and_pd(x, sign_mask);
+  const __m256d a = _mm256_min_pd(_mm256_andnot_pd(sign_mask, x), _mm256_set1_pd(20.0));
+  const __m256d y = _mm256_add_pd(a, a);
+  const __m256d k = _mm256_round_pd(_mm256_mul_pd(y, _mm256_set1_pd(1.4426950408889634)),
+                                    _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  __m256d r = _mm256_fnmadd_pd(k, _mm256_set1_pd(6.93147180369123816490e-01), y);
+  r = _mm256_fnmadd_pd(k, _mm256_set1_pd(1.90821492927058770002e-10), r);
+  static constexpr double kInvFact[] = {1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0,
+                                        1.0 / 362880.0,     1.0 / 40320.0,     1.0 / 5040.0,      1.0 / 720.0,
+                                        1.0 / 120.0,        1.0 / 24.0,        1.0 / 6.0,         0.5,
+                                        1.0};
+  __m256d p = _mm256_set1_pd(kInvFact[0]);
+  for (int c = 1; c < 13; ++c) p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(kInvFact[c]));
+  const __m256d q = _mm256_mul_pd(p, r);
+  const __m256i ki = _mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(k));
+  const __m256d two_k = _mm256_castsi256_pd(_mm256_slli_epi64(_mm256_add_epi64(ki, _mm256_set1_epi64x(1023)), 52));
+  const __m256d em1 = _mm256_fmadd_pd(two_k, q, _mm256_sub_pd(two_k, _mm256_set1_pd(1.0)));
+  const __m256d t = _mm256_div_pd(em1, _mm256_add_pd(em1, _mm256_set1_pd(2.0)));
+  return _mm256_or_pd(t, sign);
+}
+
+__attribute__((target("avx2,fma"))) void tanh_avx2_double_impl(const double* in, double* out, int n) {
+  for (int i = 0; i < n; i += 4) _mm256_storeu_pd(out + i, tanh4d(_mm256_loadu_pd(in + i)));
+}
+
+__attribute__((target("avx2,fma"))) double forward_avx2(const TrainNet& net, const double* xt, const double* t,
+                                                         int n, int ld, double* z, double* e) {
+  const int H = net.n_hidden, I = net.n_in, O = net.n_out;
+  const __m256d half = _mm256_set1_pd(0.5);
+  __m256d sse = _mm256_setzero_pd();
+  for (int s = 0; s < n; s += 4) {
+    __m256d y[4];
+    for (int o = 0; o < O; ++o) y[o] = _mm256_set1_pd(net.b2[o]);
+    for (int h = 0; h < H; ++h) {
+      __m256d v = _mm256_set1_pd(net.b1[h]);
+      for (int i = 0; i < I; ++i) v = _mm256_fmadd_pd(_mm256_set1_pd(net.w1[h + H * i]), _mm256_loadu_pd(xt + i * ld + s), v);
+      // logistic(v) = 0.5 + 0.5 tanh(v / 2)
+      const __m256d act = net.logistic ? _mm256_fmadd_pd(half, tanh4d(_mm256_mul_pd(half, v)), half) : tanh4d(v);
+      _mm256_storeu_pd(z + h * ld + s, act);
+      for (int o = 0; o < O; ++o) y[o] = _mm256_fmadd_pd(_mm256_set1_pd(net.w2[o + O * h]), act, y[o]);
+    }
+    // lanes s + l >= n are padding: error 0
+    const __m256d lane = _mm256_add_pd(_mm256_set1_pd(static_cast<double>(s)), _mm256_setr_pd(0, 1, 2, 3));
+    const __m256d valid = _mm256_cmp_pd(lane, _mm256_set1_pd(static_cast<double>(n)), _CMP_LT_OQ);
+    for (int o = 0; o < O; ++o) {
+      const __m256d err = _mm256_and_pd(_mm256_sub_pd(y[o], _mm256_loadu_pd(t + o * ld + s)), valid);
+      _mm256_storeu_pd(e + o * ld + s, err);
+      sse = _mm256_fmadd_pd(err, err, sse);
+    }
+  }
+  alignas(32) double v[4];
+  _mm256_store_pd(v, sse);
+  return (v[0] + v[1]) + (v[2] + v[3]);
+}
 #endif
 
-void fused_net_portable(const FusedNet& n, const float* x, float out[2]) {
-  alignas(32) float z[512];
-  const int np = n.n_pad;
-  std::copy(n.b1, n.b1 + np, z);
-  for (int i = 0; i < n.n_in; ++i) {
-    const float xi = x[i];
-    const float* w = n.w1t + i * np;
-    for (int h = 0; h < np; ++h) z[h] += w[h] * xi;
+double forward_portable(const TrainNet& net, const double* xt, const double* t, int n, int ld, double* z, double* e) {
+  const int H = net.n_hidden, I = net.n_in, O = net.n_out;
+  for (int o = 0; o < O; ++o) Eigen::Map<Eigen::ArrayXd>(e + o * ld, n).setConstant(net.b2[o]);
+  for (int h = 0; h < H; ++h) {
+    Eigen::Map<Eigen::ArrayXd> a(z + h * ld, n);
+    a.setConstant(net.b1[h]);
+    for (int i = 0; i < I; ++i) a += net.w1[h + H * i] * Eigen::Map<const Eigen::ArrayXd>(xt + i * ld, n);
+    if (net.logistic) {
+      a = (1.0 + (-a).exp()).inverse();
+    } else {
+      a = 1.0 - 2.0 / ((2.0 * a).exp() + 1.0);  // exact to ~1e-16 absolute
+    }
+    for (int o = 0; o < O; ++o) Eigen::Map<Eigen::ArrayXd>(e + o * ld, n) += net.w2[o + O * h] * a;
   }
-  Eigen::Map<Eigen::ArrayXf> zm(z, np);
-  zm = zm.tanh();
-  const Eigen::Map<const Eigen::VectorXf> w0(n.w2, np), w1(n.w2 + np, np);
-  out[0] += w0.dot(zm.matrix()) + n.b2[0];
-  out[1] += w1.dot(zm.matrix()) + n.b2[1];
+  double sse = 0.0;
+  for (int o = 0; o < O; ++o) {
+    Eigen::Map<Eigen::ArrayXd> eo(e + o * ld, n);
+    eo -= Eigen::Map<const Eigen::ArrayXd>(t + o * ld, n);
+    sse += eo.square().sum();
+    std::fill(e + o * ld + n, e + o * ld + ld, 0.0);
+  }
+  return sse;
+}
+
+void run_plan_portable(const InferStep* steps, int n_steps, const float* weights, const int* in_slots, float* slots) {
+  for (int k = 0; k < n_steps; ++k) {
+    const InferStep& st = steps[k];
+    const int np = st.n_pad;
+    const float* w1t = weights + st.w_off;
+    const float* b1 = w1t + st.n_in * np;
+    const float* w2 = b1 + np;
+    const float* b2 = w2 + 2 * np;
+    alignas(32) float z[512];
+    std::copy(b1, b1 + np, z);
+    for (int i = 0; i < st.n_in; ++i) {
+      const float xi = slots[in_slots[st.in_off + i]];
+      const float* w = w1t + i * np;
+      for (int h = 0; h < np; ++h) z[h] += w[h] * xi;
+    }
+    Eigen::Map<Eigen::ArrayXf> zm(z, np);
+    zm = zm.tanh();
+    const Eigen::Map<const Eigen::VectorXf> w0(w2, np), w1(w2 + np, np);
+    slots[st.out_slot] += w0.dot(zm.matrix()) + b2[0];
+    slots[st.out_slot + 1] += w1.dot(zm.matrix()) + b2[1];
+  }
 }
 
 }  // namespace
@@ -201,11 +418,11 @@ void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
 
 namespace fs::learn::simd {
 
-void fused_net(const FusedNet& net, const float* x, float out[2]) {
+void run_plan(const InferStep* steps, int n_steps, const float* weights, const int* in_slots, float* slots) {
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  if (use_avx2()) return fused_net_avx2(net, x, out);
+  if (use_avx2()) return run_plan_avx2(steps, n_steps, weights, in_slots, slots);
 #endif
-  fused_net_portable(net, x, out);
+  run_plan_portable(steps, n_steps, weights, in_slots, slots);
 }
 
 bool tanh_avx2(const float* in, float* out, int n) {
@@ -218,13 +435,30 @@ bool tanh_avx2(const float* in, float* out, int n) {
   return false;
 }
 
-bool cholesky_lower(Eigen::MatrixXd& a) {
+
+bool cholesky_upper(Eigen::MatrixXd& a) {
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  if (use_avx2()) return cholesky_lower_avx2(a);
+  if (use_avx2()) return cholesky_upper_avx2(a);
 #endif
-  // Eigen's in-place LLT on the lower triangle (no copy, no allocation).
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(a);
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Upper> llt(a);
   return llt.info() == Eigen::Success;
+}
+
+double forward(const TrainNet& net, const double* xt, const double* t, int n, int ld, double* z, double* e) {
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+  if (use_avx2() && net.n_out <= 4 && ld % 4 == 0) return forward_avx2(net, xt, t, n, ld, z, e);
+#endif
+  return forward_portable(net, xt, t, n, ld, z, e);
+}
+
+bool tanh_avx2_double(const double* in, double* out, int n) {
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+  if (use_avx2()) {
+    tanh_avx2_double_impl(in, out, n);
+    return true;
+  }
+#endif
+  return false;
 }
 
 }  // namespace fs::learn::simd

@@ -22,22 +22,46 @@ inline Eigen::Index padded(Eigen::Index n, int pad) { return (n + pad - 1) / pad
 /// above with zeros); G is cols x cols. The upper triangle of G is left unspecified.
 void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
 
-/// Cholesky factorisation in place: the lower triangle of the square `a` becomes L with L L' = A (read from
-/// the lower triangle); false when A is not positive definite (then `a` is garbage). The upper triangle is
-/// not touched.
-bool cholesky_lower(Eigen::MatrixXd& a);
+/// Cholesky factorisation in place: the upper triangle of the square `a` becomes U with U'U = A (read from
+/// the upper triangle); false when A is not positive definite (then `a` is garbage). The lower triangle is not
+/// touched. The AVX2 path is a left-looking dot-product (Crout) form whose inner loops run down contiguous
+/// columns.
+bool cholesky_upper(Eigen::MatrixXd& a);
 
-/// One fused inference net (float): out[o] += b2[o] + sum_h w2[o * n_pad + h] tanh(b1[h] + sum_i w1t[i * n_pad + h]
-/// x[i]) for o = 0, 1; n_pad % 8 == 0 with zero weights in the padding. AVX2 path: 8 lanes and `tanh8` below.
-struct FusedNet {
-  const float* w1t;
-  const float* b1;
-  const float* w2;
-  const float* b2;
-  int n_in;
-  int n_pad;
+/// A one-hidden-layer net in double for the training forward pass (Mlp's parameter layout: w1 hidden x
+/// inputs and w2 outputs x hidden, column-major).
+struct TrainNet {
+  const double* w1;
+  const double* b1;
+  const double* w2;
+  const double* b2;
+  int n_in, n_hidden, n_out;
+  bool logistic;
 };
-void fused_net(const FusedNet& net, const float* x, float out[2]);
+/// Forward pass over n samples stored sample-contiguous with leading dimension ld (>= padded(n, 4)):
+/// xt[i * ld + s] inputs, t[o * ld + s] targets; writes the activations z[h * ld + s] and the errors
+/// e[o * ld + s] = y - t (0 for s >= n) and returns the SSE. AVX2 path (n_out <= 4): 4 samples per vector and
+/// a double tanh from exp(2|x|) - 1 (max abs error vs libm ~4e-16, tested); portable: Eigen's exp.
+double forward(const TrainNet& net, const double* xt, const double* t, int n, int ld, double* z, double* e);
+
+/// The AVX2 path's double tanh on n values (n % 4 == 0), for its accuracy test; false without AVX2.
+bool tanh_avx2_double(const double* in, double* out, int n);
+
+/// A compiled inference plan: fused affine-tanh-affine float nets with 2 outputs, run in order on a flat
+/// slot array. Net k reads slots[in_slots[in_off + i]] (i < n_in) and adds
+///   b2[o] + sum_h w2[o * n_pad + h] tanh(b1[h] + sum_i w1t[i * n_pad + h] x[i])   (o = 0, 1)
+/// to slots[out_slot + o]; its weights are w1t, b1, w2, b2 back to back at weights + w_off, n_pad % 8 == 0
+/// with zero weights in the padding. One call runs all nets (no per-net dispatch). `chunk_start` marks the
+/// first net of a chunk of consecutive nets that read no slot written inside the chunk and have at most
+/// kChunkUnits padded hidden units together: the AVX2 path computes a chunk's pre-activations first, then
+/// all its tanh as one stream of independent 8-lane vectors, then the outputs. Portable: Eigen's tanh.
+struct InferStep {
+  int w_off, n_in, n_pad, in_off, out_slot;
+  bool chunk_start;
+};
+inline constexpr int kMaxInferInputs = 64;
+inline constexpr int kChunkUnits = 2048;
+void run_plan(const InferStep* steps, int n_steps, const float* weights, const int* in_slots, float* slots);
 
 /// The AVX2 path's tanh on n floats (n % 8 == 0), for its accuracy test; false (nothing written) without AVX2.
 bool tanh_avx2(const float* in, float* out, int n);
