@@ -90,7 +90,8 @@ class TeamAssignment {
   const TeamPlan& plan() const { return plan_; }
   /// The role `unum` plays this cycle in this player's plan (its own unum when assignment is off or it has none).
   int role_of(int unum) const;
-  /// The role this player takes: its plan's role once confirmed (`confirm_cycles`), its unum while chasing.
+  /// The role this player takes: its plan's role once confirmed (`confirm_cycles`); while it chases the ball
+  /// (no role in its plan) the role from before, its unum at first.
   int self_role() const { return self_role_; }
 
  private:
