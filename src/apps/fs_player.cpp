@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::string log_file, trace_file, contexts_file;
   int dump_sbsp = -1;
-  std::string assignment = "on", role_memory = "home", mark_weights_file;
+  std::string assignment = "on", role_memory = "home", mark_weights_file, marking = "weights";
   app.add_option("-h,--host", host, "Server host")->capture_default_str();
   app.add_option("-p,--port", port, "Server player port")->capture_default_str();
   app.add_option("-t,--team", opt.team, "Team name (1-15 chars of [-+_a-zA-Z0-9])")->capture_default_str();
@@ -60,6 +60,12 @@ int main(int argc, char** argv) {
   app.add_option("--mark-weights", mark_weights_file,
                  "Marking weights (fs_assign JSON) for the mark context; default DIR/mark_weights.json of "
                  "--formations if present");
+  app.add_option("--marking", marking,
+                 "Marking in the mark context: weights (max-weight matching with --mark-weights) | hand (the "
+                 "matching with the hand-set weights) | greedy (each marker takes its nearest opponent) | off "
+                 "(formation targets)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"weights", "hand", "greedy", "off"}));
   app.add_option("--seed", seed, "Random seed (used by --dump-sbsp)")->capture_default_str();
   app.add_option("--log", log_file, "Write a log to FILE");
   app.add_option("--trace", trace_file,
@@ -126,7 +132,10 @@ int main(int argc, char** argv) {
   if (mark_weights_file.empty() && !formations_dir.empty() &&
       std::filesystem::exists(std::filesystem::path(formations_dir) / "mark_weights.json"))
     mark_weights_file = (std::filesystem::path(formations_dir) / "mark_weights.json").string();
-  if (!mark_weights_file.empty()) {
+  opt.decision.team.greedy_marking = marking == "greedy";
+  if (marking == "hand" || marking == "greedy") {
+    opt.mark_weights = fs::assign::MarkWeights{};  // greedy ignores the weights; they only switch marking on
+  } else if (marking == "weights" && !mark_weights_file.empty()) {
     auto w = fs::assign::load_mark_weights(mark_weights_file);
     if (w) {
       opt.mark_weights = *w;

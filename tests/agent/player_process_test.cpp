@@ -69,7 +69,7 @@ TEST_F(PlayerProcess, HelpNamesTheRoboCupStyleOptions) {
   std::string out;
   EXPECT_EQ(run_player({"--help"}, &out), 0);
   for (const char* opt : {"-h,--host", "-p,--port", "-t,--team", "-g,--goalie", "--version", "--formations",
-                          "--formation", "--contexts", "--assignment", "--seed", "--log", "--trace",
+                          "--formation", "--contexts", "--assignment", "--marking", "--seed", "--log", "--trace",
                           "--ignore-fullstate", "--server-timeout", "--help"})
     EXPECT_NE(out.find(opt), std::string::npos) << opt << " missing in\n" << out;
 }
@@ -77,7 +77,7 @@ TEST_F(PlayerProcess, HelpNamesTheRoboCupStyleOptions) {
 TEST_F(PlayerProcess, BadOptionsExitWithCodeOne) {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"--no-such-option"}, {"--version", "99"}, {"--formation", "diamond"},
-        {"--assignment", "maybe"}, {"-p", "not-a-port"}}) {
+        {"--assignment", "maybe"}, {"--marking", "zonal"}, {"-p", "not-a-port"}}) {
     std::string out;
     EXPECT_EQ(run_player(args, &out), 1) << args[0] << ": " << out;
     EXPECT_FALSE(out.empty()) << args[0];
