@@ -30,6 +30,17 @@ world::WorldModel world_of(world::SideId side, int unum, rcss::PlayMode mode, Ve
   return wm;
 }
 
+// The next cycle of a world in which nothing moved (commands are not simulated here).
+void next_cycle_same_state(world::WorldModel& wm, rcss::PlayMode mode, Vector2D ball,
+                           const std::vector<world::FullstatePlayer>& players) {
+  wm.update_body({});
+  world::FullstatePercept fs;
+  fs.play_mode = mode;
+  fs.ball_pos = ball;
+  fs.players = players;
+  wm.update_fullstate(fs);
+}
+
 TEST(Decision, KickOffPositionsAreInOurHalfAndOutsideTheCircle) {
   Decision d(std::make_unique<SbspFormation>());
   auto wm = world_of(world::SideId::Left, 5, rcss::PlayMode::BeforeKickOff, {}, {});
@@ -86,12 +97,7 @@ TEST(Decision, SetPlayKickerWaitsThenKicksAndDoesNotTouchAgain) {
       if (first_kick < 0) first_kick = cycle;
     }
     // Next cycle, nothing moved (the kick is not simulated here); the same fullstate again.
-    wm.update_body({});
-    world::FullstatePercept fs;
-    fs.play_mode = rcss::PlayMode::KickIn_Left;
-    fs.ball_pos = ball;
-    fs.players = ps;
-    wm.update_fullstate(fs);
+    next_cycle_same_state(wm, rcss::PlayMode::KickIn_Left, ball, ps);
   }
   EXPECT_EQ(kicks, 2);   // once, then again only after the cooldown (nobody else came to the ball)
   EXPECT_GE(first_kick, 10);
@@ -113,12 +119,7 @@ TEST(Decision, SetPlayKickerScansTheFieldAheadWhileItWaits) {
     if (c.body.kind == BodyCommand::Kind::Turn) turned_upfield = true;
     if (c.turn_neck && *c.turn_neck < -50.0) looked_left = true;
     if (c.turn_neck && *c.turn_neck > 50.0) looked_right = true;
-    wm.update_body({});
-    world::FullstatePercept fs;
-    fs.play_mode = rcss::PlayMode::FreeKick_Left;
-    fs.ball_pos = ball;
-    fs.players = ps;
-    wm.update_fullstate(fs);
+    next_cycle_same_state(wm, rcss::PlayMode::FreeKick_Left, ball, ps);
   }
   EXPECT_TRUE(turned_upfield);
   EXPECT_TRUE(looked_left);
