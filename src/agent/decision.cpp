@@ -1,7 +1,6 @@
 #include "fs/agent/decision.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -134,15 +133,7 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
   double body_after = wm.self().body;
   if (cmds.body.kind == BodyCommand::Kind::Turn)
     body_after += cmds.body.a / (1.0 + wm.self_type().inertia_moment * wm.self().vel.length());
-  if (intent_ == Intent::Wait && wm.kickable() && wm.our_set_play()) {
-    // The kicker waiting with the ball at its feet scans the field ahead instead of staring at the ball, so the
-    // pass it then picks knows the opponents near the lanes (it passed blind into forwards before).
-    const auto& sp = wm.server_param();
-    static constexpr std::array<double, 3> kSweep = {-75.0, 0.0, 75.0};
-    const int phase = ((wm.cycle() - mode_start_cycle_) / 2) % 3;
-    const double moment = std::clamp(kSweep[static_cast<std::size_t>(phase)], sp.minneckang, sp.maxneckang) - wm.self().neck;
-    if (std::abs(moment) >= 1.0) cmds.turn_neck = moment;
-  } else if (wm.ball().pos && wm.ball().pos_count < 30) {
+  if (wm.ball().pos && wm.ball().pos_count < 30) {
     cmds.turn_neck = neck_to_point(wm, *wm.ball().pos, body_after);
   } else if (std::abs(wm.self().neck) > 1.0) {
     cmds.turn_neck = -wm.self().neck;
@@ -234,9 +225,7 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
         return handle_ball(wm, true);
       }
       intent_ = Intent::Wait;
-      // Face upfield while waiting: the scan then covers the half the pass goes to.
-      const double upfield = normalize_deg(0.0 - self.body);
-      return std::abs(upfield) > 20.0 ? turn_to_point(wm, *self.pos + Vector2D{10.0, 0.0}) : BodyCommand::none();
+      return BodyCommand::none();
     }
   }
 

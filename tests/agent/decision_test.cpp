@@ -103,29 +103,6 @@ TEST(Decision, SetPlayKickerWaitsThenKicksAndDoesNotTouchAgain) {
   EXPECT_GE(first_kick, 10);
 }
 
-TEST(Decision, SetPlayKickerScansTheFieldAheadWhileItWaits) {
-  // The goalie's free kick: it faces its own goal line after the catch. Staring at the ball at its feet it would
-  // pass blind into forwards standing near the lanes.
-  const Vector2D ball{-50.0, -5.0};
-  std::vector<world::FullstatePlayer> ps = {player(world::SideId::Left, 1, {-50.4, -5.0}, 180.0)};
-  Decision d(std::make_unique<StaticFormation>());
-  auto wm = world_of(world::SideId::Left, 1, rcss::PlayMode::FreeKick_Left, ball, ps);
-  ASSERT_TRUE(wm.kickable());
-  bool turned_upfield = false, looked_left = false, looked_right = false;
-  for (int cycle = 0; cycle < 10; ++cycle) {
-    const CycleCommands c = d.decide(wm);
-    ASSERT_NE(c.body.kind, BodyCommand::Kind::Kick) << cycle;
-    ASSERT_EQ(d.intent(), Intent::Wait);
-    if (c.body.kind == BodyCommand::Kind::Turn) turned_upfield = true;
-    if (c.turn_neck && *c.turn_neck < -50.0) looked_left = true;
-    if (c.turn_neck && *c.turn_neck > 50.0) looked_right = true;
-    next_cycle_same_state(wm, rcss::PlayMode::FreeKick_Left, ball, ps);
-  }
-  EXPECT_TRUE(turned_upfield);
-  EXPECT_TRUE(looked_left);
-  EXPECT_TRUE(looked_right);
-}
-
 TEST(Decision, NoKickDuringAStoppageBeforeOurFreeKick) {
   // offside_r: the right team offended, our free kick follows after the stoppage; kicking now would fail and
   // start the kicker's cooldown.
