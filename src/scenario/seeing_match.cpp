@@ -25,9 +25,14 @@ Result<std::unique_ptr<agent::Decision>> make_decision(const SeeingTeamConfig& c
   if (!formation) return formation.error();
   agent::ContextSource contexts;
   std::optional<assign::MarkWeights> weights = c.mark_weights;
+  if (!c.contexts_file.empty()) {
+    auto loaded = agent::ContextSource::load(c.contexts_file);
+    if (!loaded) return loaded.error();
+    contexts = std::move(*loaded);
+  }
   if (!c.formations_dir.empty()) {
     const auto dir = std::filesystem::path(c.formations_dir);
-    if (std::filesystem::exists(dir / "contexts.json")) {
+    if (c.contexts_file.empty() && std::filesystem::exists(dir / "contexts.json")) {
       auto loaded = agent::ContextSource::load((dir / "contexts.json").string());
       if (!loaded) return loaded.error();
       contexts = std::move(*loaded);

@@ -71,5 +71,22 @@ TEST(ContextSource, NormalOnlyBaselineNeverLeavesNormal) {
       EXPECT_EQ(s->update(world_with(mode, world::SideId::Left, {x, 10.0})), "normal");
 }
 
+TEST(ContextSource, ShippedContextFilesLoad) {
+  // Every contexts*.json in formations/ (the default, the learned-base baseline, the wider mark context of the
+  // marking comparison) must stay loadable: series and docs refer to them by name.
+  const char* data = std::getenv("FS_TEST_DATA");
+  const std::filesystem::path dir = std::filesystem::path(data ? data : "tests/data") / "../../formations";
+  if (!std::filesystem::exists(dir / "contexts.json")) GTEST_SKIP() << "no " << dir;
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("contexts", 0) != 0 || e.path().extension() != ".json") continue;
+    ++files;
+    auto s = ContextSource::load(e.path().string());
+    EXPECT_TRUE(s.ok()) << name << ": " << s.error().to_string();
+  }
+  EXPECT_GE(files, 3);
+}
+
 }  // namespace
 }  // namespace fs::agent

@@ -1,9 +1,10 @@
-// A regression match with contexts and marking on: the shipped learned formations, formations/contexts.json and
-// formations/mark_weights.json (fs_player's defaults for --formations formations) against fs_scenario's scripted
-// attack (which keeps the ball in our half, so the defense and mark contexts come up), every one of our players
-// perceiving only through the engine's see/sense_body messages. Asserts that both games reach time_over and that
-// the context machine visits several contexts including mark (within a few seeded games). (Against SBSP the mark context is entered for a few
-// cycles per full match at most.)
+// A regression match with contexts and marking on: the shipped learned formations and formations/mark_weights.json
+// with formations/contexts-mark-wide.json (the shipped contexts with a wider mark context, see
+// docs/modules/assign.md) against fs_scenario's scripted attack (which keeps the ball in our half), every one of
+// our players perceiving only through the engine's see/sense_body messages. Asserts that the games reach
+// time_over, that the context machine visits several contexts including mark and that players mark opponents,
+// within a few seeded games. (With the shipped contexts.json the mark context is entered for a few cycles per
+// full match at most, too rarely for a test: whether a 2 x 300-cycle game reaches it moved with every retraining.)
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -21,21 +22,22 @@ std::string formations_dir() {
   return data ? (std::filesystem::path(data) / ".." / ".." / "formations").lexically_normal().string() : "";
 }
 
-TEST(SeeingMatch, LearnedTeamWithContextsEntersTheMarkContext) {
+TEST(SeeingMatch, LearnedTeamWithContextsEntersTheMarkContextAndMarks) {
   const std::string dir = formations_dir();
-  if (dir.empty() || !std::filesystem::exists(std::filesystem::path(dir) / "contexts.json"))
-    GTEST_SKIP() << "formations/contexts.json not found (FS_TEST_DATA unset)";
-  // Short matches (seeds 1, 2, ...) until one reaches the mark context, at most kMaxSeeds: whether one
-  // 2 x 300-cycle game does depends on the seed and on the shipped weights (retraining moves it).
+  const std::filesystem::path contexts = std::filesystem::path(dir) / "contexts-mark-wide.json";
+  if (dir.empty() || !std::filesystem::exists(contexts))
+    GTEST_SKIP() << "formations/contexts-mark-wide.json not found (FS_TEST_DATA unset)";
+  // Short matches (seeds 1, 2, ...) until players have marked, at most kMaxSeeds.
   constexpr std::uint64_t kMaxSeeds = 8;
   long mark_context = 0, marking = 0, mark_cycles = 0;
-  std::size_t contexts = 0;
-  for (std::uint64_t seed = 1; seed <= kMaxSeeds && mark_context == 0; ++seed) {
+  std::size_t contexts_seen = 0;
+  for (std::uint64_t seed = 1; seed <= kMaxSeeds && marking == 0; ++seed) {
     SeeingMatchOptions o;
     o.seed = seed;
     o.half_time_s = 30;
     o.left.formation = "learned";
     o.left.formations_dir = dir;
+    o.left.contexts_file = contexts.string();
     o.right_scripted_attack = true;
     auto r = play_seeing_match(o);
     ASSERT_TRUE(r.ok()) << r.error().message;
@@ -44,16 +46,14 @@ TEST(SeeingMatch, LearnedTeamWithContextsEntersTheMarkContext) {
     for (const auto& [k, v] : r->context_cycles_l) std::printf(" %s %ld", k.c_str(), v);
     std::printf("; player-cycles with a mark %ld\n", r->mark_rows_l);
     EXPECT_TRUE(r->time_over);
-    contexts = std::max(contexts, r->context_cycles_l.size());
+    contexts_seen = std::max(contexts_seen, r->context_cycles_l.size());
     if (r->context_cycles_l.count("mark")) mark_context += r->context_cycles_l.at("mark");
     marking += r->mark_rows_l;
     for (const auto& [k, c] : r->agreement_l) mark_cycles += c.mark_cycles;
   }
-  EXPECT_GT(contexts, 2u) << "the context machine should visit several contexts";
+  EXPECT_GT(contexts_seen, 2u) << "the context machine should visit several contexts";
   EXPECT_GT(mark_context, 0) << "the mark context was never entered in " << kMaxSeeds << " games";
-  // Not asserted: in these games the mark context lasts ~1 cycle per player and nobody gets a mark of its own
-  // (0 player-cycles); that marking happens through the player's code path is asserted on the engine marking
-  // scenarios (engine_marking_test.cpp), where the mark context is forced.
+  EXPECT_GT(marking, 0) << "nobody marked an opponent in " << kMaxSeeds << " games";
   std::printf("mark context %ld player-cycles, marking %ld player-cycles, cycles with some plan marking %ld\n",
               mark_context, marking, mark_cycles);
 }

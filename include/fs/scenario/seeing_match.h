@@ -20,6 +20,7 @@ namespace fs::scenario {
 struct SeeingTeamConfig {
   std::string formation = "static";    ///< fs_player --formation
   std::string formations_dir;          ///< fs_player --formations (contexts.json, mark_weights.json inside)
+  std::string contexts_file;           ///< fs_player --contexts; empty = DIR/contexts.json when present
   std::optional<assign::MarkWeights> mark_weights;  ///< overrides DIR/mark_weights.json
   agent::TeamAssignmentOptions team;   ///< fs_player --assignment, --role-memory, --keep-bonus
 };
