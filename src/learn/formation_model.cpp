@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "fs/learn/simd_kernels.h"
+#include "fs/learn/simd_infer.h"
 
 namespace fs::learn {
 
@@ -28,79 +28,74 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
   };
   if (m.extra_.size() > static_cast<size_t>(kMaxInputs))
     return Error{"more than " + std::to_string(kMaxInputs) + " extra feature columns"};
-  std::vector<int> chunk_writes;  // output slots written in the current chunk
-  int chunk_units = 0;
   for (const int u : m.order_) {
     const AgentWeights& aw = weights.agents[u - 1];
-    std::vector<int> slots;
+    simd::InferNet net{};
+    net.in_off = static_cast<int>(m.plan_inputs_.size());
     for (const auto& s : aw.inputs) {
       if (s.is_agent()) {
-        slots.push_back(m.agent_slot(s.agent));
-        slots.push_back(m.agent_slot(s.agent) + 1);
+        m.plan_inputs_.push_back(m.agent_slot(s.agent));
+        m.plan_inputs_.push_back(m.agent_slot(s.agent) + 1);
       } else if (s.feature == "ball") {
-        slots.push_back(0);
-        slots.push_back(1);
+        m.plan_inputs_.push_back(0);
+        m.plan_inputs_.push_back(1);
       } else if (weights.feature_width(s.feature) == 2) {
-        slots.push_back(extra_slot(s.feature + "_x"));
-        slots.push_back(extra_slot(s.feature + "_y"));
+        m.plan_inputs_.push_back(extra_slot(s.feature + "_x"));
+        m.plan_inputs_.push_back(extra_slot(s.feature + "_y"));
       } else {
-        slots.push_back(extra_slot(s.feature));
+        m.plan_inputs_.push_back(extra_slot(s.feature));
       }
     }
-    const double inv_k = 1.0 / static_cast<double>(aw.nets.size());
+    net.n_in = static_cast<int>(m.plan_inputs_.size()) - net.in_off;
+    net.out_slot = m.agent_slot(u);
+    int units = 0;
     for (const Mlp& mlp : aw.nets) {
+      // (validate() checked that the net's inputs match its sources: mlp.inputs() == net.n_in)
       if (mlp.inputs() > kMaxInputs || mlp.hidden() > kMaxHidden)
         return Error{"agent " + std::to_string(u) + ": net " + std::to_string(mlp.inputs()) + "-" +
                      std::to_string(mlp.hidden()) + "-2 exceeds the inference limits (" + std::to_string(kMaxInputs) +
                      " inputs, " + std::to_string(kMaxHidden) + " hidden)"};
-      simd::InferStep st{};
-      st.n_in = mlp.inputs();
-      st.n_pad = (mlp.hidden() + 7) / 8 * 8;
-      st.w_off = static_cast<int>(m.plan_weights_.size());
-      st.in_off = static_cast<int>(m.plan_inputs_.size());
-      st.out_slot = m.agent_slot(u);
-      // a new chunk when this net reads an estimate computed in the current chunk, or the chunk is full
-      const bool reads_chunk = std::any_of(slots.begin(), slots.end(), [&](int sl) {
-        return std::find(chunk_writes.begin(), chunk_writes.end(), sl) != chunk_writes.end();
-      });
-      st.chunk_start = m.plan_.empty() || reads_chunk || chunk_units + st.n_pad > simd::kChunkUnits;
-      if (st.chunk_start) {
-        chunk_writes.clear();
-        chunk_units = 0;
-      }
-      chunk_writes.push_back(st.out_slot);
-      chunk_writes.push_back(st.out_slot + 1);
-      chunk_units += st.n_pad;
-      m.plan_inputs_.insert(m.plan_inputs_.end(), slots.begin(), slots.end());
-      const size_t np = static_cast<size_t>(st.n_pad);
-      m.plan_weights_.resize(m.plan_weights_.size() + (static_cast<size_t>(st.n_in) + 3) * np + 2, 0.0f);
-      float* w1t = m.plan_weights_.data() + st.w_off;
-      float* b1 = w1t + st.n_in * np;
-      float* w2 = b1 + np;
-      float* b2 = w2 + 2 * np;
+      units += mlp.hidden();
+    }
+    // The ensemble's hidden units back to back (the members share the inputs), blocks of kInferLanes.
+    constexpr int L = simd::kInferLanes;
+    net.n_blocks = (units + L - 1) / L;
+    net.w_off = static_cast<int>(m.plan_weights_.size());
+    const int stride = (net.n_in + 3) * L;
+    m.plan_weights_.resize(m.plan_weights_.size() + static_cast<size_t>(net.n_blocks) * stride, 0.0f);
+    auto w_at = [&](int row, int unit) -> float& {  // row: input i, n_in = b1, n_in + 1 + o = w2_o
+      return m.plan_weights_[net.w_off + (unit / L) * stride + row * L + unit % L];
+    };
+    const double inv_k = 1.0 / static_cast<double>(aw.nets.size());
+    double b2[2] = {0.0, 0.0};
+    int unit0 = 0;
+    for (const Mlp& mlp : aw.nets) {
       const bool logistic = mlp.activation() == Activation::kLogistic;
       const double zscale = logistic ? 0.5 : 1.0;  // logistic(z) = 0.5 + 0.5 tanh(z / 2)
       const auto& is = mlp.input_scaling();
       const auto& os = mlp.output_scaling();
       for (int h = 0; h < mlp.hidden(); ++h) {
         double b = mlp.b1()[h];
-        for (int i = 0; i < st.n_in; ++i) {
-          w1t[i * np + h] = static_cast<float>(zscale * mlp.w1()(h, i) * is.gain[i]);
+        for (int i = 0; i < net.n_in; ++i) {
+          w_at(i, unit0 + h) = static_cast<float>(zscale * mlp.w1()(h, i) * is.gain[i]);
           b += mlp.w1()(h, i) * (-is.min[i] * is.gain[i] - 1.0);
         }
-        b1[h] = static_cast<float>(zscale * b);
+        w_at(net.n_in, unit0 + h) = static_cast<float>(zscale * b);
       }
       for (int o = 0; o < 2; ++o) {
         double b = mlp.b2()[o];
         for (int h = 0; h < mlp.hidden(); ++h) {
           const double w = logistic ? 0.5 * mlp.w2()(o, h) : mlp.w2()(o, h);
           if (logistic) b += 0.5 * mlp.w2()(o, h);
-          w2[o * np + h] = static_cast<float>(inv_k * w / os.gain[o]);
+          w_at(net.n_in + 1 + o, unit0 + h) = static_cast<float>(inv_k * w / os.gain[o]);
         }
-        b2[o] = static_cast<float>(inv_k * ((b + 1.0) / os.gain[o] + os.min[o]));
+        b2[o] += inv_k * ((b + 1.0) / os.gain[o] + os.min[o]);
       }
-      m.plan_.push_back(st);
+      unit0 += mlp.hidden();
     }
+    net.b2[0] = static_cast<float>(b2[0]);
+    net.b2[1] = static_cast<float>(b2[1]);
+    m.plan_.push_back(net);
     m.steps_through_[u - 1] = static_cast<int>(m.plan_.size());
   }
   return m;
@@ -114,12 +109,11 @@ Result<FormationModel> FormationModel::load(const std::string& path) {
   return m;
 }
 
-void FormationModel::run(const FormationFeatures& f, float* slots, int n_steps) const {
+void FormationModel::run(const FormationFeatures& f, float* slots, int n_nets) const {
   slots[0] = static_cast<float>(f.ball.x);
   slots[1] = static_cast<float>(f.ball.y);
   for (size_t i = 0; i < extra_.size(); ++i) slots[2 + i] = static_cast<float>(f.extra[i]);
-  std::fill(slots + agent_slot(1), slots + n_slots(), 0.0f);
-  simd::run_plan(plan_.data(), n_steps, plan_weights_.data(), plan_inputs_.data(), slots);
+  simd::run_plan(plan_.data(), n_nets, plan_weights_.data(), plan_inputs_.data(), slots);
 }
 
 Targets FormationModel::targets(const FormationFeatures& f) const {
@@ -127,7 +121,8 @@ Targets FormationModel::targets(const FormationFeatures& f) const {
   float slots[2 + kMaxInputs + 2 * kNumAgents];
   run(f, slots, static_cast<int>(plan_.size()));
   Targets t;
-  for (int u = 1; u <= kNumAgents; ++u) t[u - 1] = {slots[agent_slot(u)], slots[agent_slot(u) + 1]};
+  const float* est = slots + agent_slot(1);
+  for (int u = 0; u < kNumAgents; ++u) t[u] = {est[2 * u], est[2 * u + 1]};
   return t;
 }
 

@@ -75,118 +75,6 @@ __attribute__((target("avx2,fma"))) void gram_lower_avx2(const Eigen::MatrixXf& 
 }
 
 
-// tanh(x) = sign(x) em1 / (em1 + 2), em1 = exp(2|x|) - 1 = 2^k (1 + q) - 1 with q = exp(r) - 1 (Taylor to r^7,
-// |r| <= ln2/2) so that small |x| keeps its relative accuracy; |x| clamped at 9 (tanh = 1 in float).
-// On G vectors at once, each step for all G before the next: G independent dependency chains in program
-// order, so the out-of-order core overlaps them (one chain is ~80 cycles of latency).
-template <int G>
-__attribute__((target("avx2,fma"))) inline void tanh8x(__m256* x) {
-  const __m256 sign_mask = _mm256_set1_ps(-0.0f);
-  __m256 sign[G], y[G], k[G], r[G], p[G];
-  for (int g = 0; g < G; ++g) {
-    sign[g] = _mm256_and_ps(x[g], sign_mask);
-    const __m256 a = _mm256_min_ps(_mm256_andnot_ps(sign_mask, x[g]), _mm256_set1_ps(9.0f));
-    y[g] = _mm256_add_ps(a, a);
-  }
-  for (int g = 0; g < G; ++g)
-    k[g] = _mm256_round_ps(_mm256_mul_ps(y[g], _mm256_set1_ps(1.44269504088896341f)),
-                           _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-  for (int g = 0; g < G; ++g) r[g] = _mm256_fnmadd_ps(k[g], _mm256_set1_ps(0.693145751953125f), y[g]);
-  for (int g = 0; g < G; ++g) r[g] = _mm256_fnmadd_ps(k[g], _mm256_set1_ps(1.42860682030941723e-6f), r[g]);
-  static constexpr float kCoef[] = {1.0f / 720, 1.0f / 120, 1.0f / 24, 1.0f / 6, 0.5f, 1.0f};
-  for (int g = 0; g < G; ++g) p[g] = _mm256_fmadd_ps(_mm256_set1_ps(1.0f / 5040), r[g], _mm256_set1_ps(kCoef[0]));
-  for (int c = 1; c < 6; ++c)
-    for (int g = 0; g < G; ++g) p[g] = _mm256_fmadd_ps(p[g], r[g], _mm256_set1_ps(kCoef[c]));
-  for (int g = 0; g < G; ++g) {
-    const __m256 q = _mm256_mul_ps(p[g], r[g]);
-    const __m256 two_k =
-        _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvtps_epi32(k[g]), _mm256_set1_epi32(127)), 23));
-    y[g] = _mm256_fmadd_ps(two_k, q, _mm256_sub_ps(two_k, _mm256_set1_ps(1.0f)));  // em1
-  }
-  for (int g = 0; g < G; ++g) x[g] = _mm256_or_ps(_mm256_div_ps(y[g], _mm256_add_ps(y[g], _mm256_set1_ps(2.0f))), sign[g]);
-}
-
-__attribute__((target("avx2,fma"))) inline __m256 tanh8(__m256 x) {
-  tanh8x<1>(&x);
-  return x;
-}
-
-// Pre-activations of one net into z (n_pad floats); NI > 0: that many inputs, held in registers (the ball
-// and ball+leader schemes); NI == 0: any count, broadcast from memory.
-template <int NI>
-__attribute__((target("avx2,fma"))) inline void plan_z_avx2(const float* __restrict w1t, int n_in, int n_pad,
-                                                            const float* __restrict x, float* __restrict z) {
-  const float* b1 = w1t + n_in * n_pad;
-  __m256 xb[NI > 0 ? NI : 1];
-  for (int i = 0; i < NI; ++i) xb[i] = _mm256_set1_ps(x[i]);
-  for (int h = 0; h < n_pad; h += 8) {
-    __m256 v = _mm256_loadu_ps(b1 + h);
-    if constexpr (NI > 0) {
-      for (int i = 0; i < NI; ++i) v = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * n_pad + h), xb[i], v);
-    } else {
-      for (int i = 0; i < n_in; ++i) v = _mm256_fmadd_ps(_mm256_loadu_ps(w1t + i * n_pad + h), _mm256_broadcast_ss(x + i), v);
-    }
-    _mm256_store_ps(z + h, v);
-  }
-}
-
-__attribute__((target("avx2,fma"))) void run_plan_avx2(const InferStep* steps, int n_steps, const float* weights,
-                                                         const int* in_slots, float* slots) {
-  alignas(32) float z[kChunkUnits];
-  for (int k0 = 0; k0 < n_steps;) {
-    int k1 = k0 + 1;
-    while (k1 < n_steps && !steps[k1].chunk_start) ++k1;
-    // 1. pre-activations of the chunk's nets, back to back
-    int units = 0;
-    for (int k = k0; k < k1; ++k) {
-      const InferStep& st = steps[k];
-      const int* in = in_slots + st.in_off;
-      float x[kMaxInferInputs];
-      for (int i = 0; i < st.n_in; ++i) x[i] = slots[in[i]];
-      const float* w = weights + st.w_off;
-      switch (st.n_in) {
-        case 2: plan_z_avx2<2>(w, 2, st.n_pad, x, z + units); break;
-        case 4: plan_z_avx2<4>(w, 4, st.n_pad, x, z + units); break;
-        default: plan_z_avx2<0>(w, st.n_in, st.n_pad, x, z + units); break;
-      }
-      units += st.n_pad;
-    }
-    // 2. all tanh: independent vectors, 4 interleaved (tanh8x)
-    int h = 0;
-    for (; h + 32 <= units; h += 32) {
-      __m256 v[4] = {_mm256_load_ps(z + h), _mm256_load_ps(z + h + 8), _mm256_load_ps(z + h + 16),
-                     _mm256_load_ps(z + h + 24)};
-      tanh8x<4>(v);
-      for (int g = 0; g < 4; ++g) _mm256_store_ps(z + h + 8 * g, v[g]);
-    }
-    for (; h < units; h += 8) {
-      __m256 v[1] = {_mm256_load_ps(z + h)};
-      tanh8x<1>(v);
-      _mm256_store_ps(z + h, v[0]);
-    }
-    // 3. outputs
-    units = 0;
-    for (int k = k0; k < k1; ++k) {
-      const InferStep& st = steps[k];
-      const float* w2 = weights + st.w_off + (st.n_in + 1) * st.n_pad;
-      __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
-      for (int j = 0; j < st.n_pad; j += 8) {
-        const __m256 a = _mm256_load_ps(z + units + j);
-        o0 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + j), a, o0);
-        o1 = _mm256_fmadd_ps(_mm256_loadu_ps(w2 + st.n_pad + j), a, o1);
-      }
-      slots[st.out_slot] += hsum(o0) + w2[2 * st.n_pad];
-      slots[st.out_slot + 1] += hsum(o1) + w2[2 * st.n_pad + 1];
-      units += st.n_pad;
-    }
-    k0 = k1;
-  }
-}
-
-__attribute__((target("avx2,fma"))) void tanh_avx2_impl(const float* in, float* out, int n) {
-  for (int i = 0; i < n; i += 8) _mm256_storeu_ps(out + i, tanh8(_mm256_loadu_ps(in + i)));
-}
-
 // Upper Cholesky, left-looking dot-product form: U(j, i) = (A(j, i) - sum_{k<j} U(k, j) U(k, i)) / U(j, j).
 // U's columns are contiguous in k, so for a block of 4 rows jb..jb+3 the sums over k < jb are tiles of
 // 4 rows j x 3 columns i (12 ymm accumulators, 7 loads per 12 FMAs, 4 k per vector); the terms with k inside
@@ -374,29 +262,6 @@ double forward_portable(const TrainNet& net, const double* xt, const double* t, 
   return sse;
 }
 
-void run_plan_portable(const InferStep* steps, int n_steps, const float* weights, const int* in_slots, float* slots) {
-  for (int k = 0; k < n_steps; ++k) {
-    const InferStep& st = steps[k];
-    const int np = st.n_pad;
-    const float* w1t = weights + st.w_off;
-    const float* b1 = w1t + st.n_in * np;
-    const float* w2 = b1 + np;
-    const float* b2 = w2 + 2 * np;
-    alignas(32) float z[512];
-    std::copy(b1, b1 + np, z);
-    for (int i = 0; i < st.n_in; ++i) {
-      const float xi = slots[in_slots[st.in_off + i]];
-      const float* w = w1t + i * np;
-      for (int h = 0; h < np; ++h) z[h] += w[h] * xi;
-    }
-    Eigen::Map<Eigen::ArrayXf> zm(z, np);
-    zm = zm.tanh();
-    const Eigen::Map<const Eigen::VectorXf> w0(w2, np), w1(w2 + np, np);
-    slots[st.out_slot] += w0.dot(zm.matrix()) + b2[0];
-    slots[st.out_slot + 1] += w1.dot(zm.matrix()) + b2[1];
-  }
-}
-
 }  // namespace
 
 bool use_avx2() { return !g_forced_portable.load(std::memory_order_relaxed) && cpu_avx2(); }
@@ -417,23 +282,6 @@ void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
 }  // namespace fs::learn::simd
 
 namespace fs::learn::simd {
-
-void run_plan(const InferStep* steps, int n_steps, const float* weights, const int* in_slots, float* slots) {
-#ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  if (use_avx2()) return run_plan_avx2(steps, n_steps, weights, in_slots, slots);
-#endif
-  run_plan_portable(steps, n_steps, weights, in_slots, slots);
-}
-
-bool tanh_avx2(const float* in, float* out, int n) {
-#ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  if (use_avx2()) {
-    tanh_avx2_impl(in, out, n);
-    return true;
-  }
-#endif
-  return false;
-}
 
 
 bool cholesky_upper(Eigen::MatrixXd& a) {

@@ -23,28 +23,6 @@ TrainResult train_small(const std::string& scheme, Activation a, int ensemble = 
   return std::move(*r);
 }
 
-// Reference: the double-precision Mlp chain in learning order, leaders' estimates feeding followers.
-Targets reference(const FormationWeights& w, Vector2D ball) {
-  Targets est{};
-  for (int u : w.scheme.order()) {
-    std::vector<double> x;
-    for (const auto& s : w.agents[u - 1].inputs) {
-      const Vector2D v = s.is_agent() ? est[s.agent - 1] : ball;
-      x.push_back(v.x);
-      x.push_back(v.y);
-    }
-    double sx = 0, sy = 0;
-    for (const Mlp& net : w.agents[u - 1].nets) {
-      double y[2];
-      net.predict(x.data(), y);
-      sx += y[0];
-      sy += y[1];
-    }
-    est[u - 1] = {sx / w.agents[u - 1].nets.size(), sy / w.agents[u - 1].nets.size()};
-  }
-  return est;
-}
-
 TEST(FormationModel, MatchesTheDoublePrecisionNetsFollowingTheDag) {
   for (Activation a : {Activation::kTanh, Activation::kLogistic}) {
     const TrainResult r = train_small("modular", a, 2);
@@ -52,7 +30,7 @@ TEST(FormationModel, MatchesTheDoublePrecisionNetsFollowingTheDag) {
     ASSERT_TRUE(m.ok()) << m.error().message;
     EXPECT_TRUE(m->extra_features().empty());
     for (Vector2D ball : {Vector2D{0, 0}, Vector2D{-40, 20}, Vector2D{51, -33}}) {
-      const Targets want = reference(r.weights, ball), got = m->targets({ball});
+      const Targets want = test::reference_targets(r.weights, ball), got = m->targets({ball});
       for (int u = 1; u <= kNumAgents; ++u) {
         EXPECT_NEAR(got[u - 1].x, want[u - 1].x, 2e-3) << "agent " << u;
         EXPECT_NEAR(got[u - 1].y, want[u - 1].y, 2e-3) << "agent " << u;

@@ -9,6 +9,8 @@
 #include <random>
 
 #include "fs/learn/formation_model.h"
+#include "fs/learn/simd_infer.h"
+#include "test_util.h"
 
 namespace fs::learn {
 namespace {
@@ -115,46 +117,77 @@ TEST(SimdKernels, Avx2DoubleTanhErrorBound) {
   EXPECT_LT(rel_err, 1e-15);
 }
 
-// Random 2-36-2 nets, as the benchmark: the dispatched inference (AVX2 tanh) and the portable one (Eigen's
-// tanh) give the same targets within 1e-4 m.
-TEST(SimdKernels, InferenceTargetsAgreeAcrossPaths) {
+// Random nets of the trained shapes: scheme `scheme`, `members` nets per agent with `hidden[m]` units and
+// activation `act`, the benchmark's input/output scaling.
+FormationWeights random_weights(const std::string& scheme, std::vector<int> hidden, Activation act) {
   FormationWeights w;
   w.context = "t";
-  w.scheme = *Scheme::builtin("modular");
+  w.scheme = *Scheme::builtin(scheme);
   std::mt19937_64 rng(1);
   for (int u = 1; u <= kNumAgents; ++u) {
     AgentWeights& a = w.agents[u - 1];
     a.unum = u;
     a.inputs = w.scheme.sources(u);
-    Mlp net(static_cast<int>(2 * a.inputs.size()), 36, 2);
-    net.init_nguyen_widrow(rng);
-    net.input_scaling().min = Eigen::Vector4d(-52.5, -34, -52.5, -34).head(net.inputs());
-    net.input_scaling().gain = Eigen::VectorXd::Constant(net.inputs(), 2.0 / 100.0);
-    net.output_scaling().min = Eigen::Vector2d(-52.5, -34);
-    net.output_scaling().gain = Eigen::Vector2d(2.0 / 105, 2.0 / 68);
-    a.nets.push_back(net);
-  }
-  const auto m = FormationModel::create(w);
-  ASSERT_TRUE(m.ok()) << m.error().message;
-  double worst = 0.0;
-  for (double bx = -52; bx <= 52; bx += 2.6)
-    for (double by = -34; by <= 34; by += 1.7) {
-      simd::force_portable(true);
-      const Targets p = m->targets({Vector2D{bx, by}});
-      simd::force_portable(false);
-      const Targets d = m->targets({Vector2D{bx, by}});
-      for (int i = 0; i < kNumAgents; ++i) worst = std::max(worst, (p[i] - d[i]).length());
+    for (const int h : hidden) {
+      Mlp net(static_cast<int>(2 * a.inputs.size()), h, 2, act);
+      net.init_nguyen_widrow(rng);
+      net.input_scaling().min = Eigen::Vector4d(-52.5, -34, -52.5, -34).head(net.inputs());
+      net.input_scaling().gain = Eigen::VectorXd::Constant(net.inputs(), 2.0 / 100.0);
+      net.output_scaling().min = Eigen::Vector2d(-52.5, -34);
+      net.output_scaling().gain = Eigen::Vector2d(2.0 / 105, 2.0 / 68);
+      a.nets.push_back(net);
     }
-  EXPECT_LT(worst, 1e-4);
-  RecordProperty("max_target_change_m", std::to_string(worst));
-  std::printf("max target change between the kernels: %.3g m (AVX2 %s)\n", worst, simd::use_avx2() ? "on" : "off");
+  }
+  return w;
 }
 
-// The AVX2 tanh against libm's double tanh on a dense grid: absolute error <= 1.5e-7, relative <= 4e-7.
+// The float inference on both paths (AVX2 rational tanh, portable Eigen tanh) against the double-precision
+// nets, over the pitch: the 11 targets within 1e-4 m. The benchmark's 2-36-2 ball nets and 2-/4-36-2 modular
+// nets, and ensembles of 2 members of different sizes (36 + 7 units: blocks shared across members) with
+// logistic units.
+TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnBothPaths) {
+  struct Case {
+    const char* scheme;
+    std::vector<int> hidden;
+    Activation act;
+  };
+  for (const Case& c : {Case{"ball", {36}, Activation::kTanh}, Case{"modular", {36}, Activation::kTanh},
+                        Case{"modular", {36, 7}, Activation::kLogistic}}) {
+    const FormationWeights w = random_weights(c.scheme, c.hidden, c.act);
+    const auto m = FormationModel::create(w);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    double worst[2] = {0.0, 0.0};
+    for (double bx = -52; bx <= 52; bx += 2.6)
+      for (double by = -34; by <= 34; by += 1.7) {
+        const Targets want = test::reference_targets(w, {bx, by});
+        for (const bool portable : {false, true}) {
+          simd::force_portable(portable);
+          const Targets got = m->targets({Vector2D{bx, by}});
+          for (int i = 0; i < kNumAgents; ++i) {
+            worst[portable] = std::max(worst[portable], (got[i] - want[i]).length());
+            ASSERT_EQ(m->target(i + 1, {Vector2D{bx, by}}), got[i]) << "agent " << i + 1;
+          }
+        }
+        simd::force_portable(false);
+      }
+    EXPECT_LT(worst[0], 1e-4) << c.scheme;
+    EXPECT_LT(worst[1], 1e-4) << c.scheme;
+    std::printf("%s %zu member(s): max target error vs double %.3g m (dispatched, AVX2 %s), %.3g m (portable)\n",
+                c.scheme, c.hidden.size(), worst[0], simd::use_avx2() ? "on" : "off", worst[1]);
+  }
+}
+
+// The AVX2 (rational) tanh against libm's double tanh on a dense grid: absolute error <= 3e-7 (~4 ulp of 1; the
+// exp-based form before was 9e-8, the targets' error is dominated by the float pre-activations either way),
+// relative <= 4e-7; odd (the sign of -0 and of tiny values kept).
 TEST(SimdKernels, Avx2TanhErrorBound) {
   std::vector<float> x;
   for (double v = -12.0; v <= 12.0; v += 1.0 / 4096) x.push_back(static_cast<float>(v));
-  for (float v = 1e-30f; v < 1e-2f; v *= 1.5f) x.push_back(v);
+  for (float v = 1e-30f; v < 1e-2f; v *= 1.5f) {
+    x.push_back(v);
+    x.push_back(-v);
+  }
+  x.push_back(-0.0f);
   while (x.size() % 8) x.push_back(0.0f);
   std::vector<float> y(x.size());
   if (!simd::tanh_avx2(x.data(), y.data(), static_cast<int>(x.size()))) GTEST_SKIP() << "CPU without AVX2+FMA";
@@ -167,7 +200,7 @@ TEST(SimdKernels, Avx2TanhErrorBound) {
     EXPECT_EQ(std::signbit(y[i]), std::signbit(x[i])) << x[i];
   }
   std::printf("AVX2 tanh: max abs error %.3g, max rel error %.3g\n", abs_err, rel_err);
-  EXPECT_LT(abs_err, 1.5e-7);
+  EXPECT_LT(abs_err, 3e-7);
   EXPECT_LT(rel_err, 4e-7);
 }
 

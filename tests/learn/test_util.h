@@ -6,6 +6,8 @@
 #include <random>
 #include <string>
 
+#include "fs/learn/formation_function.h"
+#include "fs/learn/formation_weights.h"
 #include "fs/learn/snapshot_table.h"
 
 namespace fs::learn::test {
@@ -46,6 +48,29 @@ inline SnapshotTable synthetic_table(int n, unsigned seed = 7) {
     t.add_row(row);
   }
   return t;
+}
+
+/// The double-precision Mlp chain in learning order, leaders' estimates feeding followers, ensemble means:
+/// the reference of FormationModel's float inference.
+inline Targets reference_targets(const FormationWeights& w, Vector2D ball) {
+  Targets est{};
+  for (int u : w.scheme.order()) {
+    std::vector<double> x;
+    for (const auto& s : w.agents[u - 1].inputs) {
+      const Vector2D v = s.is_agent() ? est[s.agent - 1] : ball;
+      x.push_back(v.x);
+      x.push_back(v.y);
+    }
+    double sx = 0, sy = 0;
+    for (const Mlp& net : w.agents[u - 1].nets) {
+      double y[2];
+      net.predict(x.data(), y);
+      sx += y[0];
+      sy += y[1];
+    }
+    est[u - 1] = {sx / w.agents[u - 1].nets.size(), sy / w.agents[u - 1].nets.size()};
+  }
+  return est;
 }
 
 }  // namespace fs::learn::test

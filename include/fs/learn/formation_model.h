@@ -3,8 +3,9 @@
 /// FormationModel: fast inference of one context's trained formation (FormationWeights) for fs_player and the
 /// tools. Agents are evaluated in the scheme's learning order, so leaders are computed first and followers
 /// read the leaders' *estimated* positions (paper §4.2). Weights are compiled at load time into one fused
-/// affine-tanh-affine float net per ensemble member (input/output scaling and logistic units folded into the
-/// weights) and laid out as one flat plan run by a single kernel call; `targets()` uses fixed-size stack
+/// affine-tanh-affine float net per agent (its ensemble members' hidden units side by side; input/output
+/// scaling, logistic units and the ensemble mean folded into the weights) and laid out as one flat plan run by
+/// a single kernel call (simd_infer.h); `targets()` uses fixed-size stack
 /// buffers: no allocation, thread-safe (bench/learn times it). Features: the ball, plus `extra_features()` in order.
 ///
 /// FormationSet loads one weight file per context and picks the model by context name.
@@ -17,7 +18,7 @@
 #include "fs/common/result.h"
 #include "fs/learn/formation_function.h"
 #include "fs/learn/formation_weights.h"
-#include "fs/learn/simd_kernels.h"
+#include "fs/learn/simd_infer.h"
 
 namespace fs::learn {
 
@@ -45,17 +46,18 @@ class FormationModel final : public FormationFunction {
   // Slot layout: [0..1] ball, [2..2+n_extra) extra features, then 2 per agent (estimated positions).
   int agent_slot(int unum) const { return 2 + static_cast<int>(extra_.size()) + 2 * (unum - 1); }
   int n_slots() const { return agent_slot(kNumAgents + 1); }
-  void run(const FormationFeatures& f, float* slots, int n_steps) const;
+  void run(const FormationFeatures& f, float* slots, int n_nets) const;
 
   FormationWeights weights_;
   std::string context_;
   std::vector<int> order_;
   std::vector<std::string> extra_;
-  // The compiled plan: every net of every agent in learning order (leaders first), weights back to back.
+  // The compiled plan: one step per agent (its ensemble's units back to back) in learning order, leaders
+  // first; weights back to back.
   std::vector<float> plan_weights_;
   std::vector<int> plan_inputs_;
-  std::vector<simd::InferStep> plan_;
-  std::array<int, kNumAgents> steps_through_{};  // plan steps up to and including agent u's nets
+  std::vector<simd::InferNet> plan_;
+  std::array<int, kNumAgents> steps_through_{};  // plan steps up to and including agent u's
 };
 
 /// One FormationModel per context, loaded from weight files.

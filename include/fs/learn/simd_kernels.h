@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Hot kernels of LM training and inference with a runtime choice of instruction set: an AVX2+FMA version (compiled with a
+/// Hot kernels of LM training with a runtime choice of instruction set: an AVX2+FMA version (compiled with a
 //// function target attribute, so the binary still runs on any x86-64) when the CPU has it, else a portable
 //// Eigen version. Internal to fs_learn (public only for its tests).
 
@@ -46,24 +46,5 @@ double forward(const TrainNet& net, const double* xt, const double* t, int n, in
 
 /// The AVX2 path's double tanh on n values (n % 4 == 0), for its accuracy test; false without AVX2.
 bool tanh_avx2_double(const double* in, double* out, int n);
-
-/// A compiled inference plan: fused affine-tanh-affine float nets with 2 outputs, run in order on a flat
-/// slot array. Net k reads slots[in_slots[in_off + i]] (i < n_in) and adds
-///   b2[o] + sum_h w2[o * n_pad + h] tanh(b1[h] + sum_i w1t[i * n_pad + h] x[i])   (o = 0, 1)
-/// to slots[out_slot + o]; its weights are w1t, b1, w2, b2 back to back at weights + w_off, n_pad % 8 == 0
-/// with zero weights in the padding. One call runs all nets (no per-net dispatch). `chunk_start` marks the
-/// first net of a chunk of consecutive nets that read no slot written inside the chunk and have at most
-/// kChunkUnits padded hidden units together: the AVX2 path computes a chunk's pre-activations first, then
-/// all its tanh as one stream of independent 8-lane vectors, then the outputs. Portable: Eigen's tanh.
-struct InferStep {
-  int w_off, n_in, n_pad, in_off, out_slot;
-  bool chunk_start;
-};
-inline constexpr int kMaxInferInputs = 64;
-inline constexpr int kChunkUnits = 2048;
-void run_plan(const InferStep* steps, int n_steps, const float* weights, const int* in_slots, float* slots);
-
-/// The AVX2 path's tanh on n floats (n % 8 == 0), for its accuracy test; false (nothing written) without AVX2.
-bool tanh_avx2(const float* in, float* out, int n);
 
 }  // namespace fs::learn::simd
