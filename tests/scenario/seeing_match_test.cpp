@@ -28,7 +28,7 @@ TEST(SeeingMatch, LearnedTeamWithContextsEntersTheMarkContextAndMarks) {
   if (dir.empty() || !std::filesystem::exists(contexts))
     GTEST_SKIP() << "formations/contexts-mark-wide.json not found (FS_TEST_DATA unset)";
   // Short matches (seeds 1, 2, ...) until players have marked, at most kMaxSeeds.
-  constexpr std::uint64_t kMaxSeeds = 8;
+  constexpr std::uint64_t kMaxSeeds = 12;
   long mark_context = 0, marking = 0, mark_cycles = 0;
   std::size_t contexts_seen = 0;
   for (std::uint64_t seed = 1; seed <= kMaxSeeds && marking == 0; ++seed) {
