@@ -4,15 +4,16 @@
 #include <limits>
 
 #include "fs/learn/simd_kernels.h"
+#include "fs/learn/simd_train_kernels.h"
 
 namespace fs::learn {
 namespace {
 
 // Solves U'U x = b in place for the Cholesky factor U in the upper triangle of `u`.
-template <class Rhs>
-void cholesky_solve(const Eigen::MatrixXd& u, Rhs& b) {
-  u.triangularView<Eigen::Upper>().transpose().solveInPlace(b);
-  u.triangularView<Eigen::Upper>().solveInPlace(b);
+template <class Mat, class Rhs>
+void cholesky_solve(const Mat& u, Rhs& b) {
+  u.template triangularView<Eigen::Upper>().transpose().solveInPlace(b);
+  u.template triangularView<Eigen::Upper>().solveInPlace(b);
 }
 
 }  // namespace
@@ -68,11 +69,20 @@ void LmTrainer::setup(const Mlp& net, Eigen::Index n, Eigen::Index nval) {
   ev_.setZero(ldv, no_);
   d_.setZero(ld);
   u_.setZero(ld);
-  // M = [B A] (see normal_equations), zero-padded for the float Gram kernel, or plain in double.
+  // M = [B A] (see normal_equations), plain in double, or [B A 1 E] zero-padded for the float Gram kernel.
   const int ncols = nh_ * (ni_ + 2) + 1;
-  if (n >= kFloatProductsMinSamples) {
-    mf_.setZero(ld, simd::padded(ncols, simd::kColPad));
+  float_path_ = n >= kFloatProductsMinSamples && !options_.bayesian;
+  if (float_path_) {
+    mf_.setZero(ld, simd::padded(ncols + no_, simd::kColPad));
+    mf_.col(ncols - 1).head(n).setOnes();
     md_.resize(0, 0);
+    xtf_.setZero(ld, ni_);
+    ttf_.setZero(ld, no_);
+    xvtf_.setZero(ldv, ni_);
+    tvtf_.setZero(ldv, no_);
+    avf_.setZero(ldv, nh_);
+    evf_.setZero(ldv, no_);
+    al_.setZero(simd::padded(np_, 4), simd::padded(np_, 4));
   } else {
     md_.setZero(n, ncols);
     mf_.resize(0, 0);
@@ -101,6 +111,36 @@ double LmTrainer::sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& xt, const
                            w.data() + nh_ * (ni_ + 1) + no_ * nh_, ni_, nh_, no_, act_ == Activation::kLogistic};
   return simd::forward(net, xt.data(), tt.data(), static_cast<int>(n), static_cast<int>(xt.rows()), z.data(),
                        e.data());
+}
+
+void LmTrainer::load_float() {
+  if (!float_path_) return;
+  xtf_ = xt_.cast<float>();
+  ttf_ = tt_.cast<float>();
+  xvtf_ = xvt_.cast<float>();
+  tvtf_ = tvt_.cast<float>();
+}
+
+double LmTrainer::sse_float(const Eigen::VectorXd& w, const Eigen::MatrixXf& xt, const Eigen::MatrixXf& tt,
+                            Eigen::Index n, float* a, float* e) {
+  if (n == 0) return 0.0;
+  wf_ = w.cast<float>();
+  const simd::TrainNetF net{wf_.data(),        wf_.data() + nh_ * ni_, wf_.data() + nh_ * (ni_ + 1),
+                            wf_.data() + nh_ * (ni_ + 1) + no_ * nh_, ni_, nh_, no_, act_ == Activation::kLogistic};
+  return simd::forward_float(net, xt.data(), tt.data(), static_cast<int>(n), static_cast<int>(xt.rows()), a, e);
+}
+
+// The training SSE at w; the activations and errors land where normal_equations reads them (z_/e_, or the A
+// and E columns of the float M).
+double LmTrainer::sse_train(const Eigen::VectorXd& w) {
+  if (!float_path_) return sse(w, xt_, tt_, n_, z_, e_);
+  const Eigen::Index ld = mf_.rows(), nhid = nh_ * (ni_ + 1);
+  return sse_float(w, xtf_, ttf_, n_, mf_.data() + nhid * ld, mf_.data() + (nhid + nh_ + 1) * ld);
+}
+
+double LmTrainer::sse_val(const Eigen::VectorXd& w) {
+  if (!float_path_) return sse(w, xvt_, tvt_, nval_, zv_, ev_);
+  return sse_float(w, xvtf_, tvtf_, nval_, avf_.data(), evf_.data());
 }
 
 void LmTrainer::fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x) {
@@ -146,6 +186,35 @@ void LmTrainer::build_m(MatM& m) {
   m.col(nhid + nh_).head(n).setOnes();
 }
 
+// B's columns of the float M from its A columns (written by the forward pass); padding rows stay zero.
+void LmTrainer::build_b_float() {
+  const Eigen::Index n = n_;
+  const int nhid = nh_ * (ni_ + 1);
+  for (int h = 0; h < nh_; ++h) {
+    const auto a = mf_.col(nhid + h).head(n).array();
+    auto d = mf_.col(h + nh_ * ni_).head(n).array();
+    if (act_ == Activation::kTanh) {
+      d = 1.0f - a.square();
+    } else {
+      d = a * (1.0f - a);
+    }
+    for (int i = 0; i < ni_; ++i) mf_.col(h + nh_ * i).head(n).array() = d * xtf_.col(i).head(n).array();
+  }
+}
+
+// J'e from the Gram of [B A 1 E]: output part (o, h) = A'E, hidden part (h, i) = sum_o w2(o, h) (B'E)((h, i), o).
+void LmTrainer::gradient_from_gram(const Eigen::VectorXd& w) {
+  const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
+  const int nhid = nh_ * (ni_ + 1), ce = nhid + nh_ + 1;
+  for (int o = 0; o < no_; ++o)
+    for (int h = 0; h <= nh_; ++h) g_[nhid + o + no_ * h] = gf_(ce + o, nhid + h);
+  for (int q = 0; q < nhid; ++q) {
+    double v = 0.0;
+    for (int o = 0; o < no_; ++o) v += w2(o, q % nh_) * static_cast<double>(gf_(ce + o, q));
+    g_[q] = v;
+  }
+}
+
 template <class MatG>
 void LmTrainer::assemble_jtj(const MatG& gm, const Eigen::VectorXd& w) {
   const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
@@ -174,17 +243,19 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
   // kernel (AVX2+FMA when the CPU has it, 8 lanes), which is 4-8x cheaper than double on SSE2. J'J is only
   // the curvature model of the step (a step is kept only if F decreases) and the gradient stays double.
   // Small problems and the Bayesian trace (which needs J'J's small eigenvalues) use double.
-  if (n_ < kFloatProductsMinSamples || options_.bayesian) {
-    if (md_.rows() != n_) md_.setZero(n_, nh_ * (ni_ + 2) + 1);
-    build_m(md_);
-    gd_.setZero(md_.cols(), md_.cols());
-    gd_.selfadjointView<Eigen::Lower>().rankUpdate(md_.transpose());
-    assemble_jtj(gd_, w);
-  } else {
-    build_m(mf_);
-    simd::gram_lower(mf_, gf_);
+  if (float_path_) {
+    // The forward pass at w wrote A and E; E's columns make the gradient a by-product of the Gram matrix.
+    build_b_float();
+    simd::gram_lower_train(mf_, gf_);
     assemble_jtj(gf_, w);
+    gradient_from_gram(w);
+    return;
   }
+  if (md_.rows() != n_) md_.setZero(n_, nh_ * (ni_ + 2) + 1);
+  build_m(md_);
+  gd_.setZero(md_.cols(), md_.cols());
+  gd_.selfadjointView<Eigen::Lower>().rankUpdate(md_.transpose());
+  assemble_jtj(gd_, w);
   // Gradient J'e: hidden part sum_n B(n,(h,i)) (E W2)(n,h); output part A'E.
   const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
   const Eigen::Index n = n_;
@@ -204,6 +275,29 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
   for (int o = 0; o < no_; ++o) g_[p1 + o + no_ * nh_] = e_.col(o).head(n).sum();
 }
 
+// dw = -(J'J + damping I)^-1 g. With AVX-512 (float path) the lower Cholesky kernel on a copy padded to a
+// multiple of 4 with an identity block, else the upper one.
+bool LmTrainer::solve_step(double damping) {
+  dw_ = -g_;
+  if (float_path_ && simd::use_avx512()) {
+    const Eigen::Index pad = al_.rows() - np_;
+    al_.bottomRows(pad).setZero();
+    al_.diagonal().tail(pad).setOnes();
+    auto a = al_.topLeftCorner(np_, np_);
+    a.triangularView<Eigen::Lower>() = jtj_.transpose();
+    a.diagonal().array() += damping;
+    if (!simd::cholesky_lower(al_)) return false;
+    a.triangularView<Eigen::Lower>().solveInPlace(dw_);
+    a.triangularView<Eigen::Lower>().transpose().solveInPlace(dw_);
+    return true;
+  }
+  a_.triangularView<Eigen::Upper>() = jtj_;
+  a_.diagonal().array() += damping;
+  if (!simd::cholesky_upper(a_)) return false;
+  cholesky_solve(a_, dw_);
+  return true;
+}
+
 Eigen::MatrixXd LmTrainer::jacobian(const Mlp& net, const Eigen::MatrixXd& x) {
   setup(net, x.cols(), 0);
   net.get_params(w_);
@@ -219,7 +313,8 @@ void LmTrainer::normal_equations_for_test(const Mlp& net, const Eigen::MatrixXd&
   setup(net, x.cols(), 0);
   net.get_params(w_);
   load(x, t, xt_, tt_);
-  sse(w_, xt_, tt_, n_, z_, e_);
+  load_float();
+  sse_train(w_);
   normal_equations(w_);
   jtj = jtj_.selfadjointView<Eigen::Upper>();
   g = g_;
@@ -233,7 +328,7 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
   setup(net, x.cols(), xval.cols());
   load(x, t, xt_, tt_);
   load(xval, tval, xvt_, tvt_);
-  const Eigen::Index nv = xval.cols();
+  load_float();
   LmSummary sum;
   if (op.record_history) sum.objective_history.reserve(static_cast<size_t>(op.max_epochs) + 1);
   const double n_err = static_cast<double>(x.cols() * no_);
@@ -241,12 +336,12 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
 
   net.get_params(w_);
   double lambda = op.bayesian ? 0.0 : op.weight_decay;
-  double e_d = sse(w_, xt_, tt_, n_, z_, e_);
+  double e_d = sse_train(w_);
   double f = e_d + lambda * w_.squaredNorm();
   sum.initial_mse = e_d / n_err;
   if (op.record_history) sum.objective_history.push_back(f);
   double mu = op.mu;
-  double best_val = use_val ? sse(w_, xvt_, tvt_, nv, zv_, ev_) : 0.0;
+  double best_val = use_val ? sse_val(w_) : 0.0;
   wbest_ = w_;
   int fails = 0;
   sum.status = LmStatus::kMaxEpochs;
@@ -271,13 +366,9 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
     bool accepted = false;
     double f_try = f, ed_try = e_d;
     while (mu <= op.mu_max) {
-      a_.triangularView<Eigen::Upper>() = jtj_;
-      a_.diagonal().array() += mu + lambda;
-      if (simd::cholesky_upper(a_)) {
-        dw_ = -g_;
-        cholesky_solve(a_, dw_);
+      if (solve_step(mu + lambda)) {
         wtry_ = w_ + dw_;
-        ed_try = sse(wtry_, xt_, tt_, n_, z_, e_);
+        ed_try = sse_train(wtry_);
         f_try = ed_try + lambda * wtry_.squaredNorm();
         if (f_try < f) {
           accepted = true;
@@ -287,7 +378,7 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
       mu *= op.mu_inc;
     }
     if (!accepted) {
-      sse(w_, xt_, tt_, n_, z_, e_);  // restore activations/outputs at w_
+      sse_train(w_);  // restore activations/outputs at w_
       sum.status = LmStatus::kMuMax;
       sum.message = "maximum mu reached";
       break;
@@ -319,7 +410,7 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
     }
 
     if (use_val) {
-      const double v = sse(w_, xvt_, tvt_, nv, zv_, ev_);
+      const double v = sse_val(w_);
       if (v < best_val) {
         best_val = v;
         wbest_ = w_;
@@ -338,7 +429,7 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
     sum.best_val_mse = best_val / static_cast<double>(xval.cols() * no_);
   }
   net.set_params(w_);
-  sum.final_mse = sse(w_, xt_, tt_, n_, z_, e_) / n_err;
+  sum.final_mse = sse_train(w_) / n_err;
   sum.lambda = lambda;
   sum.effective_params = gamma;
   return sum;

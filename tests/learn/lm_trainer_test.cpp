@@ -79,7 +79,7 @@ TEST(LmTrainer, AnalyticJacobianMatchesFiniteDifferences) {
 
 class NormalEquations : public ::testing::TestWithParam<int> {};
 
-// 30 samples: double products; 300: float products (LmTrainer::kFloatProductsMinSamples).
+// 30 samples: double products; 300: the float path (LmTrainer::kFloatProductsMinSamples).
 TEST_P(NormalEquations, StructuredEqualDenseJacobianProducts) {
   const int n = GetParam();
   Eigen::MatrixXd x, t;
@@ -100,7 +100,11 @@ TEST_P(NormalEquations, StructuredEqualDenseJacobianProducts) {
   const Eigen::MatrixXd dense = j.transpose() * j;
   const double tol = n >= LmTrainer::kFloatProductsMinSamples ? 1e-6 : 1e-13;
   EXPECT_LT((jtj - dense).cwiseAbs().maxCoeff(), tol * dense.cwiseAbs().maxCoeff());
-  EXPECT_LT((g - j.transpose() * e).cwiseAbs().maxCoeff(), 1e-10 * n);
+  // The float path's errors and gradient are float (J'e comes out of the float Gram of [B A 1 E]).
+  const double gtol = n >= LmTrainer::kFloatProductsMinSamples
+                          ? 1e-5 * (j.cwiseAbs().transpose() * e.cwiseAbs()).maxCoeff()
+                          : 1e-10 * n;
+  EXPECT_LT((g - j.transpose() * e).cwiseAbs().maxCoeff(), gtol);
 }
 INSTANTIATE_TEST_SUITE_P(LmTrainer, NormalEquations, ::testing::Values(30, 300));
 

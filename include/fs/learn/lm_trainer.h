@@ -75,9 +75,17 @@ class LmTrainer {
   static void load(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t, Eigen::MatrixXd& xt, Eigen::MatrixXd& tt);
   double sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& xt, const Eigen::MatrixXd& tt, Eigen::Index n,
              Eigen::MatrixXd& z, Eigen::MatrixXd& e);
+  double sse_float(const Eigen::VectorXd& w, const Eigen::MatrixXf& xt, const Eigen::MatrixXf& tt, Eigen::Index n,
+                   float* a, float* e);
+  double sse_train(const Eigen::VectorXd& w);
+  double sse_val(const Eigen::VectorXd& w);
+  void load_float();
+  bool solve_step(double damping);
   void fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x);
   template <class MatM>
   void build_m(MatM& m);
+  void build_b_float();
+  void gradient_from_gram(const Eigen::VectorXd& w);
   template <class MatG>
   void assemble_jtj(const MatG& gm, const Eigen::VectorXd& w);
   void normal_equations(const Eigen::VectorXd& w);
@@ -91,7 +99,13 @@ class LmTrainer {
   Eigen::MatrixXd xt_, tt_, z_, e_;  // training
   Eigen::MatrixXd xvt_, tvt_, zv_, ev_;  // validation
   Eigen::VectorXd d_, u_;            // activation derivatives, gradient terms (one hidden unit)
-  Eigen::MatrixXf mf_, gf_;          // M = [B A] zero-padded in float, and its Gram matrix
+  // Float path (float_path_: >= kFloatProductsMinSamples samples, not Bayesian): M = [B A 1 E] zero-padded in
+  // float, the forward pass writing A and E into it, and M's Gram matrix (which then also holds J'e's terms).
+  bool float_path_ = false;
+  Eigen::MatrixXf mf_, gf_;
+  Eigen::MatrixXf xtf_, ttf_, xvtf_, tvtf_, avf_, evf_;  // float inputs/targets; validation activations/errors
+  Eigen::VectorXf wf_;               // weights in float
+  Eigen::MatrixXd al_;               // J'J + mu I padded to a multiple of 4, and its lower Cholesky factor
   Eigen::MatrixXd md_, gd_;          // the same in double (small problems, Bayesian)
   Eigen::MatrixXd ww_;               // W2'W2
   Eigen::MatrixXd jtj_, a_;          // np x np (upper triangles)

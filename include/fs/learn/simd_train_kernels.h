@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// Kernels of LmTrainer's float path (>= LmTrainer::kFloatProductsMinSamples training samples, not Bayesian):
+/// a float forward pass that writes the activations and errors straight into the columns of M, the Gram
+/// matrix of M with AVX-512 where the CPU has it, and a lower Cholesky in double (AVX-512). Dispatched at run time like
+/// simd_kernels.h (its use_avx2() / force_portable() apply); internal to fs_learn (public only for its tests).
+
+#include <Eigen/Core>
+
+#include "fs/learn/simd_kernels.h"
+
+namespace fs::learn::simd {
+
+/// True when the AVX-512 (F) kernels run: use_avx2(), the CPU has AVX-512F and FS_LEARN_NO_AVX512 is not set.
+bool use_avx512();
+/// Forces the AVX2 kernels on an AVX-512 CPU (tests of that path; false restores the CPU detection).
+void force_no_avx512(bool on);
+
+/// A one-hidden-layer net in float (Mlp's parameter layout, as TrainNet).
+struct TrainNetF {
+  const float* w1;
+  const float* b1;
+  const float* w2;
+  const float* b2;
+  int n_in, n_hidden, n_out;
+  bool logistic;
+};
+/// Float forward pass over n samples stored sample-contiguous with leading dimension ld (ld % 8 == 0, ld >= n):
+/// xt[i * ld + s] inputs, t[o * ld + s] targets; writes the activations a[h * ld + s] and the errors
+/// e[o * ld + s] = y - t, both 0 for n <= s < ld (they are columns of M, whose padding rows must stay zero), and
+/// returns the SSE accumulated in double. AVX2 path: 8 samples per vector, float tanh from exp(2|x|) - 1
+/// (max abs error ~1e-7, tested); portable: std::tanh.
+double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e);
+
+/// `gram_lower` (same contract) by a 16-lane AVX-512 kernel where use_avx512() (any row count, cols % 4 == 0),
+/// else `gram_lower`.
+void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
+
+/// Cholesky factorisation in place: the lower triangle of the square `a` becomes L with LL' = A (read from the
+/// lower triangle); false when A is not positive definite (then `a` is garbage). AVX-512 path (n % 4 == 0): a
+/// left-looking kernel whose inner loops run down L's contiguous columns with broadcast factors, no horizontal
+/// sums; it overwrites the strict upper triangle. Portable: Eigen's LLT (upper triangle untouched).
+bool cholesky_lower(Eigen::MatrixXd& a);
+
+}  // namespace fs::learn::simd

@@ -1,0 +1,253 @@
+#include "fs/learn/simd_train_kernels.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define FS_LEARN_HAVE_AVX512_KERNELS 1
+#endif
+
+namespace fs::learn::simd {
+namespace {
+
+std::atomic<bool> g_no_avx512{false};
+
+bool cpu_avx512() {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  static const bool has = __builtin_cpu_supports("avx512f") && std::getenv("FS_LEARN_NO_AVX512") == nullptr;
+  return has;
+#else
+  return false;
+#endif
+}
+
+double forward_float_portable(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a,
+                              float* e) {
+  const int H = net.n_hidden, I = net.n_in, O = net.n_out;
+  double sse = 0.0;
+  for (int s = 0; s < ld; ++s) {
+    for (int o = 0; o < O; ++o) e[o * ld + s] = net.b2[o];  // accumulates y
+    for (int h = 0; h < H; ++h) {
+      float v = net.b1[h];
+      for (int i = 0; i < I; ++i) v += net.w1[h + H * i] * xt[i * ld + s];
+      const float act = s >= n ? 0.0f : net.logistic ? 0.5f + 0.5f * std::tanh(0.5f * v) : std::tanh(v);
+      a[h * ld + s] = act;
+      for (int o = 0; o < O; ++o) e[o * ld + s] += net.w2[o + O * h] * act;
+    }
+    for (int o = 0; o < O; ++o) {
+      const float err = s >= n ? 0.0f : e[o * ld + s] - t[o * ld + s];
+      e[o * ld + s] = err;
+      sse += static_cast<double>(err) * err;
+    }
+  }
+  return sse;
+}
+
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+// Float tanh(x) = sign(x) em1 / (em1 + 2), em1 = exp(2|x|) - 1 = 2^k (1 + q) - 1, q = exp(r) - 1 by its Taylor
+// series to r^7 (|r| <= ln2/2: truncation ~6e-9 relative), so small |x| keeps its relative accuracy; |x| clamped
+// at 9 (tanh = 1 in float).
+__attribute__((target("avx2,fma"))) inline __m256 tanh8f(__m256 x) {
+  const __m256 sign_mask = _mm256_set1_ps(-0.0f);
+  const __m256 sign = _mm256_and_ps(x, sign_mask);
+  const __m256 ax = _mm256_min_ps(_mm256_andnot_ps(sign_mask, x), _mm256_set1_ps(9.0f));
+  const __m256 y = _mm256_add_ps(ax, ax);
+  const __m256 k = _mm256_round_ps(_mm256_mul_ps(y, _mm256_set1_ps(1.44269504088896341f)),
+                                   _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  __m256 r = _mm256_fnmadd_ps(k, _mm256_set1_ps(0.693145751953125f), y);
+  r = _mm256_fnmadd_ps(k, _mm256_set1_ps(1.42860682030941723e-6f), r);
+  __m256 p = _mm256_fmadd_ps(_mm256_set1_ps(1.0f / 5040), r, _mm256_set1_ps(1.0f / 720));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f / 120));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f / 24));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f / 6));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(0.5f));
+  p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(1.0f));
+  const __m256 q = _mm256_mul_ps(p, r);
+  const __m256 two_k =
+      _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_add_epi32(_mm256_cvtps_epi32(k), _mm256_set1_epi32(127)), 23));
+  const __m256 em1 = _mm256_fmadd_ps(two_k, q, _mm256_sub_ps(two_k, _mm256_set1_ps(1.0f)));
+  return _mm256_or_ps(_mm256_div_ps(em1, _mm256_add_ps(em1, _mm256_set1_ps(2.0f))), sign);
+}
+
+constexpr int kMaxRegInputs = 8;
+
+// 8 samples per vector; the inputs of the 8 samples stay in registers (n_in <= kMaxRegInputs), the outputs
+// accumulate over the hidden units (n_out <= 4).
+__attribute__((target("avx2,fma"))) double forward_float_avx2(const TrainNetF& net, const float* xt, const float* t,
+                                                               int n, int ld, float* a, float* e) {
+  const int H = net.n_hidden, I = net.n_in, O = net.n_out;
+  const __m256 half = _mm256_set1_ps(0.5f);
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  __m256d sse = _mm256_setzero_pd();
+  for (int s = 0; s < ld; s += 8) {
+    const __m256 valid = _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(n - s), iota));
+    __m256 x[kMaxRegInputs], y[4];
+    for (int i = 0; i < I; ++i) x[i] = _mm256_loadu_ps(xt + i * ld + s);
+    for (int o = 0; o < O; ++o) y[o] = _mm256_set1_ps(net.b2[o]);
+    for (int h = 0; h < H; ++h) {
+      __m256 v = _mm256_set1_ps(net.b1[h]);
+      for (int i = 0; i < I; ++i) v = _mm256_fmadd_ps(_mm256_set1_ps(net.w1[h + H * i]), x[i], v);
+      // logistic(v) = 0.5 + 0.5 tanh(v / 2)
+      __m256 act = net.logistic ? _mm256_fmadd_ps(half, tanh8f(_mm256_mul_ps(half, v)), half) : tanh8f(v);
+      act = _mm256_and_ps(act, valid);
+      _mm256_storeu_ps(a + h * ld + s, act);
+      for (int o = 0; o < O; ++o) y[o] = _mm256_fmadd_ps(_mm256_set1_ps(net.w2[o + O * h]), act, y[o]);
+    }
+    for (int o = 0; o < O; ++o) {
+      const __m256 err = _mm256_and_ps(_mm256_sub_ps(y[o], _mm256_loadu_ps(t + o * ld + s)), valid);
+      _mm256_storeu_ps(e + o * ld + s, err);
+      const __m256d lo = _mm256_cvtps_pd(_mm256_castps256_ps128(err)), hi = _mm256_cvtps_pd(_mm256_extractf128_ps(err, 1));
+      sse = _mm256_fmadd_pd(lo, lo, _mm256_fmadd_pd(hi, hi, sse));
+    }
+  }
+  alignas(32) double v[4];
+  _mm256_store_pd(v, sse);
+  return (v[0] + v[1]) + (v[2] + v[3]);
+}
+
+__attribute__((target("avx512f,fma"))) inline float hsum16(__m512 v) {
+  const __m256 h = _mm256_add_ps(_mm512_castps512_ps256(v), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(v), 1)));
+  const __m128 s = _mm_add_ps(_mm256_castps256_ps128(h), _mm256_extractf128_ps(h, 1));
+  const __m128 t = _mm_add_ps(s, _mm_movehl_ps(s, s));
+  return _mm_cvtss_f32(_mm_add_ss(t, _mm_shuffle_ps(t, t, 1)));
+}
+
+// Dot products of 4 x 4 column tiles, 16 rows per vector (the last chunk masked): 16 accumulators, 8 loads per
+// 16 FMAs. Fixed summation order: deterministic.
+__attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
+  const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols());
+  const float* base = a.data();
+  const Eigen::Index lda = a.rows(), ldg = g.rows();
+  float* out = g.data();
+  const int kfull = rows / 16 * 16;
+  const __mmask16 tail = static_cast<__mmask16>((1u << (rows - kfull)) - 1);
+  for (int q = 0; q < cols; q += 4) {
+    const float* x0 = base + q * lda;
+    for (int r = q; r < cols; r += 4) {
+      const float* y0 = base + r * lda;
+      __m512 c[4][4];
+      for (auto& row : c)
+        for (auto& v : row) v = _mm512_setzero_ps();
+      for (int k = 0; k < rows; k += 16) {
+        const __mmask16 m = k < kfull ? static_cast<__mmask16>(0xFFFF) : tail;
+        __m512 xq[4];
+        for (int j = 0; j < 4; ++j) xq[j] = _mm512_maskz_loadu_ps(m, x0 + j * lda + k);
+        for (int i = 0; i < 4; ++i) {
+          const __m512 y = _mm512_maskz_loadu_ps(m, y0 + i * lda + k);
+          for (int j = 0; j < 4; ++j) c[i][j] = _mm512_fmadd_ps(y, xq[j], c[i][j]);
+        }
+      }
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          if (r + i >= q + j) out[(r + i) + (q + j) * ldg] = hsum16(c[i][j]);
+    }
+  }
+}
+
+// Lower Cholesky (A = L L', L in the lower triangle of column-major storage, so L's columns are contiguous),
+// left-looking by blocks of 4 columns. The block's update A(jb:, jb..jb+3) -= L(jb:, :jb) L(jb..jb+3, :jb)'
+// runs down the rows, 8 per vector and RC vectors per pass, with L(jb + c, k) broadcast: no horizontal sums
+// (the dot-product form of cholesky_upper needs one per entry). Then the block's 4 columns are factored in
+// turn (axpy, sqrt, scale), again down the rows. Fixed order: deterministic. n % 4 == 0.
+inline __mmask8 rows_mask(int left) {
+  return left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << std::max(left, 0)) - 1);
+}
+
+template <int RC>
+__attribute__((target("avx512f,fma"))) inline void chol_update(double* m, Eigen::Index ld, int jb, int r0, int n) {
+  __mmask8 mask[RC];
+  __m512d acc[RC][4];
+  for (int rc = 0; rc < RC; ++rc) {
+    mask[rc] = rows_mask(n - (r0 + 8 * rc));
+    for (int c = 0; c < 4; ++c) acc[rc][c] = _mm512_maskz_loadu_pd(mask[rc], m + (jb + c) * ld + r0 + 8 * rc);
+  }
+  for (int k = 0; k < jb; ++k) {
+    const double* lk = m + k * ld;
+    const __m512d b0 = _mm512_set1_pd(lk[jb]), b1 = _mm512_set1_pd(lk[jb + 1]), b2 = _mm512_set1_pd(lk[jb + 2]),
+                  b3 = _mm512_set1_pd(lk[jb + 3]);
+    for (int rc = 0; rc < RC; ++rc) {
+      const __m512d v = _mm512_maskz_loadu_pd(mask[rc], lk + r0 + 8 * rc);
+      acc[rc][0] = _mm512_fnmadd_pd(v, b0, acc[rc][0]);
+      acc[rc][1] = _mm512_fnmadd_pd(v, b1, acc[rc][1]);
+      acc[rc][2] = _mm512_fnmadd_pd(v, b2, acc[rc][2]);
+      acc[rc][3] = _mm512_fnmadd_pd(v, b3, acc[rc][3]);
+    }
+  }
+  for (int rc = 0; rc < RC; ++rc)
+    for (int c = 0; c < 4; ++c) _mm512_mask_storeu_pd(m + (jb + c) * ld + r0 + 8 * rc, mask[rc], acc[rc][c]);
+}
+
+__attribute__((target("avx512f,fma"))) bool cholesky_lower_avx512(Eigen::MatrixXd& a) {
+  const int n = static_cast<int>(a.rows());
+  const Eigen::Index ld = a.rows();
+  double* m = a.data();
+  for (int jb = 0; jb < n; jb += 4) {
+    int r0 = jb;
+    for (; r0 + 32 <= n; r0 += 32) chol_update<4>(m, ld, jb, r0, n);
+    for (; r0 < n; r0 += 8) chol_update<1>(m, ld, jb, r0, n);
+    for (int c = 0; c < 4; ++c) {
+      const int j = jb + c;
+      double* col = m + j * ld;
+      // col(j:) -= sum_{c2 < c} L(j, jb + c2) L(j:, jb + c2)
+      for (int c2 = 0; c2 < c; ++c2) {
+        const double* l2 = m + (jb + c2) * ld;
+        const __m512d f = _mm512_set1_pd(l2[j]);
+        for (int r = j; r < n; r += 8) {
+          const __mmask8 mk = rows_mask(n - r);
+          _mm512_mask_storeu_pd(col + r, mk,
+                                _mm512_fnmadd_pd(_mm512_maskz_loadu_pd(mk, l2 + r), f, _mm512_maskz_loadu_pd(mk, col + r)));
+        }
+      }
+      const double d = col[j];
+      if (!(d > 0.0) || !std::isfinite(d)) return false;
+      const double ljj = std::sqrt(d);
+      col[j] = ljj;
+      const __m512d inv = _mm512_set1_pd(1.0 / ljj);
+      for (int r = j + 1; r < n; r += 8) {
+        const __mmask8 mk = rows_mask(n - r);
+        _mm512_mask_storeu_pd(col + r, mk, _mm512_mul_pd(_mm512_maskz_loadu_pd(mk, col + r), inv));
+      }
+    }
+  }
+  return true;
+}
+#endif
+
+}  // namespace
+
+bool use_avx512() { return use_avx2() && !g_no_avx512.load(std::memory_order_relaxed) && cpu_avx512(); }
+
+void force_no_avx512(bool on) { g_no_avx512.store(on, std::memory_order_relaxed); }
+
+double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e) {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  if (use_avx2() && net.n_in <= kMaxRegInputs && net.n_out <= 4 && ld % 8 == 0)
+    return forward_float_avx2(net, xt, t, n, ld, a, e);
+#endif
+  return forward_float_portable(net, xt, t, n, ld, a, e);
+}
+
+void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  if (use_avx512() && a.cols() % 4 == 0) {
+    g.resize(a.cols(), a.cols());
+    gram_lower_avx512(a, g);
+    return;
+  }
+#endif
+  gram_lower(a, g);
+}
+
+bool cholesky_lower(Eigen::MatrixXd& a) {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  if (use_avx512() && a.rows() % 4 == 0) return cholesky_lower_avx512(a);
+#endif
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(a);
+  return llt.info() == Eigen::Success;
+}
+
+}  // namespace fs::learn::simd

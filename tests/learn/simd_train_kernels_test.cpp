@@ -1,0 +1,118 @@
+// The float training path's kernels against double references, on each path the CPU offers: dispatched
+// (AVX-512 where the CPU has it), AVX2 (AVX-512 forced off) and portable.
+#include "fs/learn/simd_train_kernels.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "fs/learn/mlp.h"
+
+namespace fs::learn {
+namespace {
+
+enum class Path { kDispatched, kAvx2, kPortable };
+
+class TrainKernelPaths : public ::testing::TestWithParam<Path> {
+ protected:
+  void SetUp() override {
+    simd::force_portable(GetParam() == Path::kPortable);
+    simd::force_no_avx512(GetParam() == Path::kAvx2);
+  }
+  void TearDown() override {
+    simd::force_portable(false);
+    simd::force_no_avx512(false);
+  }
+};
+
+// Against Mlp::forward_scaled in double: activations and errors to float accuracy, zeros in the padding rows
+// (they are rows of M), the SSE; tanh and logistic, a sample count that is not a multiple of 8.
+TEST_P(TrainKernelPaths, FloatForwardPassEqualsTheMlp) {
+  for (const Activation act : {Activation::kTanh, Activation::kLogistic}) {
+    const int n = 29, ld = 32, ni = 2, nh = 13, no = 2;
+    Mlp net(ni, nh, no, act);
+    std::mt19937_64 rng(8);
+    net.init_nguyen_widrow(rng);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    std::vector<float> xt(ni * ld, 0.0f), t(no * ld, 0.0f), a(nh * ld, 9.0f), e(no * ld, 9.0f);
+    for (int s = 0; s < n; ++s) {
+      for (int i = 0; i < ni; ++i) xt[i * ld + s] = static_cast<float>(u(rng));
+      for (int o = 0; o < no; ++o) t[o * ld + s] = static_cast<float>(u(rng));
+    }
+    const Eigen::VectorXf w = net.params().cast<float>();
+    const simd::TrainNetF tn{w.data(), w.data() + nh * ni, w.data() + nh * (ni + 1), w.data() + nh * (ni + 1) + no * nh,
+                             ni, nh, no, act == Activation::kLogistic};
+    const double sse = simd::forward_float(tn, xt.data(), t.data(), n, ld, a.data(), e.data());
+    double ref_sse = 0.0;
+    for (int s = 0; s < n; ++s) {
+      double x[ni], y[no];
+      for (int i = 0; i < ni; ++i) x[i] = xt[i * ld + s];
+      net.forward_scaled(x, y);
+      for (int o = 0; o < no; ++o) {
+        const double err = y[o] - t[o * ld + s];
+        EXPECT_NEAR(e[o * ld + s], err, 2e-6) << s;
+        ref_sse += err * err;
+      }
+      for (int h = 0; h < nh; ++h) {
+        double zz = net.b1()[h];
+        for (int i = 0; i < ni; ++i) zz += net.w1()(h, i) * x[i];
+        EXPECT_NEAR(a[h * ld + s], Mlp::act(act, zz), 5e-7) << s << " " << h;
+      }
+    }
+    for (int s = n; s < ld; ++s) {
+      for (int o = 0; o < no; ++o) EXPECT_EQ(e[o * ld + s], 0.0f);
+      for (int h = 0; h < nh; ++h) EXPECT_EQ(a[h * ld + s], 0.0f);
+    }
+    EXPECT_NEAR(sse, ref_sse, 1e-5 * ref_sse);
+  }
+}
+
+// Row counts that are and are not multiples of the 16-lane vector.
+TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (int rows : {8, 40, 672}) {
+    Eigen::MatrixXf a = Eigen::MatrixXf::Zero(rows, 36);
+    for (int c = 0; c < 31; ++c)
+      for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
+    Eigen::MatrixXf g;
+    simd::gram_lower_train(a, g);
+    const Eigen::MatrixXd ref = a.cast<double>().transpose() * a.cast<double>();
+    ASSERT_EQ(g.rows(), 36);
+    for (int q = 0; q < 36; ++q)
+      for (int r = q; r < 36; ++r) EXPECT_NEAR(g(r, q), ref(r, q), 2e-6 * rows) << rows << ": " << r << "," << q;
+  }
+}
+
+TEST_P(TrainKernelPaths, LowerCholeskyMatchesEigenAndRejectsIndefinite) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> nd;
+  for (int n : {4, 8, 24, 36, 184}) {
+    Eigen::MatrixXd b(n, n + 3);
+    for (Eigen::Index i = 0; i < b.size(); ++i) b.data()[i] = nd(rng);
+    const Eigen::MatrixXd spd = b * b.transpose() + 1e-3 * Eigen::MatrixXd::Identity(n, n);
+    Eigen::MatrixXd l = spd;
+    l.triangularView<Eigen::StrictlyUpper>().setConstant(std::nan(""));  // must not be read
+    ASSERT_TRUE(simd::cholesky_lower(l)) << n;
+    const Eigen::MatrixXd lo = l.triangularView<Eigen::Lower>();
+    EXPECT_LT((lo * lo.transpose() - spd).cwiseAbs().maxCoeff(), 1e-10 * spd.cwiseAbs().maxCoeff()) << n;
+    const Eigen::LLT<Eigen::MatrixXd> ref(spd);
+    EXPECT_LT((lo - Eigen::MatrixXd(ref.matrixL())).cwiseAbs().maxCoeff(), 1e-8) << n;
+    for (int k : {0, n / 2, n - 1}) {
+      Eigen::MatrixXd bad = spd;
+      bad(k, k) = -1.0;
+      EXPECT_FALSE(simd::cholesky_lower(bad)) << n << " " << k;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SimdTrainKernels, TrainKernelPaths, ::testing::Values(Path::kDispatched, Path::kAvx2, Path::kPortable),
+                         [](const auto& info) {
+                           return info.param == Path::kDispatched ? "dispatched" : info.param == Path::kAvx2 ? "avx2" : "portable";
+                         });
+
+}  // namespace
+}  // namespace fs::learn
