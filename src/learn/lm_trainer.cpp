@@ -208,11 +208,12 @@ void LmTrainer::gradient_from_gram(const Eigen::VectorXd& w) {
   const int nhid = nh_ * (ni_ + 1), ce = nhid + nh_ + 1;
   for (int o = 0; o < no_; ++o)
     for (int h = 0; h <= nh_; ++h) g_[nhid + o + no_ * h] = gf_(ce + o, nhid + h);
-  for (int q = 0; q < nhid; ++q) {
-    double v = 0.0;
-    for (int o = 0; o < no_; ++o) v += w2(o, q % nh_) * static_cast<double>(gf_(ce + o, q));
-    g_[q] = v;
-  }
+  for (int q0 = 0; q0 < nhid; q0 += nh_)
+    for (int h = 0; h < nh_; ++h) {
+      double v = 0.0;
+      for (int o = 0; o < no_; ++o) v += w2(o, h) * static_cast<double>(gf_(ce + o, q0 + h));
+      g_[q0 + h] = v;
+    }
 }
 
 template <class MatG>
@@ -222,16 +223,19 @@ void LmTrainer::assemble_jtj(const MatG& gm, const Eigen::VectorXd& w) {
   // ww = W2'W2 (H x H); G's lower triangle (row >= column) is what the Gram kernels write.
   ww_.noalias() = w2.transpose() * w2;
   // Upper triangle of J'J (row <= column), which is all the Cholesky reads.
+  // (parameter index q = h + H i: the loops run over i and h instead of taking q % H)
   for (int c = 0; c < nhid; ++c) {
-    const int hc = c % nh_;
+    const double* wwc = ww_.col(c % nh_).data();
     double* col = jtj_.col(c).data();
-    for (int r = 0; r <= c; ++r) col[r] = ww_(r % nh_, hc) * static_cast<double>(gm(c, r));
+    for (int r0 = 0; r0 <= c; r0 += nh_)
+      for (int h = 0, r = r0; h < nh_ && r <= c; ++h, ++r) col[r] = wwc[h] * static_cast<double>(gm(c, r));
   }
   for (int hp = 0; hp <= nh_; ++hp)
     for (int o = 0; o < no_; ++o) {
       const int c = p1 + o + no_ * hp;
       double* col = jtj_.col(c).data();
-      for (int q = 0; q < nhid; ++q) col[q] = w2(o, q % nh_) * static_cast<double>(gm(nhid + hp, q));
+      for (int q0 = 0; q0 < nhid; q0 += nh_)
+        for (int h = 0; h < nh_; ++h) col[q0 + h] = w2(o, h) * static_cast<double>(gm(nhid + hp, q0 + h));
       for (int hr = 0; hr <= hp; ++hr)
         for (int o2 = 0; o2 < no_ && p1 + o2 + no_ * hr <= c; ++o2)
           col[p1 + o2 + no_ * hr] = o2 == o ? static_cast<double>(gm(nhid + hp, nhid + hr)) : 0.0;
