@@ -14,15 +14,20 @@
 namespace fs::learn::simd {
 namespace {
 
-std::atomic<bool> g_no_avx512{false};
+std::atomic<bool> g_forced_avx512{false};
 
 bool cpu_avx512() {
 #ifdef FS_LEARN_HAVE_AVX512_KERNELS
-  static const bool has = __builtin_cpu_supports("avx512f") && std::getenv("FS_LEARN_NO_AVX512") == nullptr;
+  static const bool has = __builtin_cpu_supports("avx512f");
   return has;
 #else
   return false;
 #endif
+}
+
+bool avx512_requested() {
+  static const bool env = std::getenv("FS_LEARN_AVX512") != nullptr;
+  return env || g_forced_avx512.load(std::memory_order_relaxed);
 }
 
 double forward_float_portable(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a,
@@ -219,9 +224,9 @@ __attribute__((target("avx512f,fma"))) bool cholesky_lower_avx512(Eigen::MatrixX
 
 }  // namespace
 
-bool use_avx512() { return use_avx2() && !g_no_avx512.load(std::memory_order_relaxed) && cpu_avx512(); }
+bool use_avx512() { return use_avx2() && cpu_avx512() && avx512_requested(); }
 
-void force_no_avx512(bool on) { g_no_avx512.store(on, std::memory_order_relaxed); }
+void force_avx512(bool on) { g_forced_avx512.store(on, std::memory_order_relaxed); }
 
 double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e) {
 #ifdef FS_LEARN_HAVE_AVX512_KERNELS

@@ -1,5 +1,5 @@
 // The float training path's kernels against double references, on each path the CPU offers: dispatched
-// (AVX-512 where the CPU has it), AVX2 (AVX-512 forced off) and portable.
+// (AVX2+FMA where the CPU has it), AVX-512 (forced on where the CPU has it) and portable.
 #include "fs/learn/simd_train_kernels.h"
 
 #include <gtest/gtest.h>
@@ -14,17 +14,18 @@
 namespace fs::learn {
 namespace {
 
-enum class Path { kDispatched, kAvx2, kPortable };
+enum class Path { kDispatched, kAvx512, kPortable };
 
 class TrainKernelPaths : public ::testing::TestWithParam<Path> {
  protected:
   void SetUp() override {
     simd::force_portable(GetParam() == Path::kPortable);
-    simd::force_no_avx512(GetParam() == Path::kAvx2);
+    simd::force_avx512(GetParam() == Path::kAvx512);
+    if (GetParam() == Path::kAvx512 && !simd::use_avx512()) GTEST_SKIP() << "CPU without AVX-512F";
   }
   void TearDown() override {
     simd::force_portable(false);
-    simd::force_no_avx512(false);
+    simd::force_avx512(false);
   }
 };
 
@@ -109,9 +110,9 @@ TEST_P(TrainKernelPaths, LowerCholeskyMatchesEigenAndRejectsIndefinite) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SimdTrainKernels, TrainKernelPaths, ::testing::Values(Path::kDispatched, Path::kAvx2, Path::kPortable),
+INSTANTIATE_TEST_SUITE_P(SimdTrainKernels, TrainKernelPaths, ::testing::Values(Path::kDispatched, Path::kAvx512, Path::kPortable),
                          [](const auto& info) {
-                           return info.param == Path::kDispatched ? "dispatched" : info.param == Path::kAvx2 ? "avx2" : "portable";
+                           return info.param == Path::kDispatched ? "dispatched" : info.param == Path::kAvx512 ? "avx512" : "portable";
                          });
 
 }  // namespace

@@ -2,7 +2,7 @@
 /// @file
 /// Kernels of LmTrainer's float path (>= LmTrainer::kFloatProductsMinSamples training samples, not Bayesian):
 /// a float forward pass that writes the activations and errors straight into the columns of M, the Gram
-/// matrix of M with AVX-512 where the CPU has it, and a lower Cholesky in double (AVX-512). Dispatched at run time like
+/// matrix of M and a lower Cholesky in double with AVX-512 (opt-in, see use_avx512). Dispatched at run time like
 /// simd_kernels.h (its use_avx2() / force_portable() apply); internal to fs_learn (public only for its tests).
 
 #include <Eigen/Core>
@@ -11,10 +11,12 @@
 
 namespace fs::learn::simd {
 
-/// True when the AVX-512 (F) kernels run: use_avx2(), the CPU has AVX-512F and FS_LEARN_NO_AVX512 is not set.
+/// True when the AVX-512 (F) kernels run: use_avx2(), the CPU has AVX-512F, and they were asked for
+/// (FS_LEARN_AVX512 set, or force_avx512). Opt-in: on this project's 2-vCPU Xeon VM they measured no faster end
+/// to end than the AVX2 ones (docs/modules/learn.md, Benchmarks).
 bool use_avx512();
-/// Forces the AVX2 kernels on an AVX-512 CPU (tests of that path; false restores the CPU detection).
-void force_no_avx512(bool on);
+/// Turns the AVX-512 kernels on where the CPU has them (tests of that path; false: back to FS_LEARN_AVX512).
+void force_avx512(bool on);
 
 /// A one-hidden-layer net in float (Mlp's parameter layout, as TrainNet).
 struct TrainNetF {
