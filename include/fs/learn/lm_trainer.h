@@ -51,7 +51,8 @@ struct LmSummary {
 
 class LmTrainer {
  public:
-  /// From this many training samples on (and without `bayesian`), J'J's products are computed in float.
+  /// From this many training samples on (and without `bayesian`), the float path: forward passes, J'J's
+  /// products and J'e in float (F accumulated in double, the step solved in double).
   static constexpr int kFloatProductsMinSamples = 256;
 
   explicit LmTrainer(LmOptions options = {});
