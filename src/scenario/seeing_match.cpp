@@ -25,18 +25,18 @@ Result<std::unique_ptr<agent::Decision>> make_decision(const SeeingTeamConfig& c
   if (!formation) return formation.error();
   agent::ContextSource contexts;
   std::optional<assign::MarkWeights> weights = c.mark_weights;
-  if (!c.contexts_file.empty()) {
-    auto loaded = agent::ContextSource::load(c.contexts_file);
+  // As fs_player: --contexts FILE, else DIR/contexts.json when present.
+  std::string contexts_file = c.contexts_file;
+  if (contexts_file.empty() && !c.formations_dir.empty() &&
+      std::filesystem::exists(std::filesystem::path(c.formations_dir) / "contexts.json"))
+    contexts_file = (std::filesystem::path(c.formations_dir) / "contexts.json").string();
+  if (!contexts_file.empty()) {
+    auto loaded = agent::ContextSource::load(contexts_file);
     if (!loaded) return loaded.error();
     contexts = std::move(*loaded);
   }
   if (!c.formations_dir.empty()) {
     const auto dir = std::filesystem::path(c.formations_dir);
-    if (c.contexts_file.empty() && std::filesystem::exists(dir / "contexts.json")) {
-      auto loaded = agent::ContextSource::load((dir / "contexts.json").string());
-      if (!loaded) return loaded.error();
-      contexts = std::move(*loaded);
-    }
     if (!weights && std::filesystem::exists(dir / "mark_weights.json")) {
       auto w = assign::load_mark_weights((dir / "mark_weights.json").string());
       if (!w) return w.error();
