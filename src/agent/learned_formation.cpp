@@ -23,7 +23,7 @@ Result<std::unique_ptr<LearnedFormation>> LearnedFormation::load(const std::stri
       if (fsys::exists(p)) paths.push_back(p.string());
     }
   } else {
-    for (const fsys::path sub : {fsys::path(dir) / "weights", fsys::path(dir)}) {
+    for (const fsys::path& sub : {fsys::path(dir) / "weights", fsys::path(dir)}) {
       if (!fsys::is_directory(sub)) continue;
       for (const auto& e : fsys::directory_iterator(sub))
         if (e.path().extension() == ".fsw") paths.push_back(e.path().string());

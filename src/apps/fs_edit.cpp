@@ -118,7 +118,7 @@ int run_script(const std::string& data, const std::string& pairs_file, const std
   learn::PairTable pairs = learn::SnapshotEditor::project_pairs();
   if (!data.empty()) {
     if (!std::filesystem::exists(data)) throw std::runtime_error(data + ": no such file");
-    const edit::Document doc = value_or_throw(edit::Document::open(data, {.pairs_file = pairs_file}));
+    const edit::Document doc = value_or_throw(edit::Document::open(data, {.pairs_file = pairs_file, .save_as = {}, .recover = false}));
     table = doc.table();
     pairs = doc.pairs();
   }

@@ -55,12 +55,12 @@ viz::FieldCanvas EditorView::draw_field(const learn::Snapshot& s, const Preview&
     }
     if (const auto t = preview.nets(s.ball)) {
       for (int i = 0; i < learn::kNumAgents; ++i)
-        canvas.draw_player({.side = 'r', .unum = i + 1, .pos = (*t)[i], .goalie = false, .color = kNetsColor});
+        canvas.draw_player({.side = 'r', .unum = i + 1, .pos = (*t)[i], .body_deg = {}, .goalie = false, .color = kNetsColor});
       legend.push_back({"nets: " + preview.nets_name(), kNetsColor});
     }
   }
   for (int i = 0; i < learn::kNumAgents; ++i)
-    canvas.draw_player({.side = 'l', .unum = i + 1, .pos = s.players[i], .goalie = i == 0});
+    canvas.draw_player({.side = 'l', .unum = i + 1, .pos = s.players[i], .body_deg = {}, .goalie = i == 0, .color = {}});
   canvas.draw_ball(s.ball);
   canvas.draw_legend(legend);
   return canvas;

@@ -142,7 +142,9 @@ TEST(ShippedFormations, LearnedPositionsKeepTheExpertRules) {
       // goalie near our goal, on the ball's side
       EXPECT_LT(n[0].x, -45.0);
       EXPECT_LE(std::abs(n[0].y), 7.5);
-      if (std::abs(by) > 5) EXPECT_GT(n[0].y * by, 0.0);
+      if (std::abs(by) > 5) {
+        EXPECT_GT(n[0].y * by, 0.0);
+      }
       // back line (2-5) goal-side of the ball; holding midfielder 6 between back line and ball
       for (int u = 2; u <= 5; ++u) EXPECT_LT(n[u - 1].x, bx - 1.0) << "agent " << u;
       // defense is deeper and narrower than attack
