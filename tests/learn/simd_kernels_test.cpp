@@ -119,10 +119,10 @@ TEST(SimdKernels, Avx2DoubleTanhErrorBound) {
 
 // Random nets of the trained shapes: scheme `scheme`, `members` nets per agent with `hidden[m]` units and
 // activation `act`, the benchmark's input/output scaling.
-FormationWeights random_weights(const std::string& scheme, std::vector<int> hidden, Activation act) {
+FormationWeights random_weights(const Scheme& scheme, std::vector<int> hidden, Activation act) {
   FormationWeights w;
   w.context = "t";
-  w.scheme = *Scheme::builtin(scheme);
+  w.scheme = scheme;
   std::mt19937_64 rng(1);
   for (int u = 1; u <= kNumAgents; ++u) {
     AgentWeights& a = w.agents[u - 1];
@@ -153,7 +153,7 @@ TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnBothPaths) {
   };
   for (const Case& c : {Case{"ball", {36}, Activation::kTanh}, Case{"modular", {36}, Activation::kTanh},
                         Case{"modular", {36, 7}, Activation::kLogistic}}) {
-    const FormationWeights w = random_weights(c.scheme, c.hidden, c.act);
+    const FormationWeights w = random_weights(*Scheme::builtin(c.scheme), c.hidden, c.act);
     const auto m = FormationModel::create(w);
     ASSERT_TRUE(m.ok()) << m.error().message;
     double worst[2] = {0.0, 0.0};
@@ -174,6 +174,27 @@ TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnBothPaths) {
     EXPECT_LT(worst[1], 1e-4) << c.scheme;
     std::printf("%s %zu member(s): max target error vs double %.3g m (dispatched, AVX2 %s), %.3g m (portable)\n",
                 c.scheme, c.hidden.size(), worst[0], simd::use_avx2() ? "on" : "off", worst[1]);
+  }
+}
+
+// Nets of one shape that read each other: chains ball -> 1 -> 2 -> 3, ball -> 4 -> 5 -> 6, ... of 2-input nets.
+// The kernel runs consecutive independent nets of one shape side by side; a follower run beside its leader
+// would read the leader's slot before it is written.
+TEST(SimdKernels, InferenceSameShapeChainsReadTheLeadersEstimates) {
+  std::vector<SchemeAgent> agents;
+  for (int u = 1; u <= kNumAgents; ++u)
+    agents.push_back({u, {u % 3 == 1 ? SchemeSource{0, "ball"} : SchemeSource{u - 1, ""}}});
+  const auto scheme = Scheme::from_agents("chains", agents);
+  ASSERT_TRUE(scheme.ok()) << scheme.error().message;
+  const FormationWeights w = random_weights(*scheme, {36}, Activation::kTanh);
+  const auto m = FormationModel::create(w);
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  for (const Vector2D ball : {Vector2D{0, 0}, Vector2D{-40, 20}, Vector2D{51, -33}}) {
+    const Targets want = test::reference_targets(w, ball), got = m->targets({ball});
+    for (int u = 1; u <= kNumAgents; ++u) {
+      EXPECT_LT((got[u - 1] - want[u - 1]).length(), 1e-4) << "agent " << u;
+      EXPECT_EQ(m->target(u, {ball}), got[u - 1]) << "agent " << u;
+    }
   }
 }
 
