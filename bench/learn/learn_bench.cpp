@@ -1,6 +1,8 @@
 // Benchmarks of the learn module on /work/shared/data (skipped with a message when absent):
 //  - training the 11 nets 2-36-2 (LM, early stopping, 70/10/20 split) on normal-955.csv, 1 and 2 threads,
 //    with the test error as a counter;
+//  - the epoch's kernels at the trained shape (668 samples, 2-36-2): the float Gram of M = [B A 1 E] and the
+//    damped step solve;
 //  - one team's 11 targets: FormationModel (ball scheme and modular scheme, 2-36-2 / 4-36-2 nets) beside
 //    the project's Delaunay baseline (955 and HELIOS' 115 samples).
 // Run: FS_SHARED_DIR=/work/shared build/bin/learn_bench
@@ -15,6 +17,7 @@
 #include "fs/learn/formation_model.h"
 #include "fs/learn/formation_trainer.h"
 #include "fs/learn/helios_import.h"
+#include "fs/learn/simd_kernels.h"
 
 namespace {
 
@@ -56,6 +59,23 @@ void BM_Train11Nets955(benchmark::State& state) {
   state.counters["epochs_total"] = epochs;
 }
 BENCHMARK(BM_Train11Nets955)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+// The Gram kernel on M's shape for 668 samples and a 2-36-2 net: 672 x (36 * 4 + 1 + 2) floats.
+void BM_GramLower672x147(benchmark::State& state) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<float> u(-1, 1);
+  const int cols = static_cast<int>(fs::learn::simd::padded(147, fs::learn::simd::kColPad));
+  Eigen::MatrixXf m = Eigen::MatrixXf::Zero(672, cols);
+  for (int c = 0; c < 147; ++c)
+    for (int r = 0; r < 668; ++r) m(r, c) = u(rng);
+  Eigen::MatrixXf g(cols, cols);
+  for (auto _ : state) {
+    fs::learn::simd::gram_lower(m, g);
+    benchmark::DoNotOptimize(g.data());
+  }
+  state.counters["GFLOP/s"] = benchmark::Counter(668.0 * 147 * 148, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_GramLower672x147);
 
 // Random Nguyen-Widrow weights of the trained shape: inference time does not depend on the values.
 FormationWeights random_weights(const std::string& scheme, int hidden) {

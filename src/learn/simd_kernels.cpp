@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <vector>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
@@ -38,42 +40,135 @@ __attribute__((target("avx2,fma"))) inline float hsum(__m256 v) {
   return _mm_cvtss_f32(_mm_add_ss(t, _mm_shuffle_ps(t, t, 1)));
 }
 
-// Dot products of column blocks: a tile of 4 columns r x 3 columns q keeps 12 accumulators and the 3 q
-// columns in registers (15 of the 16 ymm), 7 loads per 12 FMAs. Fixed summation order: deterministic.
-__attribute__((target("avx2,fma"))) void gram_lower_avx2(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
-  const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols());
-  const float* base = a.data();
-  const Eigen::Index lda = a.rows(), ldg = g.rows();
-  float* out = g.data();
-  for (int q = 0; q < cols; q += 3) {
-    const float* x0 = base + q * lda;
-    const float* x1 = x0 + lda;
-    const float* x2 = x1 + lda;
-    for (int r = q / 4 * 4; r < cols; r += 4) {
-      const float* y0 = base + r * lda;
-      const float* y1 = y0 + lda;
-      const float* y2 = y1 + lda;
-      const float* y3 = y2 + lda;
-      __m256 c[4][3];
-      for (auto& row : c)
-        for (auto& v : row) v = _mm256_setzero_ps();
-      for (int k = 0; k < rows; k += 8) {
-        const __m256 q0 = _mm256_loadu_ps(x0 + k), q1 = _mm256_loadu_ps(x1 + k), q2 = _mm256_loadu_ps(x2 + k);
-        const float* ys[4] = {y0 + k, y1 + k, y2 + k, y3 + k};
-        for (int i = 0; i < 4; ++i) {
-          const __m256 y = _mm256_loadu_ps(ys[i]);
-          c[i][0] = _mm256_fmadd_ps(y, q0, c[i][0]);
-          c[i][1] = _mm256_fmadd_ps(y, q1, c[i][1]);
-          c[i][2] = _mm256_fmadd_ps(y, q2, c[i][2]);
-        }
-      }
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 3; ++j)
-          if (r + i >= q + j) out[(r + i) + (q + j) * ldg] = hsum(c[i][j]);
+// G = A'A as a packed outer-product (GEBP/SYRK) kernel. A's rows (samples) are taken kGramKc at a time and
+// packed into panels of 8 columns, sample-major inside a panel (P8[t][k][0..7] = A(k0 + k, 8t..8t+7), 32-byte
+// aligned, zero beyond A's columns), so a micro-panel is one contiguous stream. A 16 x 6 tile of G keeps 12 ymm
+// accumulators (2 vectors along G's rows x 6 columns); per k, 2 aligned loads from 2 panels and 6 broadcasts
+// from 1 or 2 panels feed 12 FMAs, with no horizontal sums. Loop order: a tile column's B micro-panel (<= 2
+// panels, kGramKc x 64 bytes) stays in L1 while the A micro-panels stream from L2. The tiles accumulate in an
+// aligned column-major buffer C over the row blocks; its lower triangle is copied to g at the end. Fixed
+// summation order: deterministic.
+constexpr int kGramMr = 16, kGramNr = 6, kGramKc = 256;
+
+// A 64-byte aligned float buffer reused by the calling thread (the trainers of different threads never share).
+float* thread_buffer(int slot, size_t floats) {
+  thread_local std::vector<float> buf[2];
+  std::vector<float>& b = buf[slot];
+  if (b.size() < floats + 16) b.resize(floats + 16);
+  const auto p = reinterpret_cast<std::uintptr_t>(b.data());
+  return reinterpret_cast<float*>((p + 63) & ~std::uintptr_t{63});
+}
+
+// Panels of P8 for rows k0..k0+kc-1 of a (kc % 8 == 0): 8 x 8 transposes; a ragged last panel element-wise.
+// Panel t starts at p + t * kc * 8; panels beyond a's columns are zero.
+__attribute__((target("avx2,fma"))) void pack_panels(const float* a, Eigen::Index lda, int cols, int k0, int kc,
+                                                     float* p, int npanels) {
+  const Eigen::Index ps = static_cast<Eigen::Index>(kc) * 8;
+  int t = 0;
+  for (; 8 * t + 8 <= cols; ++t) {
+    const float* src = a + 8 * t * lda + k0;
+    float* out = p + t * ps;
+    for (int k = 0; k < kc; k += 8, out += 64) {
+      __m256 r[8];
+      for (int j = 0; j < 8; ++j) r[j] = _mm256_loadu_ps(src + j * lda + k);
+      // 8 x 8 transpose: r[j] holds column 8t + j at rows k..k+7
+      const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+      const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+      const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
+      const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
+      const __m256 s0 = _mm256_shuffle_ps(t0, t2, 0x44), s1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+      const __m256 s2 = _mm256_shuffle_ps(t1, t3, 0x44), s3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+      const __m256 s4 = _mm256_shuffle_ps(t4, t6, 0x44), s5 = _mm256_shuffle_ps(t4, t6, 0xEE);
+      const __m256 s6 = _mm256_shuffle_ps(t5, t7, 0x44), s7 = _mm256_shuffle_ps(t5, t7, 0xEE);
+      _mm256_store_ps(out + 0, _mm256_permute2f128_ps(s0, s4, 0x20));
+      _mm256_store_ps(out + 8, _mm256_permute2f128_ps(s1, s5, 0x20));
+      _mm256_store_ps(out + 16, _mm256_permute2f128_ps(s2, s6, 0x20));
+      _mm256_store_ps(out + 24, _mm256_permute2f128_ps(s3, s7, 0x20));
+      _mm256_store_ps(out + 32, _mm256_permute2f128_ps(s0, s4, 0x31));
+      _mm256_store_ps(out + 40, _mm256_permute2f128_ps(s1, s5, 0x31));
+      _mm256_store_ps(out + 48, _mm256_permute2f128_ps(s2, s6, 0x31));
+      _mm256_store_ps(out + 56, _mm256_permute2f128_ps(s3, s7, 0x31));
     }
+  }
+  for (; t < npanels; ++t) {
+    float* out = p + t * ps;
+    for (int k = 0; k < kc; ++k)
+      for (int j = 0; j < 8; ++j) out[k * 8 + j] = 8 * t + j < cols ? a[(8 * t + j) * lda + k0 + k] : 0.0f;
   }
 }
 
+// C(i0..i0+15, j0..j0+5) (+)= A'B over kc packed rows: pa0/pa1 the panels of rows i0 and i0 + 8, pb1 the first of
+// the 6 columns inside its panel, pb2 the next panel (the columns from the S-th on). Named accumulators: with an
+// array GCC spills them to the stack in every iteration.
+template <int S>
+__attribute__((target("avx2,fma"))) inline void gram_tile(const float* pa0, const float* pa1, const float* pb1,
+                                                          const float* pb2, int kc, float* ct, int ldc, bool first) {
+  __m256 c00, c01, c10, c11, c20, c21, c30, c31, c40, c41, c50, c51;
+  if (first) {
+    c00 = c01 = c10 = c11 = c20 = c21 = c30 = c31 = c40 = c41 = c50 = c51 = _mm256_setzero_ps();
+  } else {
+    c00 = _mm256_load_ps(ct), c01 = _mm256_load_ps(ct + 8);
+    c10 = _mm256_load_ps(ct + ldc), c11 = _mm256_load_ps(ct + ldc + 8);
+    c20 = _mm256_load_ps(ct + 2 * ldc), c21 = _mm256_load_ps(ct + 2 * ldc + 8);
+    c30 = _mm256_load_ps(ct + 3 * ldc), c31 = _mm256_load_ps(ct + 3 * ldc + 8);
+    c40 = _mm256_load_ps(ct + 4 * ldc), c41 = _mm256_load_ps(ct + 4 * ldc + 8);
+    c50 = _mm256_load_ps(ct + 5 * ldc), c51 = _mm256_load_ps(ct + 5 * ldc + 8);
+  }
+#define FS_GRAM_BCOL(j, k) _mm256_broadcast_ss((j) < S ? pb1 + 8 * (k) + (j) : pb2 + 8 * (k) + ((j) - S))
+  for (int k = 0; k < kc; ++k) {
+    const __m256 a0 = _mm256_load_ps(pa0 + 8 * k), a1 = _mm256_load_ps(pa1 + 8 * k);
+    __m256 b = FS_GRAM_BCOL(0, k);
+    c00 = _mm256_fmadd_ps(a0, b, c00), c01 = _mm256_fmadd_ps(a1, b, c01);
+    b = FS_GRAM_BCOL(1, k);
+    c10 = _mm256_fmadd_ps(a0, b, c10), c11 = _mm256_fmadd_ps(a1, b, c11);
+    b = FS_GRAM_BCOL(2, k);
+    c20 = _mm256_fmadd_ps(a0, b, c20), c21 = _mm256_fmadd_ps(a1, b, c21);
+    b = FS_GRAM_BCOL(3, k);
+    c30 = _mm256_fmadd_ps(a0, b, c30), c31 = _mm256_fmadd_ps(a1, b, c31);
+    b = FS_GRAM_BCOL(4, k);
+    c40 = _mm256_fmadd_ps(a0, b, c40), c41 = _mm256_fmadd_ps(a1, b, c41);
+    b = FS_GRAM_BCOL(5, k);
+    c50 = _mm256_fmadd_ps(a0, b, c50), c51 = _mm256_fmadd_ps(a1, b, c51);
+  }
+#undef FS_GRAM_BCOL
+  _mm256_store_ps(ct, c00), _mm256_store_ps(ct + 8, c01);
+  _mm256_store_ps(ct + ldc, c10), _mm256_store_ps(ct + ldc + 8, c11);
+  _mm256_store_ps(ct + 2 * ldc, c20), _mm256_store_ps(ct + 2 * ldc + 8, c21);
+  _mm256_store_ps(ct + 3 * ldc, c30), _mm256_store_ps(ct + 3 * ldc + 8, c31);
+  _mm256_store_ps(ct + 4 * ldc, c40), _mm256_store_ps(ct + 4 * ldc + 8, c41);
+  _mm256_store_ps(ct + 5 * ldc, c50), _mm256_store_ps(ct + 5 * ldc + 8, c51);
+}
+
+__attribute__((target("avx2,fma"))) void gram_lower_avx2(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
+  const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols());
+  const int wi = static_cast<int>(padded(cols, kGramMr)), wj = static_cast<int>(padded(cols, kGramNr));
+  const int npanels = (std::max(wi, wj) + 7) / 8 + 1;  // + 1: the second panel of the last tile column
+  const int ldc = wi;
+  float* p = thread_buffer(0, static_cast<size_t>(std::min(kGramKc, rows)) * 8 * npanels);
+  float* c = thread_buffer(1, static_cast<size_t>(ldc) * wj);
+  for (int k0 = 0; k0 < rows; k0 += kGramKc) {
+    const int kc = std::min(kGramKc, rows - k0);
+    const Eigen::Index ps = static_cast<Eigen::Index>(kc) * 8;
+    pack_panels(a.data(), a.rows(), cols, k0, kc, p, npanels);
+    const bool first = k0 == 0;
+    for (int j0 = 0; j0 < wj; j0 += kGramNr) {
+      const float* pb1 = p + (j0 / 8) * ps + j0 % 8;
+      const float* pb2 = p + (j0 / 8 + 1) * ps;
+      // tiles of the lower triangle: i0 + kGramMr > j0
+      for (int i0 = j0 / kGramMr * kGramMr; i0 < wi; i0 += kGramMr) {
+        const float* pa0 = p + (i0 / 8) * ps;
+        float* ct = c + j0 * ldc + i0;
+        switch (j0 % 8) {
+          case 4: gram_tile<4>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc, first); break;
+          case 6: gram_tile<2>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc, first); break;
+          default: gram_tile<6>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc, first); break;
+        }
+      }
+    }
+  }
+  const Eigen::Index ldg = g.rows();
+  for (int j = 0; j < cols; ++j) std::copy(c + j * ldc + j, c + j * ldc + cols, g.data() + j * ldg + j);
+}
 
 // Upper Cholesky, left-looking dot-product form: U(j, i) = (A(j, i) - sum_{k<j} U(k, j) U(k, i)) / U(j, j).
 // U's columns are contiguous in k, so for a block of 4 rows jb..jb+3 the sums over k < jb are tiles of

@@ -35,6 +35,27 @@ TEST_P(BothPaths, GramLowerEqualsTheProduct) {
     for (int r = q; r < 36; ++r) EXPECT_NEAR(g(r, q), ref(r, q), 1e-5) << r << "," << q;
 }
 
+// The packed kernel's edges: row blocks (256 rows each) with a partial last one, column counts whose 16 x 6
+// tiles overhang the matrix, tile columns starting at every offset inside an 8-column panel; zero padding rows.
+TEST_P(BothPaths, GramLowerEqualsTheProductForOddShapes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (int rows : {8, 264, 520, 672})
+    for (int cols : {12, 36, 60, 156}) {
+      Eigen::MatrixXf a = Eigen::MatrixXf::Zero(rows, cols);
+      for (int c = 0; c < cols; ++c)
+        for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
+      Eigen::MatrixXf g = Eigen::MatrixXf::Constant(cols, cols, 5.0f);
+      simd::gram_lower(a, g);
+      const Eigen::MatrixXd ref = a.cast<double>().transpose() * a.cast<double>();
+      ASSERT_EQ(g.rows(), cols);
+      double err = 0.0;
+      for (int q = 0; q < cols; ++q)
+        for (int r = q; r < cols; ++r) err = std::max(err, std::abs(g(r, q) - ref(r, q)));
+      EXPECT_LT(err, 2e-6 * rows) << rows << " x " << cols;
+    }
+}
+
 TEST_P(BothPaths, UpperCholeskyMatchesEigenAndRejectsIndefinite) {
   std::mt19937 rng(10);
   std::normal_distribution<double> nd;

@@ -19,7 +19,9 @@ inline constexpr int kColPad = 12;
 inline Eigen::Index padded(Eigen::Index n, int pad) { return (n + pad - 1) / pad * pad; }
 
 /// Lower triangle (row >= column) of G = A'A for a column-major float matrix A (rows x cols, both padded as
-/// above with zeros); G is cols x cols. The upper triangle of G is left unspecified.
+/// above with zeros); G is cols x cols. The upper triangle of G is left unspecified. AVX2 path: A packed into
+/// sample-major 8-column panels, 256 rows at a time, and a 16 x 6 outer-product microkernel (a thread-local
+/// workspace); portable: Eigen's rankUpdate.
 void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
 
 /// Cholesky factorisation in place: the upper triangle of the square `a` becomes U with U'U = A (read from
