@@ -1,5 +1,6 @@
 #include "fs/learn/lm_trainer.h"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
 
@@ -82,7 +83,17 @@ void LmTrainer::setup(const Mlp& net, Eigen::Index n, Eigen::Index nval) {
     tvtf_.setZero(ldv, no_);
     avf_.setZero(ldv, nh_);
     evf_.setZero(ldv, no_);
-    al_.setZero(simd::padded(np_, 4), simd::padded(np_, 4));
+    const int nhid = nh_ * (ni_ + 1);
+    bb_.setZero(nhid, nhid);
+    ba_.setZero(simd::padded(nhid, 8), nh_ + 1);
+    wwx_.setZero(simd::padded(nhid, 8), nh_);
+    kaa_.setZero(nh_ + 1, nh_ + 1);
+    ku_.setZero(nh_ + 1, nh_ + 1);
+    xk_.setZero(simd::padded(nhid, 8), nh_ + 1);
+    sc_.setZero(nhid, nhid);
+    ro_.setZero(nh_ + 1, no_);
+    rh_.setZero(nhid);
+    tmp_.setZero(nhid);
   } else {
     md_.setZero(n, ncols);
     mf_.resize(0, 0);
@@ -251,8 +262,8 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
     // The forward pass at w wrote A and E; E's columns make the gradient a by-product of the Gram matrix.
     build_b_float();
     simd::gram_lower_train(mf_, gf_);
-    assemble_jtj(gf_, w);
     gradient_from_gram(w);
+    schur_blocks(w);
     return;
   }
   if (md_.rows() != n_) md_.setZero(n_, nh_ * (ni_ + 2) + 1);
@@ -279,22 +290,66 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
   for (int o = 0; o < no_; ++o) g_[p1 + o + no_ * nh_] = e_.col(o).head(n).sum();
 }
 
-// dw = -(J'J + damping I)^-1 g. With AVX-512 (float path) the lower Cholesky kernel on a copy padded to a
-// multiple of 4 with an identity block, else the upper one.
-bool LmTrainer::solve_step(double damping) {
-  dw_ = -g_;
-  if (float_path_ && simd::use_avx512()) {
-    const Eigen::Index pad = al_.rows() - np_;
-    al_.bottomRows(pad).setZero();
-    al_.diagonal().tail(pad).setOnes();
-    auto a = al_.topLeftCorner(np_, np_);
-    a.triangularView<Eigen::Lower>() = jtj_.transpose();
-    a.diagonal().array() += damping;
-    if (!simd::cholesky_lower(al_)) return false;
-    a.triangularView<Eigen::Lower>().solveInPlace(dw_);
-    a.triangularView<Eigen::Lower>().transpose().solveInPlace(dw_);
-    return true;
+// The float path's step by the Schur complement of J'J's output block. Ordered [hidden; outputs], J'J is
+//   [Hid  C_o ...]   Hid = WW .* B'B,  C_o = D_o B'A (D_o = diag w2(o, h(q))),  out(o)-out(o') = delta_oo' A'A
+//   [C_o'  A'A   ]   (A = [a 1]),
+// so with K = A'A + d I (shared by the outputs) the hidden block's Schur complement is
+//   S = Hid + d I - sum_o C_o K^-1 C_o' = WW .* (B'B - B'A K^-1 A'B) + d I
+// (sum_o D_o X D_o = WW .* X): one 37 x 37 and one 108 x 108 Cholesky (for 2-36-2) instead of one 182 x 182.
+// schur_blocks copies the blocks out of the float Gram once per epoch, solve_step_schur runs per damping.
+void LmTrainer::schur_blocks(const Eigen::VectorXd& w) {
+  const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
+  const int nhid = nh_ * (ni_ + 1);
+  ww_.noalias() = w2.transpose() * w2;
+  for (int q = 0; q < nhid; ++q) wwx_.row(q) = ww_.row(q % nh_);
+  for (int c = 0; c < nhid; ++c) {
+    for (int r = 0; r <= c; ++r) bb_(r, c) = gf_(c, r);  // upper triangle of B'B from G's lower one
+    ba_.row(c).transpose() = gf_.col(c).segment(nhid, nh_ + 1).cast<double>();
   }
+  for (int c = 0; c <= nh_; ++c)
+    for (int r = 0; r <= c; ++r) kaa_(r, c) = gf_(nhid + c, nhid + r);
+}
+
+bool LmTrainer::solve_step_schur(double damping) {
+  const Eigen::Map<const Eigen::MatrixXd> w2(w_.data() + nh_ * (ni_ + 1), no_, nh_);
+  const int nhid = nh_ * (ni_ + 1), p1 = nhid;
+  // K = U'U
+  ku_.triangularView<Eigen::Upper>() = kaa_;
+  ku_.diagonal().array() += damping;
+  if (!simd::cholesky_upper(ku_)) return false;
+  // Y = B'A U^-1, S = WW .* (B'B - Y Y') + d I (upper triangles)
+  xk_ = ba_;
+  simd::solve_right_upper(ku_, xk_);
+  simd::schur_update_upper(bb_, xk_, wwx_, nh_, sc_);
+  sc_.diagonal().array() += damping;
+  if (!simd::cholesky_upper(sc_)) return false;
+  // Right-hand side -g = [rh; ro]: z_o = K^-1 ro_o, S x = rh - sum_o C_o z_o, y_o = K^-1 (ro_o - C_o' x).
+  rh_ = -g_.head(nhid);
+  for (int o = 0; o < no_; ++o)
+    for (int h = 0; h <= nh_; ++h) ro_(h, o) = -g_[p1 + o + no_ * h];
+  for (int o = 0; o < no_; ++o) {
+    auto z = dw_.head(nh_ + 1);
+    z = ro_.col(o);
+    cholesky_solve(ku_, z);
+    tmp_.noalias() = ba_.topRows(nhid) * z;
+    for (int q = 0; q < nhid; ++q) rh_[q] -= w2(o, q % nh_) * tmp_[q];
+  }
+  cholesky_solve(sc_, rh_);
+  for (int o = 0; o < no_; ++o) {
+    for (int q = 0; q < nhid; ++q) tmp_[q] = w2(o, q % nh_) * rh_[q];
+    ro_.col(o).noalias() -= ba_.topRows(nhid).transpose() * tmp_;
+  }
+  cholesky_solve(ku_, ro_);
+  dw_.head(nhid) = rh_;
+  for (int o = 0; o < no_; ++o)
+    for (int h = 0; h <= nh_; ++h) dw_[p1 + o + no_ * h] = ro_(h, o);
+  return true;
+}
+
+// dw = -(J'J + damping I)^-1 g: the float path by the Schur complement, else a dense Cholesky of J'J.
+bool LmTrainer::solve_step(double damping) {
+  if (float_path_) return solve_step_schur(damping);
+  dw_ = -g_;
   a_.triangularView<Eigen::Upper>() = jtj_;
   a_.diagonal().array() += damping;
   if (!simd::cholesky_upper(a_)) return false;
@@ -320,8 +375,22 @@ void LmTrainer::normal_equations_for_test(const Mlp& net, const Eigen::MatrixXd&
   load_float();
   sse_train(w_);
   normal_equations(w_);
+  if (float_path_) assemble_jtj(gf_, w_);
   jtj = jtj_.selfadjointView<Eigen::Upper>();
   g = g_;
+}
+
+void LmTrainer::step_for_test(const Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t, double damping,
+                              Eigen::VectorXd& dw, Eigen::VectorXd& dw_dense) {
+  Eigen::MatrixXd jtj;
+  Eigen::VectorXd g;
+  normal_equations_for_test(net, x, t, jtj, g);
+  dw.resize(0);
+  if (solve_step(damping)) dw = dw_;
+  jtj.diagonal().array() += damping;
+  const Eigen::LLT<Eigen::MatrixXd> llt(jtj);
+  dw_dense.resize(0);
+  if (llt.info() == Eigen::Success) dw_dense = llt.solve(-g);
 }
 
 LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,

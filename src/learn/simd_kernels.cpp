@@ -272,6 +272,77 @@ __attribute__((target("avx2,fma"))) bool cholesky_upper_avx2(Eigen::MatrixXd& a)
   return true;
 }
 
+// Y := Y U^-1 column by column (Y U = Y0: y_k = (y0_k - sum_{j<k} U(j, k) y_j) / U(k, k)), 8 rows (2 ymm) of every
+// column at a time. y.rows() % 8 == 0.
+__attribute__((target("avx2,fma"))) void solve_right_upper_avx2(const Eigen::MatrixXd& u, Eigen::MatrixXd& y) {
+  const int m = static_cast<int>(y.rows()), k = static_cast<int>(y.cols());
+  const Eigen::Index ldy = y.rows(), ldu = u.rows();
+  double* yd = y.data();
+  const double* ud = u.data();
+  for (int r = 0; r < m; r += 8)
+    for (int c = 0; c < k; ++c) {
+      double* yc = yd + c * ldy + r;
+      __m256d a0 = _mm256_loadu_pd(yc), a1 = _mm256_loadu_pd(yc + 4);
+      for (int j = 0; j < c; ++j) {
+        const __m256d f = _mm256_set1_pd(ud[j + c * ldu]);
+        const double* yj = yd + j * ldy + r;
+        a0 = _mm256_fnmadd_pd(f, _mm256_loadu_pd(yj), a0);
+        a1 = _mm256_fnmadd_pd(f, _mm256_loadu_pd(yj + 4), a1);
+      }
+      const __m256d inv = _mm256_set1_pd(1.0 / ud[c + c * ldu]);
+      _mm256_storeu_pd(yc, _mm256_mul_pd(a0, inv));
+      _mm256_storeu_pd(yc + 4, _mm256_mul_pd(a1, inv));
+    }
+}
+
+// S(r0..r0+7, c0..c0+NC-1) = W .* (B - Y Y') for rows < m (masked tail), as an outer product over Y's columns:
+// 2 row vectors x NC broadcasts per column of Y.
+template <int NC>
+__attribute__((target("avx2,fma"))) inline void schur_tile(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y,
+                                                           const Eigen::MatrixXd& wcols, int nh, int r0, int c0,
+                                                           Eigen::MatrixXd& s) {
+  const int m = static_cast<int>(s.rows()), k = static_cast<int>(y.cols());
+  const Eigen::Index ldy = y.rows();
+  const double* yd = y.data();
+  __m256d acc[NC][2];
+#pragma GCC unroll 6
+  for (int j = 0; j < NC; ++j) acc[j][0] = acc[j][1] = _mm256_setzero_pd();
+  for (int q = 0; q < k; ++q) {
+    const double* yq = yd + q * ldy;
+    const __m256d a0 = _mm256_loadu_pd(yq + r0), a1 = _mm256_loadu_pd(yq + r0 + 4);
+#pragma GCC unroll 6
+    for (int j = 0; j < NC; ++j) {
+      const __m256d f = _mm256_broadcast_sd(yq + c0 + j);
+      acc[j][0] = _mm256_fmadd_pd(a0, f, acc[j][0]);
+      acc[j][1] = _mm256_fmadd_pd(a1, f, acc[j][1]);
+    }
+  }
+  const __m256i lane = _mm256_setr_epi64x(0, 1, 2, 3);
+  const __m256i m0 = _mm256_cmpgt_epi64(_mm256_set1_epi64x(m - r0), lane);
+  const __m256i m1 = _mm256_cmpgt_epi64(_mm256_set1_epi64x(m - r0 - 4), lane);
+#pragma GCC unroll 6
+  for (int j = 0; j < NC; ++j) {
+    const double* bc = b.data() + (c0 + j) * b.rows() + r0;
+    const double* wc = wcols.data() + ((c0 + j) % nh) * wcols.rows() + r0;
+    double* sc = s.data() + (c0 + j) * s.rows() + r0;
+    const __m256d v0 = _mm256_mul_pd(_mm256_loadu_pd(wc), _mm256_sub_pd(_mm256_maskload_pd(bc, m0), acc[j][0]));
+    const __m256d v1 = _mm256_mul_pd(_mm256_loadu_pd(wc + 4), _mm256_sub_pd(_mm256_maskload_pd(bc + 4, m1), acc[j][1]));
+    _mm256_maskstore_pd(sc, m0, v0);
+    _mm256_maskstore_pd(sc + 4, m1, v1);
+  }
+}
+
+__attribute__((target("avx2,fma"))) void schur_update_upper_avx2(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y,
+                                                                 const Eigen::MatrixXd& wcols, int nh,
+                                                                 Eigen::MatrixXd& s) {
+  const int m = static_cast<int>(s.rows());
+  int c0 = 0;
+  for (; c0 + 6 <= m; c0 += 6)
+    for (int r0 = 0; r0 < c0 + 6; r0 += 8) schur_tile<6>(b, y, wcols, nh, r0, c0, s);
+  for (; c0 < m; ++c0)
+    for (int r0 = 0; r0 <= c0; r0 += 8) schur_tile<1>(b, y, wcols, nh, r0, c0, s);
+}
+
 // Double tanh(x) = sign(x) em1 / (em1 + 2), em1 = exp(2|x|) - 1 = 2^k (1 + q) - 1, q = exp(r) - 1 by its
 // Taylor series to r^13 (|r| <= ln2/2: truncation < 1e-17), so small |x| keeps its relative accuracy; |x|
 // clamped at 20 (tanh = 1 in double).
@@ -385,6 +456,30 @@ bool cholesky_upper(Eigen::MatrixXd& a) {
 #endif
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Upper> llt(a);
   return llt.info() == Eigen::Success;
+}
+
+void solve_right_upper(const Eigen::MatrixXd& u, Eigen::MatrixXd& y) {
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+  if (use_avx2() && y.rows() % 8 == 0) {
+    solve_right_upper_avx2(u, y);
+    return;
+  }
+#endif
+  u.triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(y);
+}
+
+void schur_update_upper(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y, const Eigen::MatrixXd& wcols, int nh,
+                        Eigen::MatrixXd& s) {
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+  if (use_avx2() && y.rows() % 8 == 0 && wcols.rows() == y.rows()) {
+    schur_update_upper_avx2(b, y, wcols, nh, s);
+    return;
+  }
+#endif
+  const Eigen::Index m = s.rows();
+  const auto ym = y.topRows(m);
+  for (Eigen::Index c = 0; c < m; ++c)
+    for (Eigen::Index r = 0; r <= c; ++r) s(r, c) = wcols(r, c % nh) * (b(r, c) - ym.row(r).dot(ym.row(c)));
 }
 
 double forward(const TrainNet& net, const double* xt, const double* t, int n, int ld, double* z, double* e) {

@@ -108,6 +108,47 @@ TEST_P(NormalEquations, StructuredEqualDenseJacobianProducts) {
 }
 INSTANTIATE_TEST_SUITE_P(LmTrainer, NormalEquations, ::testing::Values(30, 300));
 
+// The float path's step (Schur complement of the output block) against the dense Cholesky solve of the same
+// J'J + d I: random nets of several sizes and both activations, a trained net (J'J ill-conditioned), dampings
+// from small to large; both reject an indefinite system (negative damping). (The smallest damping stays above
+// the float Gram's resolution, ~1e-7 of J'J's largest entry, below which J'J + d I need not be positive
+// definite in either order of elimination.)
+TEST(LmTrainer, SchurComplementStepEqualsTheDenseSolve) {
+  struct Case {
+    int n, hidden;
+    Activation act;
+    unsigned seed;
+    int train_epochs;
+  };
+  for (const Case& c : {Case{300, 7, Activation::kTanh, 9, 0}, Case{300, 12, Activation::kLogistic, 4, 0},
+                        Case{700, 36, Activation::kTanh, 5, 0}, Case{400, 12, Activation::kTanh, 6, 40}}) {
+    Eigen::MatrixXd x, t;
+    make_data(c.n, x, t, c.seed);
+    Mlp net = make_net(c.hidden, c.act, c.seed);
+    if (c.train_epochs > 0) {
+      LmOptions o;
+      o.max_epochs = c.train_epochs;
+      LmTrainer(o).train(net, x, t, Eigen::MatrixXd(2, 0), Eigen::MatrixXd(2, 0));
+    }
+    for (double rel_d : {1e-6, 1e-4, 1e-2, 10.0}) {  // relative to J'J's largest entry, the bias's n
+      const double d = rel_d * c.n;
+      LmTrainer tr;
+      Eigen::VectorXd dw, dense;
+      tr.step_for_test(net, x, t, d, dw, dense);
+      ASSERT_EQ(dense.size(), net.num_params());
+      ASSERT_EQ(dw.size(), net.num_params()) << c.hidden << " d=" << d;
+      const double rel = (dw - dense).norm() / dense.norm();
+      std::printf("n %d hidden %d d %g: |dw - dense| / |dense| = %.2g\n", c.n, c.hidden, d, rel);
+      EXPECT_LT(rel, rel_d >= 1e-4 ? 1e-9 : 1e-6) << c.n << " " << c.hidden << " d=" << d;
+    }
+    LmTrainer tr;
+    Eigen::VectorXd dw, dense;
+    tr.step_for_test(net, x, t, -1e9, dw, dense);
+    EXPECT_EQ(dw.size(), 0);
+    EXPECT_EQ(dense.size(), 0);
+  }
+}
+
 TEST(LmTrainer, FirstStepIsTheDampedGaussNewtonStep) {
   // Brute force: w1 = w0 - (J'J + mu I)^-1 J'e with the dense Jacobian, when the first try is accepted.
   Eigen::MatrixXd x, t;

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "fs/learn/formation_model.h"
 #include "fs/learn/simd_infer.h"
@@ -54,6 +56,38 @@ TEST_P(BothPaths, GramLowerEqualsTheProductForOddShapes) {
         for (int r = q; r < cols; ++r) err = std::max(err, std::abs(g(r, q) - ref(r, q)));
       EXPECT_LT(err, 2e-6 * rows) << rows << " x " << cols;
     }
+}
+
+// The Schur complement step's kernels against Eigen: Y U^-1, and W .* (B - Y Y') with W(r, c) = wcols(r, c % nh),
+// for sizes whose 8 x 6 tiles overhang (m not a multiple of 8 or 6) and Y's padding rows.
+TEST_P(BothPaths, SchurKernelsEqualEigen) {
+  std::mt19937 rng(12);
+  std::normal_distribution<double> nd;
+  for (const auto [m, k, nh] : {std::tuple{108, 37, 36}, std::tuple{13, 5, 4}, std::tuple{50, 9, 7}, std::tuple{6, 1, 3}}) {
+    const int mp = static_cast<int>(simd::padded(m, 8));
+    Eigen::MatrixXd u = Eigen::MatrixXd::Zero(k, k);
+    for (int c = 0; c < k; ++c) {
+      for (int r = 0; r < c; ++r) u(r, c) = 0.3 * nd(rng);
+      u(c, c) = 1.0 + std::abs(nd(rng));
+    }
+    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(mp, k);
+    y.topRows(m).setRandom();
+    const Eigen::MatrixXd y0 = y;
+    simd::solve_right_upper(u, y);
+    const Eigen::MatrixXd ref_y = y0 * Eigen::MatrixXd(u.triangularView<Eigen::Upper>()).inverse();
+    EXPECT_LT((y - ref_y).cwiseAbs().maxCoeff(), 1e-12 * ref_y.cwiseAbs().maxCoeff()) << m << " " << k;
+    EXPECT_EQ(y.bottomRows(mp - m).cwiseAbs().maxCoeff(), 0.0);
+
+    Eigen::MatrixXd b = Eigen::MatrixXd::Random(m, m), wcols = Eigen::MatrixXd::Zero(mp, nh);
+    wcols.topRows(m).setRandom();
+    Eigen::MatrixXd s = Eigen::MatrixXd::Constant(m, m, 7.0);
+    simd::schur_update_upper(b, y, wcols, nh, s);
+    const Eigen::MatrixXd yy = y.topRows(m) * y.topRows(m).transpose();
+    double err = 0.0;
+    for (int c = 0; c < m; ++c)
+      for (int r = 0; r <= c; ++r) err = std::max(err, std::abs(s(r, c) - wcols(r, c % nh) * (b(r, c) - yy(r, c))));
+    EXPECT_LT(err, 1e-12 * (1.0 + yy.cwiseAbs().maxCoeff())) << m << " " << k;
+  }
 }
 
 TEST_P(BothPaths, UpperCholeskyMatchesEigenAndRejectsIndefinite) {

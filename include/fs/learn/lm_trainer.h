@@ -69,6 +69,11 @@ class LmTrainer {
   void normal_equations_for_test(const Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
                                  Eigen::MatrixXd& jtj, Eigen::VectorXd& g);
 
+  /// The step the epoch loop takes at `net`'s weights for damping `damping` (the float path: by the Schur
+  /// complement of the output block) and the dense Cholesky solve of (J'J + damping I) dw = -J'e from the same
+  /// J'J and J'e; either is empty when its factorisation fails. For tests.
+  void step_for_test(const Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t, double damping,
+                     Eigen::VectorXd& dw, Eigen::VectorXd& dw_dense);
   const LmOptions& options() const { return options_; }
 
  private:
@@ -82,6 +87,8 @@ class LmTrainer {
   double sse_val(const Eigen::VectorXd& w);
   void load_float();
   bool solve_step(double damping);
+  void schur_blocks(const Eigen::VectorXd& w);
+  bool solve_step_schur(double damping);
   void fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x);
   template <class MatM>
   void build_m(MatM& m);
@@ -106,7 +113,10 @@ class LmTrainer {
   Eigen::MatrixXf mf_, gf_;
   Eigen::MatrixXf xtf_, ttf_, xvtf_, tvtf_, avf_, evf_;  // float inputs/targets; validation activations/errors
   Eigen::VectorXf wf_;               // weights in float
-  Eigen::MatrixXd al_;               // J'J + mu I padded to a multiple of 4, and its lower Cholesky factor
+  // The Schur complement solve (float path): B'B (upper), B'A (rows padded to 8), A'A (upper) in double,
+  // WW(q % H, h) (rows padded); K's factor, Y = B'A U^-1, S, the output part of the right-hand side.
+  Eigen::MatrixXd bb_, ba_, kaa_, wwx_, ku_, xk_, sc_, ro_;
+  Eigen::VectorXd rh_, tmp_;
   Eigen::MatrixXd md_, gd_;          // the same in double (small problems, Bayesian)
   Eigen::MatrixXd ww_;               // W2'W2
   Eigen::MatrixXd jtj_, a_;          // np x np (upper triangles)

@@ -30,6 +30,19 @@ void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
 /// columns.
 bool cholesky_upper(Eigen::MatrixXd& a);
 
+/// Y := Y U^-1 for the upper-triangular U in the upper triangle of the square `u` (Y's columns = U's size): the
+/// triangular solve of LmTrainer's Schur complement step. AVX2 path (y.rows() % 8 == 0): 8 rows at a time down
+/// the columns; portable: Eigen's solveInPlace<OnTheRight>.
+void solve_right_upper(const Eigen::MatrixXd& u, Eigen::MatrixXd& y);
+
+/// The upper triangle (row <= column) of S = W .* (B - Y_m Y_m') for the m x m `s` (m = s.rows()), where Y_m
+/// is the first m rows of `y`, B is read from the upper triangle of `b` (m x m) and W(r, c) = wcols(r, c % nh)
+/// (wcols has y's rows). Below the diagonal `s` is unspecified (the AVX2 path writes the diagonal tiles whole).
+/// AVX2 path (y.rows() % 8 == 0, wcols.rows() == y.rows()): 8 x 6 tiles of S as outer products over Y's columns,
+/// B and W applied in the tile's store; portable: dot products.
+void schur_update_upper(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y, const Eigen::MatrixXd& wcols, int nh,
+                        Eigen::MatrixXd& s);
+
 /// A one-hidden-layer net in double for the training forward pass (Mlp's parameter layout: w1 hidden x
 /// inputs and w2 outputs x hidden, column-major).
 struct TrainNet {
