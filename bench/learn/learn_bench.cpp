@@ -17,7 +17,7 @@
 #include "fs/learn/formation_model.h"
 #include "fs/learn/formation_trainer.h"
 #include "fs/learn/helios_import.h"
-#include "fs/learn/simd_kernels.h"
+#include "fs/learn/simd_train_kernels.h"
 
 namespace {
 
@@ -60,7 +60,8 @@ void BM_Train11Nets955(benchmark::State& state) {
 }
 BENCHMARK(BM_Train11Nets955)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
-// The Gram kernel on M's shape for 668 samples and a 2-36-2 net: 672 x (36 * 4 + 1 + 2) floats.
+// The Gram kernel (gram_lower_train: AVX-512 with FS_LEARN_AVX512 set) on M's shape for 668 samples and a
+// 2-36-2 net: 672 x (36 * 4 + 1 + 2) floats, columns padded to 12.
 void BM_GramLower672x147(benchmark::State& state) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<float> u(-1, 1);
@@ -70,7 +71,7 @@ void BM_GramLower672x147(benchmark::State& state) {
     for (int r = 0; r < 668; ++r) m(r, c) = u(rng);
   Eigen::MatrixXf g(cols, cols);
   for (auto _ : state) {
-    fs::learn::simd::gram_lower(m, g);
+    fs::learn::simd::gram_lower_train(m, g);
     benchmark::DoNotOptimize(g.data());
   }
   state.counters["GFLOP/s"] = benchmark::Counter(668.0 * 147 * 148, benchmark::Counter::kIsIterationInvariantRate);

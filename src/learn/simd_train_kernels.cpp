@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <vector>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
@@ -114,43 +116,109 @@ __attribute__((target("avx2,fma"))) double forward_float_avx2(const TrainNetF& n
   return (v[0] + v[1]) + (v[2] + v[3]);
 }
 
-__attribute__((target("avx512f,fma"))) inline float hsum16(__m512 v) {
-  const __m256 h = _mm256_add_ps(_mm512_castps512_ps256(v), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(v), 1)));
-  const __m128 s = _mm_add_ps(_mm256_castps256_ps128(h), _mm256_extractf128_ps(h, 1));
-  const __m128 t = _mm_add_ps(s, _mm_movehl_ps(s, s));
-  return _mm_cvtss_f32(_mm_add_ss(t, _mm_shuffle_ps(t, t, 1)));
+// The AVX-512 form of gram_lower's packed kernel (simd_kernels.cpp): rows in blocks of kGram16Kc, packed into
+// panels of 16 columns (P16[t][k][0..15] = A(k0 + k, 16t..16t+15), 64-byte aligned, zeros beyond A's columns); a
+// 32 x 12 tile of G keeps 24 zmm accumulators (2 vectors along G's rows x 12 columns), per k 2 aligned loads and
+// 12 broadcasts (from 1 or 2 panels) for 24 FMAs. Tiles accumulate in an aligned column-major buffer whose lower
+// triangle is copied to g. Fixed summation order: deterministic.
+constexpr int kGram16Mr = 32, kGram16Nr = 12, kGram16Kc = 256;
+
+float* thread_buffer16(int slot, size_t floats) {
+  thread_local std::vector<float> buf[2];
+  std::vector<float>& b = buf[slot];
+  if (b.size() < floats + 16) b.resize(floats + 16);
+  const auto p = reinterpret_cast<std::uintptr_t>(b.data());
+  return reinterpret_cast<float*>((p + 63) & ~std::uintptr_t{63});
 }
 
-// Dot products of 4 x 4 column tiles, 16 rows per vector (the last chunk masked): 16 accumulators, 8 loads per
-// 16 FMAs. Fixed summation order: deterministic.
-__attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
-  const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols());
-  const float* base = a.data();
-  const Eigen::Index lda = a.rows(), ldg = g.rows();
-  float* out = g.data();
-  const int kfull = rows / 16 * 16;
-  const __mmask16 tail = static_cast<__mmask16>((1u << (rows - kfull)) - 1);
-  for (int q = 0; q < cols; q += 4) {
-    const float* x0 = base + q * lda;
-    for (int r = q; r < cols; r += 4) {
-      const float* y0 = base + r * lda;
-      __m512 c[4][4];
-      for (auto& row : c)
-        for (auto& v : row) v = _mm512_setzero_ps();
-      for (int k = 0; k < rows; k += 16) {
-        const __mmask16 m = k < kfull ? static_cast<__mmask16>(0xFFFF) : tail;
-        __m512 xq[4];
-        for (int j = 0; j < 4; ++j) xq[j] = _mm512_maskz_loadu_ps(m, x0 + j * lda + k);
-        for (int i = 0; i < 4; ++i) {
-          const __m512 y = _mm512_maskz_loadu_ps(m, y0 + i * lda + k);
-          for (int j = 0; j < 4; ++j) c[i][j] = _mm512_fmadd_ps(y, xq[j], c[i][j]);
-        }
-      }
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j)
-          if (r + i >= q + j) out[(r + i) + (q + j) * ldg] = hsum16(c[i][j]);
+// Panels of P16 for rows k0..k0+kc-1 of a (kc % 8 == 0) by 8 x 8 transposes; a ragged last group element-wise.
+__attribute__((target("avx2,fma"))) void pack_panels16(const float* a, Eigen::Index lda, int cols, int k0, int kc,
+                                                       float* p, int npanels) {
+  const Eigen::Index ps = static_cast<Eigen::Index>(kc) * 16;
+  int c = 0;
+  for (; c + 8 <= cols; c += 8) {
+    const float* src = a + c * lda + k0;
+    float* out = p + (c / 16) * ps + c % 16;
+    for (int k = 0; k < kc; k += 8, out += 128) {
+      __m256 r[8];
+      for (int j = 0; j < 8; ++j) r[j] = _mm256_loadu_ps(src + j * lda + k);
+      const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+      const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+      const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
+      const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
+      const __m256 s0 = _mm256_shuffle_ps(t0, t2, 0x44), s1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+      const __m256 s2 = _mm256_shuffle_ps(t1, t3, 0x44), s3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+      const __m256 s4 = _mm256_shuffle_ps(t4, t6, 0x44), s5 = _mm256_shuffle_ps(t4, t6, 0xEE);
+      const __m256 s6 = _mm256_shuffle_ps(t5, t7, 0x44), s7 = _mm256_shuffle_ps(t5, t7, 0xEE);
+      _mm256_store_ps(out + 0, _mm256_permute2f128_ps(s0, s4, 0x20));
+      _mm256_store_ps(out + 16, _mm256_permute2f128_ps(s1, s5, 0x20));
+      _mm256_store_ps(out + 32, _mm256_permute2f128_ps(s2, s6, 0x20));
+      _mm256_store_ps(out + 48, _mm256_permute2f128_ps(s3, s7, 0x20));
+      _mm256_store_ps(out + 64, _mm256_permute2f128_ps(s0, s4, 0x31));
+      _mm256_store_ps(out + 80, _mm256_permute2f128_ps(s1, s5, 0x31));
+      _mm256_store_ps(out + 96, _mm256_permute2f128_ps(s2, s6, 0x31));
+      _mm256_store_ps(out + 112, _mm256_permute2f128_ps(s3, s7, 0x31));
     }
   }
+  for (; c < 16 * npanels; ++c) {
+    float* out = p + (c / 16) * ps + c % 16;
+    for (int k = 0; k < kc; ++k) out[k * 16] = c < cols ? a[c * lda + k0 + k] : 0.0f;
+  }
+}
+
+// C(i0..i0+31, j0..j0+11) += A'B over kc packed rows (pa0/pa1: panels of rows i0, i0 + 16; pb1: the first column
+// inside its panel, pb2: the next panel, from the S-th column on).
+template <int S>
+__attribute__((target("avx512f,fma"))) inline void gram_tile16(const float* pa0, const float* pa1, const float* pb1,
+                                                               const float* pb2, int kc, float* ct, int ldc) {
+  __m512 acc[kGram16Nr][2];
+#pragma GCC unroll 12
+  for (int j = 0; j < kGram16Nr; ++j) acc[j][0] = acc[j][1] = _mm512_setzero_ps();
+  for (int k = 0; k < kc; ++k) {
+    const __m512 a0 = _mm512_load_ps(pa0 + 16 * k), a1 = _mm512_load_ps(pa1 + 16 * k);
+#pragma GCC unroll 12
+    for (int j = 0; j < kGram16Nr; ++j) {
+      const __m512 b = _mm512_set1_ps(j < S ? pb1[16 * k + j] : pb2[16 * k + (j - S)]);
+      acc[j][0] = _mm512_fmadd_ps(a0, b, acc[j][0]);
+      acc[j][1] = _mm512_fmadd_ps(a1, b, acc[j][1]);
+    }
+  }
+#pragma GCC unroll 12
+  for (int j = 0; j < kGram16Nr; ++j) {
+    float* cj = ct + j * ldc;
+    _mm512_store_ps(cj, _mm512_add_ps(_mm512_load_ps(cj), acc[j][0]));
+    _mm512_store_ps(cj + 16, _mm512_add_ps(_mm512_load_ps(cj + 16), acc[j][1]));
+  }
+}
+
+__attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
+  const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols());
+  const int wi = static_cast<int>(padded(cols, kGram16Mr)), wj = static_cast<int>(padded(cols, kGram16Nr));
+  const int npanels = (std::max(wi, wj) + 15) / 16 + 1;  // + 1: the second panel of the last tile column
+  const int ldc = wi;
+  float* p = thread_buffer16(0, static_cast<size_t>(std::min(kGram16Kc, rows)) * 16 * npanels);
+  float* c = thread_buffer16(1, static_cast<size_t>(ldc) * wj);
+  std::fill(c, c + static_cast<size_t>(ldc) * wj, 0.0f);
+  for (int k0 = 0; k0 < rows; k0 += kGram16Kc) {
+    const int kc = std::min(kGram16Kc, rows - k0);
+    const Eigen::Index ps = static_cast<Eigen::Index>(kc) * 16;
+    pack_panels16(a.data(), a.rows(), cols, k0, kc, p, npanels);
+    for (int j0 = 0; j0 < wj; j0 += kGram16Nr) {
+      const float* pb1 = p + (j0 / 16) * ps + j0 % 16;
+      const float* pb2 = p + (j0 / 16 + 1) * ps;
+      for (int i0 = j0 / kGram16Mr * kGram16Mr; i0 < wi; i0 += kGram16Mr) {
+        const float* pa0 = p + (i0 / 16) * ps;
+        float* ct = c + j0 * ldc + i0;
+        switch (j0 % 16) {
+          case 8: gram_tile16<8>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
+          case 12: gram_tile16<4>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
+          default: gram_tile16<12>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
+        }
+      }
+    }
+  }
+  const Eigen::Index ldg = g.rows();
+  for (int j = 0; j < cols; ++j) std::copy(c + j * ldc + j, c + j * ldc + cols, g.data() + j * ldg + j);
 }
 
 // Lower Cholesky (A = L L', L in the lower triangle of column-major storage, so L's columns are contiguous),
@@ -238,7 +306,7 @@ double forward_float(const TrainNetF& net, const float* xt, const float* t, int 
 
 void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
 #ifdef FS_LEARN_HAVE_AVX512_KERNELS
-  if (use_avx512() && a.cols() % 4 == 0) {
+  if (use_avx512() && a.rows() % 8 == 0) {
     g.resize(a.cols(), a.cols());
     gram_lower_avx512(a, g);
     return;

@@ -71,21 +71,25 @@ TEST_P(TrainKernelPaths, FloatForwardPassEqualsTheMlp) {
   }
 }
 
-// Row counts that are and are not multiples of the 16-lane vector.
+// Row counts that are and are not multiples of the 16-lane vector or of the 256-row block; column counts whose
+// tiles overhang the matrix, with tile columns at every offset inside a 16-column panel.
 TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {
   std::mt19937 rng(6);
   std::uniform_real_distribution<float> u(-1, 1);
-  for (int rows : {8, 40, 672}) {
-    Eigen::MatrixXf a = Eigen::MatrixXf::Zero(rows, 36);
-    for (int c = 0; c < 31; ++c)
-      for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
-    Eigen::MatrixXf g;
-    simd::gram_lower_train(a, g);
-    const Eigen::MatrixXd ref = a.cast<double>().transpose() * a.cast<double>();
-    ASSERT_EQ(g.rows(), 36);
-    for (int q = 0; q < 36; ++q)
-      for (int r = q; r < 36; ++r) EXPECT_NEAR(g(r, q), ref(r, q), 2e-6 * rows) << rows << ": " << r << "," << q;
-  }
+  for (int rows : {8, 40, 264, 672})
+    for (int cols : {12, 36, 60, 156}) {
+      Eigen::MatrixXf a = Eigen::MatrixXf::Zero(rows, cols);
+      for (int c = 0; c < cols - 5; ++c)
+        for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
+      Eigen::MatrixXf g;
+      simd::gram_lower_train(a, g);
+      const Eigen::MatrixXd ref = a.cast<double>().transpose() * a.cast<double>();
+      ASSERT_EQ(g.rows(), cols);
+      double err = 0.0;
+      for (int q = 0; q < cols; ++q)
+        for (int r = q; r < cols; ++r) err = std::max(err, std::abs(g(r, q) - ref(r, q)));
+      EXPECT_LT(err, 2e-6 * rows) << rows << " x " << cols;
+    }
 }
 
 TEST_P(TrainKernelPaths, LowerCholeskyMatchesEigenAndRejectsIndefinite) {

@@ -34,8 +34,8 @@ struct TrainNetF {
 /// (max abs error ~1e-7, tested); portable: std::tanh.
 double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e);
 
-/// `gram_lower` (same contract) by a 16-lane AVX-512 kernel where use_avx512() (any row count, cols % 4 == 0),
-/// else `gram_lower`.
+/// `gram_lower` (same contract) by a 16-lane AVX-512 kernel where use_avx512() (rows % 8 == 0, any column count):
+/// 16-column sample-major panels and a 32 x 12 outer-product microkernel; else `gram_lower`.
 void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
 
 /// Cholesky factorisation in place: the lower triangle of the square `a` becomes L with LL' = A (read from the
