@@ -60,7 +60,7 @@ void BM_Train11Nets955(benchmark::State& state) {
 }
 BENCHMARK(BM_Train11Nets955)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
-// The Gram kernel (gram_lower_train: AVX-512 with FS_LEARN_AVX512 set) on M's shape for 668 samples and a
+// The Gram kernel (gram_lower_train: AVX-512 unless FS_LEARN_NO_AVX512 is set) on M's shape for 668 samples and a
 // 2-36-2 net: 672 x (36 * 4 + 1 + 2) floats, columns padded to 12.
 void BM_GramLower672x147(benchmark::State& state) {
   std::mt19937 rng(2);

@@ -16,7 +16,7 @@
 namespace fs::learn::simd {
 namespace {
 
-std::atomic<bool> g_forced_avx512{false};
+std::atomic<int> g_avx512_mode{static_cast<int>(Avx512::kDefault)};
 
 bool cpu_avx512() {
 #ifdef FS_LEARN_HAVE_AVX512_KERNELS
@@ -27,9 +27,14 @@ bool cpu_avx512() {
 #endif
 }
 
-bool avx512_requested() {
-  static const bool env = std::getenv("FS_LEARN_AVX512") != nullptr;
-  return env || g_forced_avx512.load(std::memory_order_relaxed);
+bool avx512_wanted() {
+  static const bool env_off = std::getenv("FS_LEARN_NO_AVX512") != nullptr;
+  switch (static_cast<Avx512>(g_avx512_mode.load(std::memory_order_relaxed))) {
+    case Avx512::kOn: return true;
+    case Avx512::kOff: return false;
+    case Avx512::kDefault: break;
+  }
+  return !env_off;
 }
 
 double forward_float_portable(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a,
@@ -292,9 +297,9 @@ __attribute__((target("avx512f,fma"))) bool cholesky_lower_avx512(Eigen::MatrixX
 
 }  // namespace
 
-bool use_avx512() { return use_avx2() && cpu_avx512() && avx512_requested(); }
+bool use_avx512() { return use_avx2() && cpu_avx512() && avx512_wanted(); }
 
-void force_avx512(bool on) { g_forced_avx512.store(on, std::memory_order_relaxed); }
+void set_avx512(Avx512 mode) { g_avx512_mode.store(static_cast<int>(mode), std::memory_order_relaxed); }
 
 double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e) {
 #ifdef FS_LEARN_HAVE_AVX512_KERNELS

@@ -1,5 +1,5 @@
-// The float training path's kernels against double references, on each path the CPU offers: dispatched
-// (AVX2+FMA where the CPU has it), AVX-512 (forced on where the CPU has it) and portable.
+// The float training path's kernels against double references, on each path the CPU offers: AVX2+FMA
+// (AVX-512 off), AVX-512 (forced on where the CPU has it) and portable.
 #include "fs/learn/simd_train_kernels.h"
 
 #include <gtest/gtest.h>
@@ -14,18 +14,18 @@
 namespace fs::learn {
 namespace {
 
-enum class Path { kDispatched, kAvx512, kPortable };
+enum class Path { kAvx2, kAvx512, kPortable };
 
 class TrainKernelPaths : public ::testing::TestWithParam<Path> {
  protected:
   void SetUp() override {
     simd::force_portable(GetParam() == Path::kPortable);
-    simd::force_avx512(GetParam() == Path::kAvx512);
+    simd::set_avx512(GetParam() == Path::kAvx512 ? simd::Avx512::kOn : simd::Avx512::kOff);
     if (GetParam() == Path::kAvx512 && !simd::use_avx512()) GTEST_SKIP() << "CPU without AVX-512F";
   }
   void TearDown() override {
     simd::force_portable(false);
-    simd::force_avx512(false);
+    simd::set_avx512(simd::Avx512::kDefault);
   }
 };
 
@@ -114,9 +114,9 @@ TEST_P(TrainKernelPaths, LowerCholeskyMatchesEigenAndRejectsIndefinite) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SimdTrainKernels, TrainKernelPaths, ::testing::Values(Path::kDispatched, Path::kAvx512, Path::kPortable),
+INSTANTIATE_TEST_SUITE_P(SimdTrainKernels, TrainKernelPaths, ::testing::Values(Path::kAvx2, Path::kAvx512, Path::kPortable),
                          [](const auto& info) {
-                           return info.param == Path::kDispatched ? "dispatched" : info.param == Path::kAvx512 ? "avx512" : "portable";
+                           return info.param == Path::kAvx2 ? "avx2" : info.param == Path::kAvx512 ? "avx512" : "portable";
                          });
 
 }  // namespace

@@ -2,7 +2,7 @@
 /// @file
 /// Kernels of LmTrainer's float path (>= LmTrainer::kFloatProductsMinSamples training samples, not Bayesian):
 /// a float forward pass that writes the activations and errors straight into the columns of M, the Gram
-/// matrix of M and a lower Cholesky in double with AVX-512 (opt-in, see use_avx512). Dispatched at run time like
+/// matrix of M (AVX-512 where the CPU has it, see use_avx512) and a lower Cholesky in double. Dispatched at run time like
 /// simd_kernels.h (its use_avx2() / force_portable() apply); internal to fs_learn (public only for its tests).
 
 #include <Eigen/Core>
@@ -11,12 +11,15 @@
 
 namespace fs::learn::simd {
 
-/// True when the AVX-512 (F) kernels run: use_avx2(), the CPU has AVX-512F, and they were asked for
-/// (FS_LEARN_AVX512 set, or force_avx512). Opt-in: on this project's 2-vCPU Xeon VM they measured no faster end
-/// to end than the AVX2 ones (docs/modules/learn.md, Benchmarks).
+/// True when the AVX-512 (F) kernels run: use_avx2(), the CPU has AVX-512F, and they are not switched off
+/// (FS_LEARN_NO_AVX512 set, read once, or set_avx512(kOff)). On by default since session 5: with the packed
+/// outer-product Gram kernel the training measured ~25% less CPU per epoch than with the AVX2 kernels on this
+/// project's 2-vCPU Xeon VM (docs/modules/learn.md, Benchmarks).
 bool use_avx512();
-/// Turns the AVX-512 kernels on where the CPU has them (tests of that path; false: back to FS_LEARN_AVX512).
-void force_avx512(bool on);
+enum class Avx512 { kDefault, kOn, kOff };
+/// kOn / kOff: the AVX-512 kernels on (where the CPU has them) or off, whatever the environment (tests of
+/// both paths); kDefault: back to the CPU and FS_LEARN_NO_AVX512.
+void set_avx512(Avx512 mode);
 
 /// A one-hidden-layer net in float (Mlp's parameter layout, as TrainNet).
 struct TrainNetF {
