@@ -1,5 +1,7 @@
 # Warnings and sanitizers for every target of the project.
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+# (-Wno-missing-field-initializers: designated initializers leave members at their defaults on purpose; GCC 12
+# warns about that, GCC 13 no longer does)
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-missing-field-initializers)
 if(FS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

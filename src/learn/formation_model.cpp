@@ -95,22 +95,8 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
     }
     net.b2[0] = static_cast<float>(b2[0]);
     net.b2[1] = static_cast<float>(b2[1]);
-    net.group = 1;
     m.plan_.push_back(net);
     m.steps_through_[u - 1] = static_cast<int>(m.plan_.size());
-  }
-  // Groups (simd::InferNet::group): runs of nets of one shape none of which reads another's output.
-  for (size_t j = m.plan_.size(); j >= 2; --j) {
-    simd::InferNet& a = m.plan_[j - 2];
-    const simd::InferNet& b = m.plan_[j - 1];
-    if (a.n_in != b.n_in || a.n_blocks != b.n_blocks) continue;
-    bool independent = true;
-    for (size_t q = j - 1; q < j - 1 + b.group; ++q)
-      for (int i = 0; i < m.plan_[q].n_in; ++i) {
-        const int slot = m.plan_inputs_[m.plan_[q].in_off + i];
-        if (slot == a.out_slot || slot == a.out_slot + 1) independent = false;
-      }
-    if (independent) a.group = b.group + 1;
   }
   return m;
 }

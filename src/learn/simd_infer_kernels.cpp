@@ -1,5 +1,4 @@
 #include <Eigen/Core>
-#include <algorithm>
 
 #include "fs/learn/simd_infer.h"
 #include "fs/learn/simd_kernels.h"
@@ -14,8 +13,9 @@ namespace {
 
 // tanh as Eigen's float rational minimax form x P(x^2) / Q(x^2) (numerator degree 13, denominator 6; the
 // coefficients of Eigen's generic_fast_tanh_float, which the portable path runs too), x clamped to +-kClamp,
-// where the form reaches 1 in float with FMA. No exp; odd, so the sign is exact. Max abs error vs libm
-// ~3e-7 (~4 ulp of 1). No small-|x| branch: the relative error at 0 is alpha_1/beta_0 - 1 = 1.3e-7.
+// where the form reaches 1 in float with FMA. 16 vector operations and no exp (the exp-based form before took
+// ~25); odd, so the sign is exact. Max abs error vs libm 2.9e-7 (~4 ulp of 1). No small-|x| branch: the
+// relative error at 0 is alpha_1/beta_0 - 1 = 1.3e-7.
 constexpr float kClamp = 7.99881172180175781f;
 constexpr float kAlpha[] = {-2.76076847742355e-16f, 2.00018790482477e-13f, -8.60467152213735e-11f,
                             5.12229709037114e-08f,  1.48572235717979e-05f, 6.37261928875436e-04f,
@@ -49,9 +49,11 @@ inline const TanhConsts* hide(const TanhConsts* k) {
 #define FS_C(c) _mm256_load_ps((c).v)
 
 // tanh(x) = c R(c^2) with c = x clamped and R = P / Q, P and Q by Estrin's scheme in y = c^2 (P: 6 FMAs
-// and y^2, y^4 in 3 levels instead of 6 dependent FMAs). Latency matters (the out-of-order window holds
-// only a few of these chains), so the critical path is kept short: y = min(x^2, kClamp^2) needs no clamped
-// x, and c is applied off the path (the caller folds it into the output weight: w2 c R, not w2 (c P) / Q).
+// and y^2, y^4 in 3 levels instead of 6 dependent FMAs). The kernel is bound by the latency of this chain
+// (the out-of-order window holds only a few blocks), so the critical path is kept short: y = min(x^2,
+// kClamp^2) needs no clamped x, and c is applied off the path (the caller folds it into the output weight:
+// w2 c R, not w2 (c P) / Q). One more multiplication per block, ~4-8% faster under load (min of batches; the
+// benchmark's medians did not separate them, docs/modules/learn.md).
 struct TanhParts {
   __m256 c, r;  // tanh = c * r
 };
@@ -70,73 +72,64 @@ FS_AVX2 inline TanhParts tanh_parts(__m256 x, const TanhConsts& k) {
   return {c, _mm256_div_ps(p, q)};
 }
 
-// Block j of G nets side by side: block j of every net before block j + 1, so G independent tanh chains are
-// in flight within a few instructions (out of order, the core overlaps only ~3 blocks of one net after
-// another). NI > 0: that many inputs, known at compile time; 0: nets[0].n_in.
+// G consecutive blocks of one net: pre-activations, tanh and the two output sums, all in registers. NI > 0:
+// that many inputs, broadcast once per net (xb); NI == 0: n_in inputs read from x.
 template <int NI, int G>
-FS_AVX2 inline void group_avx2(const InferNet* nets, const float* weights, const int* in_slots, const TanhConsts& k,
-                               float* slots) {
-  constexpr int L = kInferLanes;
-  const int ni = NI > 0 ? NI : nets[0].n_in, stride = (ni + 3) * L;
-  __m256 xb[G][NI > 0 ? NI : kMaxInferInputs];
-  const float* w[G];
-  __m256 o0[G], o1[G];
+FS_AVX2 inline void blocks_avx2(const float*& w, int n_in, const __m256* xb, const float* x, const TanhConsts& k,
+                                __m256& o0, __m256& o1) {
+  const int ni = NI > 0 ? NI : n_in;
+  const int stride = (ni + 3) * kInferLanes;
+  __m256 z[G];
   for (int g = 0; g < G; ++g) {
-    const int* in = in_slots + nets[g].in_off;
-    for (int i = 0; i < ni; ++i) xb[g][i] = _mm256_broadcast_ss(slots + in[i]);
-    w[g] = weights + nets[g].w_off;
-    o0[g] = o1[g] = _mm256_setzero_ps();
+    const float* wg = w + g * stride;
+    z[g] = _mm256_loadu_ps(wg + ni * kInferLanes);
+    for (int i = 0; i < ni; ++i)
+      z[g] = _mm256_fmadd_ps(_mm256_loadu_ps(wg + i * kInferLanes), NI > 0 ? xb[i] : _mm256_broadcast_ss(x + i), z[g]);
   }
-  for (int j = 0; j < nets[0].n_blocks; ++j) {
-    const TanhConsts& kh = *hide(&k);  // hidden per block: no constant loads hoisted into registers
-    for (int g = 0; g < G; ++g) {
-      const float* b = w[g] + j * stride;
-      __m256 z = _mm256_loadu_ps(b + ni * L);
-      for (int i = 0; i < ni; ++i) z = _mm256_fmadd_ps(_mm256_loadu_ps(b + i * L), xb[g][i], z);
-      const TanhParts t = tanh_parts(z, kh);
-      o0[g] = _mm256_fmadd_ps(_mm256_mul_ps(_mm256_loadu_ps(b + (ni + 1) * L), t.c), t.r, o0[g]);
-      o1[g] = _mm256_fmadd_ps(_mm256_mul_ps(_mm256_loadu_ps(b + (ni + 2) * L), t.c), t.r, o1[g]);
-    }
+  const TanhConsts& kh = *hide(&k);  // hidden per call: no loads hoisted out of the block loop
+  TanhParts t[G];
+  for (int g = 0; g < G; ++g) t[g] = tanh_parts(z[g], kh);
+  for (int g = 0; g < G; ++g) {
+    const float* w2 = w + g * stride + (ni + 1) * kInferLanes;
+    o0 = _mm256_fmadd_ps(_mm256_mul_ps(_mm256_loadu_ps(w2), t[g].c), t[g].r, o0);
+    o1 = _mm256_fmadd_ps(_mm256_mul_ps(_mm256_loadu_ps(w2 + kInferLanes), t[g].c), t[g].r, o1);
   }
-  // The 2G horizontal sums as the lanes of one vector: [net 0 out 0, net 0 out 1, net 1 out 0, ...].
-  float sums[8];
-  __m256 h[G];
-  for (int g = 0; g < G; ++g) h[g] = _mm256_hadd_ps(o0[g], o1[g]);
-  if constexpr (G <= 2) {  // (G == 1: the same summation order as in pairs, so target(u) == targets()[u])
-    const __m256 q = _mm256_hadd_ps(h[0], h[G - 1]);
-    _mm_storeu_ps(sums, _mm_add_ps(_mm256_castps256_ps128(q), _mm256_extractf128_ps(q, 1)));
+  w += G * stride;
+}
+
+template <int NI>
+FS_AVX2 inline void net_avx2(const InferNet& n, const float* weights, const int* in_slots, const TanhConsts& k,
+                              float* slots) {
+  const int* in = in_slots + n.in_off;
+  __m256 xb[NI > 0 ? NI : 1];
+  float x[NI > 0 ? 1 : kMaxInferInputs];
+  if constexpr (NI > 0) {
+    for (int i = 0; i < NI; ++i) xb[i] = _mm256_broadcast_ss(slots + in[i]);
   } else {
-    static_assert(G == 4);
-    const __m256 q01 = _mm256_hadd_ps(h[0], h[1]), q23 = _mm256_hadd_ps(h[2], h[3]);
-    _mm256_storeu_ps(sums, _mm256_add_ps(_mm256_permute2f128_ps(q01, q23, 0x20),
-                                         _mm256_permute2f128_ps(q01, q23, 0x31)));
+    for (int i = 0; i < n.n_in; ++i) x[i] = slots[in[i]];
   }
-  for (int g = 0; g < G; ++g) {
-    slots[nets[g].out_slot] = sums[2 * g] + nets[g].b2[0];
-    slots[nets[g].out_slot + 1] = sums[2 * g + 1] + nets[g].b2[1];
-  }
+  const float* w = weights + n.w_off;
+  __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
+  int j = 0;
+  for (; j + 2 <= n.n_blocks; j += 2) blocks_avx2<NI, 2>(w, n.n_in, xb, x, k, o0, o1);
+  if (j < n.n_blocks) blocks_avx2<NI, 1>(w, n.n_in, xb, x, k, o0, o1);
+  // [o0 sum, o1 sum] from one horizontal-add tree
+  const __m256 h = _mm256_hadd_ps(o0, o1);
+  __m128 s = _mm_add_ps(_mm256_castps256_ps128(h), _mm256_extractf128_ps(h, 1));
+  s = _mm_hadd_ps(s, s);
+  slots[n.out_slot] = _mm_cvtss_f32(s) + n.b2[0];
+  slots[n.out_slot + 1] = _mm_cvtss_f32(_mm_movehdup_ps(s)) + n.b2[1];
 }
 
-template <int G>
-FS_AVX2 void run_group_avx2(const InferNet* n, const float* weights, const int* in_slots, const TanhConsts& k,
-                            float* slots) {
-  switch (n->n_in) {
-    case 2: return group_avx2<2, G>(n, weights, in_slots, k, slots);
-    case 4: return group_avx2<4, G>(n, weights, in_slots, k, slots);
-    default: return group_avx2<0, G>(n, weights, in_slots, k, slots);
-  }
-}
-
-// Groups of 4, 2 or 1 nets (a group cut short by n_nets runs in smaller ones).
 FS_AVX2 void run_plan_avx2(const InferNet* nets, int n_nets, const float* weights, const int* in_slots,
                            float* slots) {
-  for (int j = 0; j < n_nets;) {
-    const int left = std::min(nets[j].group, n_nets - j);
-    const int g = left >= 4 ? 4 : left >= 2 ? 2 : 1;
-    if (g == 4) run_group_avx2<4>(nets + j, weights, in_slots, kTanh, slots);
-    else if (g == 2) run_group_avx2<2>(nets + j, weights, in_slots, kTanh, slots);
-    else run_group_avx2<1>(nets + j, weights, in_slots, kTanh, slots);
-    j += g;
+  const TanhConsts& k = kTanh;
+  for (int j = 0; j < n_nets; ++j) {
+    switch (nets[j].n_in) {
+      case 2: net_avx2<2>(nets[j], weights, in_slots, k, slots); break;
+      case 4: net_avx2<4>(nets[j], weights, in_slots, k, slots); break;
+      default: net_avx2<0>(nets[j], weights, in_slots, k, slots); break;
+    }
   }
 }
 

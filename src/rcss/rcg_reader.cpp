@@ -17,7 +17,10 @@ using sexp::Value;
 
 std::string quote(std::string_view s) {
   if (s.size() > 40) s = s.substr(0, 40);
-  return "'" + std::string(s) + "'";
+  std::string out = "'";  // (not "'" + std::string(s): GCC 12 warns a false -Wrestrict on it)
+  out.append(s);
+  out += '\'';
+  return out;
 }
 
 std::string got(const Value& v) {

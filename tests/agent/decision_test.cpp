@@ -48,7 +48,9 @@ TEST(Decision, KickOffPositionsAreInOurHalfAndOutsideTheCircle) {
     for (bool ours : {false, true}) {
       const Vector2D p = d.kickoff_position(wm, u, ours);
       EXPECT_LT(p.x, 0.0);
-      if (!(ours && u == 10)) EXPECT_GE(p.length(), 9.15) << u;
+      if (!(ours && u == 10)) {
+        EXPECT_GE(p.length(), 9.15) << u;
+      }
     }
   }
   EXPECT_LT(d.kickoff_position(wm, 10, true).length(), 1.0);  // our kicker stands at the ball

@@ -63,7 +63,7 @@ TEST_P(BothPaths, GramLowerEqualsTheProductForOddShapes) {
 TEST_P(BothPaths, SchurKernelsEqualEigen) {
   std::mt19937 rng(12);
   std::normal_distribution<double> nd;
-  for (const auto [m, k, nh] : {std::tuple{108, 37, 36}, std::tuple{13, 5, 4}, std::tuple{50, 9, 7}, std::tuple{6, 1, 3}}) {
+  for (const auto& [m, k, nh] : {std::tuple{108, 37, 36}, std::tuple{13, 5, 4}, std::tuple{50, 9, 7}, std::tuple{6, 1, 3}}) {
     const int mp = static_cast<int>(simd::padded(m, 8));
     Eigen::MatrixXd u = Eigen::MatrixXd::Zero(k, k);
     for (int c = 0; c < k; ++c) {
@@ -232,9 +232,9 @@ TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnBothPaths) {
   }
 }
 
-// Nets of one shape that read each other: chains ball -> 1 -> 2 -> 3, ball -> 4 -> 5 -> 6, ... of 2-input nets.
-// The kernel runs consecutive independent nets of one shape side by side; a follower run beside its leader
-// would read the leader's slot before it is written.
+// Nets of one shape that read each other: chains ball -> 1 -> 2 -> 3, ball -> 4 -> 5 -> 6, ... of 2-input nets,
+// so a kernel that ran consecutive nets of one shape side by side without looking at the DAG would read a
+// leader's slot before it is written.
 TEST(SimdKernels, InferenceSameShapeChainsReadTheLeadersEstimates) {
   std::vector<SchemeAgent> agents;
   for (int u = 1; u <= kNumAgents; ++u)

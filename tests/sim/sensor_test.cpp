@@ -62,8 +62,12 @@ TEST(SimSensor, SeeAfterTurningMatchesTheCaptureUpToRandomChangeDrops) {
     EXPECT_EQ(a.name, b.name) << i;
     EXPECT_NEAR(*a.dist, *b.dist, 1e-9) << i;
     EXPECT_EQ(a.dir, b.dir) << i;
-    if (*a.dist < 20.0) EXPECT_TRUE(a.dist_chg.has_value()) << i;   // always within flag_chg_far_length
-    if (*a.dist >= 40.0) EXPECT_FALSE(a.dist_chg.has_value()) << i; // never beyond flag_chg_too_far_length
+    if (*a.dist < 20.0) {
+      EXPECT_TRUE(a.dist_chg.has_value()) << i;  // always within flag_chg_far_length
+    }
+    if (*a.dist >= 40.0) {
+      EXPECT_FALSE(a.dist_chg.has_value()) << i;  // never beyond flag_chg_too_far_length
+    }
   }
 }
 

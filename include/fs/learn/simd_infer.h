@@ -18,17 +18,15 @@ inline constexpr int kMaxInferInputs = 64;
 /// Block j's weights are (n_in + 3) * kInferLanes floats at weights + w_off + j * (n_in + 3) * kInferLanes:
 /// w1_0 .. w1_{n_in-1}, b1, w2_0, w2_1 (kInferLanes each; zeros in the padding units). Input/output scaling,
 /// logistic units and the 1/k ensemble mean are folded into these weights when the plan is built.
-/// `group` (>= 1): this net and the group - 1 after it have the same n_in and n_blocks and none of them reads
-/// another's output, so they may run side by side.
 struct InferNet {
-  int n_in, n_blocks, in_off, w_off, out_slot, group;
+  int n_in, n_blocks, in_off, w_off, out_slot;
   float b2[2];
 };
 
-/// Runs nets[0..n_nets) in order (a net may read slots written by an earlier one). AVX2: up to 4 nets of a
-/// group side by side, block j of each before block j + 1, all values in registers (pre-activation, tanh,
-/// output sums), one reduction tree for their sums; the result does not depend on how a group is cut (bit
-/// for bit). Portable: the same arithmetic with Eigen's tanh.
+/// Runs nets[0..n_nets) in order (a net may read slots written by an earlier one). AVX2: a net's blocks are
+/// processed two at a time with all values in registers (pre-activation, tanh, output accumulation), and
+/// consecutive nets that do not depend on each other overlap in the out-of-order core. Portable: the same
+/// arithmetic with Eigen's tanh.
 void run_plan(const InferNet* nets, int n_nets, const float* weights, const int* in_slots, float* slots);
 
 /// The AVX2 path's tanh on n floats (n % 8 == 0), for its accuracy test; false (nothing written) without AVX2.
