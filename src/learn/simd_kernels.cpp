@@ -68,27 +68,7 @@ __attribute__((target("avx2,fma"))) void pack_panels(const float* a, Eigen::Inde
   for (; 8 * t + 8 <= cols; ++t) {
     const float* src = a + 8 * t * lda + k0;
     float* out = p + t * ps;
-    for (int k = 0; k < kc; k += 8, out += 64) {
-      __m256 r[8];
-      for (int j = 0; j < 8; ++j) r[j] = _mm256_loadu_ps(src + j * lda + k);
-      // 8 x 8 transpose: r[j] holds column 8t + j at rows k..k+7
-      const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
-      const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
-      const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
-      const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
-      const __m256 s0 = _mm256_shuffle_ps(t0, t2, 0x44), s1 = _mm256_shuffle_ps(t0, t2, 0xEE);
-      const __m256 s2 = _mm256_shuffle_ps(t1, t3, 0x44), s3 = _mm256_shuffle_ps(t1, t3, 0xEE);
-      const __m256 s4 = _mm256_shuffle_ps(t4, t6, 0x44), s5 = _mm256_shuffle_ps(t4, t6, 0xEE);
-      const __m256 s6 = _mm256_shuffle_ps(t5, t7, 0x44), s7 = _mm256_shuffle_ps(t5, t7, 0xEE);
-      _mm256_store_ps(out + 0, _mm256_permute2f128_ps(s0, s4, 0x20));
-      _mm256_store_ps(out + 8, _mm256_permute2f128_ps(s1, s5, 0x20));
-      _mm256_store_ps(out + 16, _mm256_permute2f128_ps(s2, s6, 0x20));
-      _mm256_store_ps(out + 24, _mm256_permute2f128_ps(s3, s7, 0x20));
-      _mm256_store_ps(out + 32, _mm256_permute2f128_ps(s0, s4, 0x31));
-      _mm256_store_ps(out + 40, _mm256_permute2f128_ps(s1, s5, 0x31));
-      _mm256_store_ps(out + 48, _mm256_permute2f128_ps(s2, s6, 0x31));
-      _mm256_store_ps(out + 56, _mm256_permute2f128_ps(s3, s7, 0x31));
-    }
+    for (int k = 0; k < kc; k += 8, out += 64) transpose8x8_avx2(src + k, lda, out, 8);
   }
   for (; t < npanels; ++t) {
     float* out = p + t * ps;
@@ -429,6 +409,27 @@ double forward_portable(const TrainNet& net, const double* xt, const double* t, 
 }
 
 }  // namespace
+
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+__attribute__((target("avx2,fma"))) void transpose8x8_avx2(const float* src, Eigen::Index lda, float* out,
+                                                           Eigen::Index out_stride) {
+  __m256 r[8];
+  for (int j = 0; j < 8; ++j) r[j] = _mm256_loadu_ps(src + j * lda);
+  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+  const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
+  const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
+  const __m256 s0 = _mm256_shuffle_ps(t0, t2, 0x44), s1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+  const __m256 s2 = _mm256_shuffle_ps(t1, t3, 0x44), s3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+  const __m256 s4 = _mm256_shuffle_ps(t4, t6, 0x44), s5 = _mm256_shuffle_ps(t4, t6, 0xEE);
+  const __m256 s6 = _mm256_shuffle_ps(t5, t7, 0x44), s7 = _mm256_shuffle_ps(t5, t7, 0xEE);
+  const __m256 rows[8] = {_mm256_permute2f128_ps(s0, s4, 0x20), _mm256_permute2f128_ps(s1, s5, 0x20),
+                          _mm256_permute2f128_ps(s2, s6, 0x20), _mm256_permute2f128_ps(s3, s7, 0x20),
+                          _mm256_permute2f128_ps(s0, s4, 0x31), _mm256_permute2f128_ps(s1, s5, 0x31),
+                          _mm256_permute2f128_ps(s2, s6, 0x31), _mm256_permute2f128_ps(s3, s7, 0x31)};
+  for (int i = 0; i < 8; ++i) _mm256_store_ps(out + i * out_stride, rows[i]);
+}
+#endif
 
 bool use_avx2() { return !g_forced_portable.load(std::memory_order_relaxed) && cpu_avx2(); }
 

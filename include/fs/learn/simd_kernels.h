@@ -18,6 +18,10 @@ inline constexpr int kRowPad = 8;
 inline constexpr int kColPad = 12;
 inline Eigen::Index padded(Eigen::Index n, int pad) { return (n + pad - 1) / pad * pad; }
 
+/// AVX2 only (call where use_avx2()): the 8 x 8 block src[j * lda + i] (8 columns j of 8 contiguous rows i) as
+/// 8 rows of 8 floats at out + i * out_stride (32-byte aligned): the packing of the Gram kernels' panels.
+void transpose8x8_avx2(const float* src, Eigen::Index lda, float* out, Eigen::Index out_stride);
+
 /// Lower triangle (row >= column) of G = A'A for a column-major float matrix A (rows x cols, both padded as
 /// above with zeros); G is cols x cols. The upper triangle of G is left unspecified. AVX2 path: A packed into
 /// sample-major 8-column panels, 256 rows at a time, and a 16 x 6 outer-product microkernel (a thread-local
