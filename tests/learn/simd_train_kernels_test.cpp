@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fs/learn/mlp.h"
+#include "test_util.h"
 
 namespace fs::learn {
 namespace {
@@ -83,12 +84,8 @@ TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {
         for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
       Eigen::MatrixXf g;
       simd::gram_lower_train(a, g);
-      const Eigen::MatrixXd ref = a.cast<double>().transpose() * a.cast<double>();
       ASSERT_EQ(g.rows(), cols);
-      double err = 0.0;
-      for (int q = 0; q < cols; ++q)
-        for (int r = q; r < cols; ++r) err = std::max(err, std::abs(g(r, q) - ref(r, q)));
-      EXPECT_LT(err, 2e-6 * rows) << rows << " x " << cols;
+      EXPECT_LT(test::gram_lower_error(a, g), 2e-6 * rows) << rows << " x " << cols;
     }
 }
 

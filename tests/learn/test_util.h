@@ -1,5 +1,7 @@
 #pragma once
 // Helpers shared by the learn tests: fixture paths and a small synthetic formation data set.
+#include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <unistd.h>
@@ -48,6 +50,15 @@ inline SnapshotTable synthetic_table(int n, unsigned seed = 7) {
     t.add_row(row);
   }
   return t;
+}
+
+/// Largest |G - A'A| over the lower triangle (row >= column), A'A in double: the check of the Gram kernels.
+inline double gram_lower_error(const Eigen::MatrixXf& a, const Eigen::MatrixXf& g) {
+  const Eigen::MatrixXd ref = a.cast<double>().transpose() * a.cast<double>();
+  double err = 0.0;
+  for (Eigen::Index q = 0; q < a.cols(); ++q)
+    for (Eigen::Index r = q; r < a.cols(); ++r) err = std::max(err, std::abs(g(r, q) - ref(r, q)));
+  return err;
 }
 
 /// The double-precision Mlp chain in learning order, leaders' estimates feeding followers, ensemble means:
