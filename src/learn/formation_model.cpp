@@ -28,47 +28,87 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
   };
   if (m.extra_.size() > static_cast<size_t>(kMaxInputs))
     return Error{"more than " + std::to_string(kMaxInputs) + " extra feature columns"};
-  for (const int u : m.order_) {
-    const AgentWeights& aw = weights.agents[u - 1];
-    simd::InferNet net{};
-    net.in_off = static_cast<int>(m.plan_inputs_.size());
-    for (const auto& s : aw.inputs) {
+  // Input slots of each agent's net.
+  std::array<std::vector<int>, kNumAgents> agent_ins;
+  for (int u = 1; u <= kNumAgents; ++u) {
+    std::vector<int>& ins = agent_ins[u - 1];
+    for (const auto& s : weights.agents[u - 1].inputs) {
       if (s.is_agent()) {
-        m.plan_inputs_.push_back(m.agent_slot(s.agent));
-        m.plan_inputs_.push_back(m.agent_slot(s.agent) + 1);
+        ins.push_back(m.agent_slot(s.agent));
+        ins.push_back(m.agent_slot(s.agent) + 1);
       } else if (s.feature == "ball") {
-        m.plan_inputs_.push_back(0);
-        m.plan_inputs_.push_back(1);
+        ins.push_back(0);
+        ins.push_back(1);
       } else if (weights.feature_width(s.feature) == 2) {
-        m.plan_inputs_.push_back(extra_slot(s.feature + "_x"));
-        m.plan_inputs_.push_back(extra_slot(s.feature + "_y"));
+        ins.push_back(extra_slot(s.feature + "_x"));
+        ins.push_back(extra_slot(s.feature + "_y"));
       } else {
-        m.plan_inputs_.push_back(extra_slot(s.feature));
+        ins.push_back(extra_slot(s.feature));
       }
     }
-    net.n_in = static_cast<int>(m.plan_inputs_.size()) - net.in_off;
-    net.out_slot = m.agent_slot(u);
+  }
+  // Plan order: by depth in the DAG (0: reads features only; d: its deepest source has depth d - 1), so leaders
+  // still come before their followers; within a depth, agents with the same inputs next to each other (in
+  // learning order otherwise), so that they share a group: modular = {1, 4, 7, 10}, {5, 3, 2}, {6, 8}, {9, 11}.
+  std::array<int, kNumAgents> depth{};
+  for (const int u : m.order_)
+    for (const auto& s : weights.agents[u - 1].inputs)
+      if (s.is_agent()) depth[u - 1] = std::max(depth[u - 1], depth[s.agent - 1] + 1);
+  std::vector<int> plan_order;
+  for (int d = 0; d <= kNumAgents; ++d)
+    for (const int u : m.order_) {
+      if (depth[u - 1] != d || std::find(plan_order.begin(), plan_order.end(), u) != plan_order.end()) continue;
+      for (const int v : m.order_)
+        if (depth[v - 1] == d && agent_ins[v - 1] == agent_ins[u - 1]) plan_order.push_back(v);
+    }
+  constexpr int L = simd::kInferLanes;
+  int unit_end = 0;  // units used in the last group
+  for (const int u : plan_order) {
+    const AgentWeights& aw = weights.agents[u - 1];
+    const std::vector<int>& ins = agent_ins[u - 1];
+    const int n_in = static_cast<int>(ins.size());
     int units = 0;
     for (const Mlp& mlp : aw.nets) {
-      // (validate() checked that the net's inputs match its sources: mlp.inputs() == net.n_in)
+      // (validate() checked that the net's inputs match its sources: mlp.inputs() == n_in)
       if (mlp.inputs() > kMaxInputs || mlp.hidden() > kMaxHidden)
         return Error{"agent " + std::to_string(u) + ": net " + std::to_string(mlp.inputs()) + "-" +
                      std::to_string(mlp.hidden()) + "-2 exceeds the inference limits (" + std::to_string(kMaxInputs) +
                      " inputs, " + std::to_string(kMaxHidden) + " hidden)"};
       units += mlp.hidden();
     }
-    // The ensemble's hidden units back to back (the members share the inputs), blocks of kInferLanes.
-    constexpr int L = simd::kInferLanes;
-    net.n_blocks = (units + L - 1) / L;
-    net.w_off = static_cast<int>(m.plan_weights_.size());
-    const int stride = (net.n_in + 3) * L;
-    m.plan_weights_.resize(m.plan_weights_.size() + static_cast<size_t>(net.n_blocks) * stride, 0.0f);
+    // Consecutive agents with the same inputs share a group, their units packed without padding; a block holds
+    // the end of at most one net, so a net that would begin and end inside one block begins at the next.
+    const bool same_inputs = !m.plan_groups_.empty() && m.plan_groups_.back().n_in == n_in &&
+                             std::equal(ins.begin(), ins.end(), m.plan_inputs_.begin() + m.plan_groups_.back().in_off);
+    if (!same_inputs) {
+      simd::InferGroup g{};
+      g.n_in = n_in;
+      g.in_off = static_cast<int>(m.plan_inputs_.size());
+      g.w_off = static_cast<int>(m.plan_weights_.size());
+      g.net0 = static_cast<int>(m.plan_.size());
+      m.plan_inputs_.insert(m.plan_inputs_.end(), ins.begin(), ins.end());
+      m.plan_groups_.push_back(g);
+      unit_end = 0;
+    } else if (unit_end % L != 0 && units <= L - unit_end % L) {
+      unit_end += L - unit_end % L;
+    }
+    simd::InferGroup& g = m.plan_groups_.back();
+    const int unit_first = unit_end;
+    unit_end += units;
+    g.n_blocks = (unit_end + L - 1) / L;
+    ++g.n_nets;
+    simd::InferNet net{};
+    net.out_slot = m.agent_slot(u);
+    net.end_block = (unit_end - 1) / L;
+    net.split = (unit_end - 1) % L + 1;
+    const int stride = (n_in + 3) * L;
+    m.plan_weights_.resize(static_cast<size_t>(g.w_off) + static_cast<size_t>(g.n_blocks) * stride, 0.0f);
     auto w_at = [&](int row, int unit) -> float& {  // row: input i, n_in = b1, n_in + 1 + o = w2_o
-      return m.plan_weights_[net.w_off + (unit / L) * stride + row * L + unit % L];
+      return m.plan_weights_[g.w_off + (unit / L) * stride + row * L + unit % L];
     };
     const double inv_k = 1.0 / static_cast<double>(aw.nets.size());
     double b2[2] = {0.0, 0.0};
-    int unit0 = 0;
+    int unit0 = unit_first;
     for (const Mlp& mlp : aw.nets) {
       const bool logistic = mlp.activation() == Activation::kLogistic;
       const double zscale = logistic ? 0.5 : 1.0;  // logistic(z) = 0.5 + 0.5 tanh(z / 2)
@@ -76,18 +116,18 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
       const auto& os = mlp.output_scaling();
       for (int h = 0; h < mlp.hidden(); ++h) {
         double b = mlp.b1()[h];
-        for (int i = 0; i < net.n_in; ++i) {
+        for (int i = 0; i < n_in; ++i) {
           w_at(i, unit0 + h) = static_cast<float>(zscale * mlp.w1()(h, i) * is.gain[i]);
           b += mlp.w1()(h, i) * (-is.min[i] * is.gain[i] - 1.0);
         }
-        w_at(net.n_in, unit0 + h) = static_cast<float>(zscale * b);
+        w_at(n_in, unit0 + h) = static_cast<float>(zscale * b);
       }
       for (int o = 0; o < 2; ++o) {
         double b = mlp.b2()[o];
         for (int h = 0; h < mlp.hidden(); ++h) {
           const double w = logistic ? 0.5 * mlp.w2()(o, h) : mlp.w2()(o, h);
           if (logistic) b += 0.5 * mlp.w2()(o, h);
-          w_at(net.n_in + 1 + o, unit0 + h) = static_cast<float>(inv_k * w / os.gain[o]);
+          w_at(n_in + 1 + o, unit0 + h) = static_cast<float>(inv_k * w / os.gain[o]);
         }
         b2[o] += inv_k * ((b + 1.0) / os.gain[o] + os.min[o]);
       }
@@ -113,7 +153,8 @@ void FormationModel::run(const FormationFeatures& f, float* slots, int n_nets) c
   slots[0] = static_cast<float>(f.ball.x);
   slots[1] = static_cast<float>(f.ball.y);
   for (size_t i = 0; i < extra_.size(); ++i) slots[2 + i] = static_cast<float>(f.extra[i]);
-  simd::run_plan(plan_.data(), n_nets, plan_weights_.data(), plan_inputs_.data(), slots);
+  simd::run_plan(plan_groups_.data(), static_cast<int>(plan_groups_.size()), plan_.data(), n_nets,
+                 plan_weights_.data(), plan_inputs_.data(), slots);
 }
 
 Targets FormationModel::targets(const FormationFeatures& f) const {

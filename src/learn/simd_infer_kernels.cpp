@@ -72,64 +72,108 @@ FS_AVX2 inline TanhParts tanh_parts(__m256 x, const TanhConsts& k) {
   return {c, _mm256_div_ps(p, q)};
 }
 
-// G consecutive blocks of one net: pre-activations, tanh and the two output sums, all in registers. NI > 0:
-// that many inputs, broadcast once per net (xb); NI == 0: n_in inputs read from x.
-template <int NI, int G>
-FS_AVX2 inline void blocks_avx2(const float*& w, int n_in, const __m256* xb, const float* x, const TanhConsts& k,
-                                __m256& o0, __m256& o1) {
-  const int ni = NI > 0 ? NI : n_in;
-  const int stride = (ni + 3) * kInferLanes;
-  __m256 z[G];
-  for (int g = 0; g < G; ++g) {
-    const float* wg = w + g * stride;
-    z[g] = _mm256_loadu_ps(wg + ni * kInferLanes);
-    for (int i = 0; i < ni; ++i)
-      z[g] = _mm256_fmadd_ps(_mm256_loadu_ps(wg + i * kInferLanes), NI > 0 ? xb[i] : _mm256_broadcast_ss(x + i), z[g]);
-  }
-  const TanhConsts& kh = *hide(&k);  // hidden per call: no loads hoisted out of the block loop
-  TanhParts t[G];
-  for (int g = 0; g < G; ++g) t[g] = tanh_parts(z[g], kh);
-  for (int g = 0; g < G; ++g) {
-    const float* w2 = w + g * stride + (ni + 1) * kInferLanes;
-    o0 = _mm256_fmadd_ps(_mm256_mul_ps(_mm256_loadu_ps(w2), t[g].c), t[g].r, o0);
-    o1 = _mm256_fmadd_ps(_mm256_mul_ps(_mm256_loadu_ps(w2 + kInferLanes), t[g].c), t[g].r, o1);
-  }
-  w += G * stride;
+// masks[s]: lanes [0, s) set (the lanes of a block that belong to the net ending in it).
+struct alignas(32) LaneMasks {
+  int v[kInferLanes + 1][kInferLanes];
+};
+constexpr LaneMasks make_lane_masks() {
+  LaneMasks m{};
+  for (int s = 0; s <= kInferLanes; ++s)
+    for (int l = 0; l < kInferLanes; ++l) m.v[s][l] = l < s ? -1 : 0;
+  return m;
+}
+constexpr LaneMasks kLaneMasks = make_lane_masks();
+
+// Nets whose sums wait for one batched reduction: their two accumulators, stored when the net ends, reduced
+// when the group ends (or kPending nets wait). Reducing at once keeps the ~35-cycle horizontal-add chain out
+// of the block stream (in it, each net's reduction held up retirement behind it: llvm-mca, 773 against 601
+// cycles for the ball group's 50 blocks).
+constexpr int kPending = 8;
+struct Pending {
+  __m256 o[kPending][2];
+  const InferNet* net[kPending];
+  int n = 0;
+};
+
+FS_AVX2 inline void store_pair(__m128 s, const InferNet& n, float* slots) {
+  // s = [o0, o1, ..]: this net's two sums in the low lanes
+  slots[n.out_slot] = _mm_cvtss_f32(s) + n.b2[0];
+  slots[n.out_slot + 1] = _mm_cvtss_f32(_mm_movehdup_ps(s)) + n.b2[1];
 }
 
+FS_AVX2 inline void reduce_pending(Pending& p, float* slots) {
+  for (int i = 0; i < p.n; i += 2) {
+    const bool two = i + 1 < p.n;
+    const __m256 ha = _mm256_hadd_ps(p.o[i][0], p.o[i][1]);
+    const __m256 hb = two ? _mm256_hadd_ps(p.o[i + 1][0], p.o[i + 1][1]) : ha;
+    // per 128-bit half: [a0, a1, b0, b1] partial sums; the halves added: the four sums
+    const __m256 h = _mm256_hadd_ps(ha, hb);
+    const __m128 s = _mm_add_ps(_mm256_castps256_ps128(h), _mm256_extractf128_ps(h, 1));
+    store_pair(s, *p.net[i], slots);
+    if (two) store_pair(_mm_movehl_ps(s, s), *p.net[i + 1], slots);
+  }
+  p.n = 0;
+}
+
+// One group: a single stream of blocks (NI > 0: that many inputs, broadcast once; NI == 0: n_in inputs read
+// from x). Returns false when net n_nets - 1 was the last to run.
 template <int NI>
-FS_AVX2 inline void net_avx2(const InferNet& n, const float* weights, const int* in_slots, const TanhConsts& k,
-                              float* slots) {
-  const int* in = in_slots + n.in_off;
+FS_AVX2 inline bool group_avx2(const InferGroup& g, const InferNet* nets, int n_nets, const float* weights,
+                               const int* in_slots, const TanhConsts& k, float* slots) {
+  const int ni = NI > 0 ? NI : g.n_in;
+  const int* in = in_slots + g.in_off;
   __m256 xb[NI > 0 ? NI : 1];
   float x[NI > 0 ? 1 : kMaxInferInputs];
   if constexpr (NI > 0) {
     for (int i = 0; i < NI; ++i) xb[i] = _mm256_broadcast_ss(slots + in[i]);
   } else {
-    for (int i = 0; i < n.n_in; ++i) x[i] = slots[in[i]];
+    for (int i = 0; i < ni; ++i) x[i] = slots[in[i]];
   }
-  const float* w = weights + n.w_off;
+  const int stride = (ni + 3) * kInferLanes;
+  const float* w = weights + g.w_off;
+  const TanhConsts& kh = *hide(&k);  // hidden per group: no loads hoisted out of the block loop
+  int net = g.net0, end = nets[net].end_block;
+  Pending pend;
   __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
-  int j = 0;
-  for (; j + 2 <= n.n_blocks; j += 2) blocks_avx2<NI, 2>(w, n.n_in, xb, x, k, o0, o1);
-  if (j < n.n_blocks) blocks_avx2<NI, 1>(w, n.n_in, xb, x, k, o0, o1);
-  // [o0 sum, o1 sum] from one horizontal-add tree
-  const __m256 h = _mm256_hadd_ps(o0, o1);
-  __m128 s = _mm_add_ps(_mm256_castps256_ps128(h), _mm256_extractf128_ps(h, 1));
-  s = _mm_hadd_ps(s, s);
-  slots[n.out_slot] = _mm_cvtss_f32(s) + n.b2[0];
-  slots[n.out_slot + 1] = _mm_cvtss_f32(_mm_movehdup_ps(s)) + n.b2[1];
+  for (int j = 0; j < g.n_blocks; ++j, w += stride) {
+    __m256 z = _mm256_loadu_ps(w + ni * kInferLanes);
+    for (int i = 0; i < ni; ++i)
+      z = _mm256_fmadd_ps(_mm256_loadu_ps(w + i * kInferLanes), NI > 0 ? xb[i] : _mm256_broadcast_ss(x + i), z);
+    const TanhParts t = tanh_parts(z, kh);
+    const __m256 a0 = _mm256_mul_ps(_mm256_loadu_ps(w + (ni + 1) * kInferLanes), t.c);
+    const __m256 a1 = _mm256_mul_ps(_mm256_loadu_ps(w + (ni + 2) * kInferLanes), t.c);
+    if (j != end) {
+      o0 = _mm256_fmadd_ps(a0, t.r, o0);
+      o1 = _mm256_fmadd_ps(a1, t.r, o1);
+      continue;
+    }
+    // net `net` ends in this block at lane split; the next one (if any) begins there
+    const __m256 v0 = _mm256_mul_ps(a0, t.r), v1 = _mm256_mul_ps(a1, t.r);
+    const __m256 m = _mm256_load_ps(reinterpret_cast<const float*>(kLaneMasks.v[nets[net].split]));
+    if (pend.n == kPending) reduce_pending(pend, slots);
+    pend.o[pend.n][0] = _mm256_add_ps(o0, _mm256_and_ps(v0, m));
+    pend.o[pend.n][1] = _mm256_add_ps(o1, _mm256_and_ps(v1, m));
+    pend.net[pend.n++] = &nets[net];
+    if (++net == n_nets) break;
+    o0 = _mm256_andnot_ps(m, v0);
+    o1 = _mm256_andnot_ps(m, v1);
+    end = nets[net].end_block;
+  }
+  reduce_pending(pend, slots);
+  return net < n_nets;
 }
 
-FS_AVX2 void run_plan_avx2(const InferNet* nets, int n_nets, const float* weights, const int* in_slots,
-                           float* slots) {
+FS_AVX2 void run_plan_avx2(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets,
+                           const float* weights, const int* in_slots, float* slots) {
   const TanhConsts& k = kTanh;
-  for (int j = 0; j < n_nets; ++j) {
-    switch (nets[j].n_in) {
-      case 2: net_avx2<2>(nets[j], weights, in_slots, k, slots); break;
-      case 4: net_avx2<4>(nets[j], weights, in_slots, k, slots); break;
-      default: net_avx2<0>(nets[j], weights, in_slots, k, slots); break;
+  for (int j = 0; j < n_groups && groups[j].net0 < n_nets; ++j) {
+    bool more;
+    switch (groups[j].n_in) {
+      case 2: more = group_avx2<2>(groups[j], nets, n_nets, weights, in_slots, k, slots); break;
+      case 4: more = group_avx2<4>(groups[j], nets, n_nets, weights, in_slots, k, slots); break;
+      default: more = group_avx2<0>(groups[j], nets, n_nets, weights, in_slots, k, slots); break;
     }
+    if (!more) return;
   }
 }
 
@@ -141,33 +185,49 @@ FS_AVX2 void tanh_avx2_impl(const float* in, float* out, int n) {
 }
 #endif
 
-void run_plan_portable(const InferNet* nets, int n_nets, const float* weights, const int* in_slots, float* slots) {
+void run_plan_portable(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets,
+                       const float* weights, const int* in_slots, float* slots) {
   using Block = Eigen::Array<float, kInferLanes, 1>;
-  for (int k = 0; k < n_nets; ++k) {
-    const InferNet& n = nets[k];
+  for (int k = 0; k < n_groups && groups[k].net0 < n_nets; ++k) {
+    const InferGroup& g = groups[k];
     float x[kMaxInferInputs];
-    for (int i = 0; i < n.n_in; ++i) x[i] = slots[in_slots[n.in_off + i]];
+    for (int i = 0; i < g.n_in; ++i) x[i] = slots[in_slots[g.in_off + i]];
     Block o0 = Block::Zero(), o1 = Block::Zero();
-    const float* w = weights + n.w_off;
-    for (int j = 0; j < n.n_blocks; ++j, w += (n.n_in + 3) * kInferLanes) {
-      Block z = Eigen::Map<const Block>(w + n.n_in * kInferLanes);
-      for (int i = 0; i < n.n_in; ++i) z += Eigen::Map<const Block>(w + i * kInferLanes) * x[i];
+    const float* w = weights + g.w_off;
+    int net = g.net0;
+    for (int j = 0; j < g.n_blocks; ++j, w += (g.n_in + 3) * kInferLanes) {
+      Block z = Eigen::Map<const Block>(w + g.n_in * kInferLanes);
+      for (int i = 0; i < g.n_in; ++i) z += Eigen::Map<const Block>(w + i * kInferLanes) * x[i];
       z = z.tanh();
-      o0 += Eigen::Map<const Block>(w + (n.n_in + 1) * kInferLanes) * z;
-      o1 += Eigen::Map<const Block>(w + (n.n_in + 2) * kInferLanes) * z;
+      const Block v0 = Eigen::Map<const Block>(w + (g.n_in + 1) * kInferLanes) * z;
+      const Block v1 = Eigen::Map<const Block>(w + (g.n_in + 2) * kInferLanes) * z;
+      if (j != nets[net].end_block) {
+        o0 += v0;
+        o1 += v1;
+        continue;
+      }
+      const int split = nets[net].split;
+      o0.head(split) += v0.head(split);
+      o1.head(split) += v1.head(split);
+      slots[nets[net].out_slot] = o0.sum() + nets[net].b2[0];
+      slots[nets[net].out_slot + 1] = o1.sum() + nets[net].b2[1];
+      if (++net == n_nets) return;
+      o0 = Block::Zero();
+      o1 = Block::Zero();
+      o0.tail(kInferLanes - split) = v0.tail(kInferLanes - split);
+      o1.tail(kInferLanes - split) = v1.tail(kInferLanes - split);
     }
-    slots[n.out_slot] = o0.sum() + n.b2[0];
-    slots[n.out_slot + 1] = o1.sum() + n.b2[1];
   }
 }
 
 }  // namespace
 
-void run_plan(const InferNet* nets, int n_nets, const float* weights, const int* in_slots, float* slots) {
+void run_plan(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets, const float* weights,
+              const int* in_slots, float* slots) {
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  if (use_avx2()) return run_plan_avx2(nets, n_nets, weights, in_slots, slots);
+  if (use_avx2()) return run_plan_avx2(groups, n_groups, nets, n_nets, weights, in_slots, slots);
 #endif
-  run_plan_portable(nets, n_nets, weights, in_slots, slots);
+  run_plan_portable(groups, n_groups, nets, n_nets, weights, in_slots, slots);
 }
 
 bool tanh_avx2(const float* in, float* out, int n) {

@@ -52,12 +52,13 @@ class FormationModel final : public FormationFunction {
   std::string context_;
   std::vector<int> order_;
   std::vector<std::string> extra_;
-  // The compiled plan: one step per agent (its ensemble's units back to back) in learning order, leaders
-  // first; weights back to back.
+  // The compiled plan: one net per agent (its ensemble's units back to back) in learning order, leaders
+  // first, in groups of consecutive nets with the same inputs; weights back to back.
   std::vector<float> plan_weights_;
   std::vector<int> plan_inputs_;
+  std::vector<simd::InferGroup> plan_groups_;
   std::vector<simd::InferNet> plan_;
-  std::array<int, kNumAgents> steps_through_{};  // plan steps up to and including agent u's
+  std::array<int, kNumAgents> steps_through_{};  // plan nets up to and including agent u's
 };
 
 /// One FormationModel per context, loaded from weight files.

@@ -12,22 +12,35 @@ inline constexpr int kInferLanes = 8;
 /// Most inputs of one net.
 inline constexpr int kMaxInferInputs = 64;
 
-/// One agent of the plan: its ensemble's hidden units back to back in `n_blocks` blocks of kInferLanes. It
-/// reads x_i = slots[in_slots[in_off + i]] (i < n_in) and writes (=, not +=)
-///   slots[out_slot + o] = b2[o] + sum_h w2_o[h] tanh(b1[h] + sum_i w1_i[h] x_i)   (o = 0, 1).
-/// Block j's weights are (n_in + 3) * kInferLanes floats at weights + w_off + j * (n_in + 3) * kInferLanes:
-/// w1_0 .. w1_{n_in-1}, b1, w2_0, w2_1 (kInferLanes each; zeros in the padding units). Input/output scaling,
-/// logistic units and the 1/k ensemble mean are folded into these weights when the plan is built.
+/// One agent of the plan: it writes (=, not +=)
+///   slots[out_slot + o] = b2[o] + sum_h w2_o[h] tanh(b1[h] + sum_i w1_i[h] x_i)   (o = 0, 1)
+/// over its hidden units (its ensemble's units back to back), consecutive units of its group (InferGroup).
+/// Its last unit is in the group's block `end_block`, in lanes [0, split) of it (1 <= split <= kInferLanes); a
+/// block holds the end of at most one net.
 struct InferNet {
-  int n_in, n_blocks, in_off, w_off, out_slot;
+  int out_slot, end_block, split;
   float b2[2];
 };
 
-/// Runs nets[0..n_nets) in order (a net may read slots written by an earlier one). AVX2: a net's blocks are
-/// processed two at a time with all values in registers (pre-activation, tanh, output accumulation), and
-/// consecutive nets that do not depend on each other overlap in the out-of-order core. Portable: the same
-/// arithmetic with Eigen's tanh.
-void run_plan(const InferNet* nets, int n_nets, const float* weights, const int* in_slots, float* slots);
+/// Consecutive nets of the plan that read the same inputs x_i = slots[in_slots[in_off + i]] (i < n_in),
+/// nets[net0 .. net0 + n_nets), with their hidden units packed without padding between nets in `n_blocks`
+/// blocks of kInferLanes (the ball scheme's 11 nets of 36 units: 50 blocks, not 11 x 5). Block j's weights are
+/// (n_in + 3) * kInferLanes floats at weights + w_off + j * (n_in + 3) * kInferLanes: w1_0 .. w1_{n_in-1}, b1,
+/// w2_0, w2_1 (kInferLanes each; zeros in padding units), each lane those of the net its unit belongs to.
+/// Input/output scaling, logistic units and the 1/k ensemble mean are folded into these weights when the
+/// plan is built. Grouping only consecutive nets keeps the plan order (leaders before followers): a net never
+/// reads its own output, so nets with the same inputs never read each other.
+struct InferGroup {
+  int n_in, in_off, w_off, n_blocks, net0, n_nets;
+};
+
+/// Runs nets[0..n_nets) (in plan order; a group may read slots written by an earlier group) and stops after
+/// net n_nets - 1: groups[0..n_groups) must hold them in order. AVX2: one stream of blocks per group with all
+/// values in registers (pre-activation, tanh, output accumulation); a net's two sums are reduced and stored in
+/// the block where it ends (masked at the lane where the next net begins). Portable: the same arithmetic with
+/// Eigen's tanh.
+void run_plan(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets, const float* weights,
+              const int* in_slots, float* slots);
 
 /// The AVX2 path's tanh on n floats (n % 8 == 0), for its accuracy test; false (nothing written) without AVX2.
 bool tanh_avx2(const float* in, float* out, int n);
