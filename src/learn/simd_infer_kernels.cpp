@@ -49,17 +49,18 @@ inline const TanhConsts* hide(const TanhConsts* k) {
 #define FS_C(c) _mm256_load_ps((c).v)
 
 // tanh(x) = c R(c^2) with c = x clamped and R = P / Q, P and Q by Estrin's scheme in y = c^2 (P: 6 FMAs
-// and y^2, y^4 in 3 levels instead of 6 dependent FMAs). The kernel is bound by the latency of this chain
-// (the out-of-order window holds only a few blocks), so the critical path is kept short: y = min(x^2,
-// kClamp^2) needs no clamped x, and c is applied off the path (the caller folds it into the output weight:
-// w2 c R, not w2 (c P) / Q). One more multiplication per block, ~4-8% faster under load (min of batches; the
-// benchmark's medians did not separate them, docs/modules/learn.md).
+// and y^2, y^4 in 3 levels instead of 6 dependent FMAs), in two stages (tanh_start: c and y; tanh_ratio: R)
+// for the kernel's software pipeline. The critical path is kept short: y = min(x^2, kClamp^2) needs no
+// clamped x, and c is applied off the path (the caller folds it into the output weight: w2 c R, not
+// w2 (c P) / Q). Horner's scheme with y = c^2 (2 operations fewer) measured slower in the pipelined kernel and
+// moved the targets by 6e-5 m (docs/modules/learn.md).
 struct TanhParts {
-  __m256 c, r;  // tanh = c * r
+  __m256 c, r;  // tanh = c * r; y = min(x^2, kClamp^2) until r is computed
 };
-FS_AVX2 inline TanhParts tanh_parts(__m256 x, const TanhConsts& k) {
-  const __m256 c = _mm256_max_ps(_mm256_min_ps(x, FS_C(k.hi)), FS_C(k.lo));
-  const __m256 y = _mm256_min_ps(_mm256_mul_ps(x, x), FS_C(k.hi2));
+FS_AVX2 inline TanhParts tanh_start(__m256 x, const TanhConsts& k) {
+  return {_mm256_max_ps(_mm256_min_ps(x, FS_C(k.hi)), FS_C(k.lo)), _mm256_min_ps(_mm256_mul_ps(x, x), FS_C(k.hi2))};
+}
+FS_AVX2 inline __m256 tanh_ratio(__m256 y, const TanhConsts& k) {
   const __m256 y2 = _mm256_mul_ps(y, y), y4 = _mm256_mul_ps(y2, y2);
   // k.a: coefficients of x^13 .. x^1, i.e. of y^6 .. y^0
   const __m256 p01 = _mm256_fmadd_ps(y, FS_C(k.a[5]), FS_C(k.a[6]));
@@ -69,7 +70,11 @@ FS_AVX2 inline TanhParts tanh_parts(__m256 x, const TanhConsts& k) {
   const __m256 p = _mm256_fmadd_ps(y4, p456, _mm256_fmadd_ps(y2, p23, p01));
   const __m256 q = _mm256_fmadd_ps(y2, _mm256_fmadd_ps(y, FS_C(k.b[0]), FS_C(k.b[1])),
                                    _mm256_fmadd_ps(y, FS_C(k.b[2]), FS_C(k.b[3])));
-  return {c, _mm256_div_ps(p, q)};
+  return _mm256_div_ps(p, q);
+}
+FS_AVX2 inline TanhParts tanh_parts(__m256 x, const TanhConsts& k) {
+  const TanhParts t = tanh_start(x, k);
+  return {t.c, tanh_ratio(t.r, k)};
 }
 
 // masks[s]: lanes [0, s) set (the lanes of a block that belong to the net ending in it).
@@ -86,8 +91,8 @@ constexpr LaneMasks kLaneMasks = make_lane_masks();
 
 // Nets whose sums wait for one batched reduction: their two accumulators, stored when the net ends, reduced
 // when the group ends (or kPending nets wait). Reducing at once keeps the ~35-cycle horizontal-add chain out
-// of the block stream (in it, each net's reduction held up retirement behind it: llvm-mca, 773 against 601
-// cycles for the ball group's 50 blocks).
+// of the block stream (in it, each net's reduction held up retirement behind it: llvm-mca, 773 cycles for the
+// ball group's 50 blocks with the reductions inline, 650 with them batched, 601 without any).
 constexpr int kPending = 8;
 struct Pending {
   __m256 o[kPending][2];
@@ -115,8 +120,52 @@ FS_AVX2 inline void reduce_pending(Pending& p, float* slots) {
   p.n = 0;
 }
 
-// One group: a single stream of blocks (NI > 0: that many inputs, broadcast once; NI == 0: n_in inputs read
-// from x). Returns false when net n_nets - 1 was the last to run.
+// Stage 1 of a block: pre-activation, clamped x and y (tanh_start).
+template <int NI>
+FS_AVX2 inline TanhParts block_start(const float* w, int ni, const __m256* xb, const float* x, const TanhConsts& k) {
+  __m256 z = _mm256_loadu_ps(w + ni * kInferLanes);
+  for (int i = 0; i < ni; ++i)
+    z = _mm256_fmadd_ps(_mm256_loadu_ps(w + i * kInferLanes), NI > 0 ? xb[i] : _mm256_broadcast_ss(x + i), z);
+  return tanh_start(z, k);
+}
+
+// The block stream of one group, software-pipelined in three stages: block j + 2's pre-activation and y,
+// block j + 1's rational (the division), block j's output sums. Each block is one ~55-cycle dependency chain;
+// in this order its operations enter the scheduler closer to when their inputs are ready. llvm-mca rates it
+// equal to the unpipelined stream (645 against 650 cycles for the ball group: both at ~12 cycles per block with
+// ports 0 and 1 ~90% busy); measured, ~10-17% less time per call (interleaved batches, docs/modules/learn.md).
+struct GroupState {
+  int net, end;
+  Pending pend;
+};
+
+// Stage 3 of block j: the output sums; where a net ends, its sums wait in pend, the next net's begin.
+FS_AVX2 inline bool block_finish(__m256& o0, __m256& o1, GroupState& s, int j, const float* w2, TanhParts t,
+                                 const InferNet* nets, int n_nets, float* slots) {
+  const __m256 a0 = _mm256_mul_ps(_mm256_loadu_ps(w2), t.c);
+  const __m256 a1 = _mm256_mul_ps(_mm256_loadu_ps(w2 + kInferLanes), t.c);
+  if (j != s.end) {
+    o0 = _mm256_fmadd_ps(a0, t.r, o0);
+    o1 = _mm256_fmadd_ps(a1, t.r, o1);
+    return true;
+  }
+  // net `net` ends in this block at lane split; the next one (if any) begins there
+  const __m256 v0 = _mm256_mul_ps(a0, t.r), v1 = _mm256_mul_ps(a1, t.r);
+  const __m256 m = _mm256_load_ps(reinterpret_cast<const float*>(kLaneMasks.v[nets[s.net].split]));
+  Pending& p = s.pend;
+  if (p.n == kPending) reduce_pending(p, slots);
+  p.o[p.n][0] = _mm256_add_ps(o0, _mm256_and_ps(v0, m));
+  p.o[p.n][1] = _mm256_add_ps(o1, _mm256_and_ps(v1, m));
+  p.net[p.n++] = &nets[s.net];
+  if (++s.net == n_nets) return false;
+  o0 = _mm256_andnot_ps(m, v0);
+  o1 = _mm256_andnot_ps(m, v1);
+  s.end = nets[s.net].end_block;
+  return true;
+}
+
+// One group (NI > 0: that many inputs, broadcast once; NI == 0: n_in inputs read from x). Returns false when
+// net n_nets - 1 was the last to run.
 template <int NI>
 FS_AVX2 inline bool group_avx2(const InferGroup& g, const InferNet* nets, int n_nets, const float* weights,
                                const int* in_slots, const TanhConsts& k, float* slots) {
@@ -129,38 +178,36 @@ FS_AVX2 inline bool group_avx2(const InferGroup& g, const InferNet* nets, int n_
   } else {
     for (int i = 0; i < ni; ++i) x[i] = slots[in[i]];
   }
-  const int stride = (ni + 3) * kInferLanes;
+  const int stride = (ni + 3) * kInferLanes, w2_row = (ni + 1) * kInferLanes, n = g.n_blocks;
   const float* w = weights + g.w_off;
-  const TanhConsts& kh = *hide(&k);  // hidden per group: no loads hoisted out of the block loop
-  int net = g.net0, end = nets[net].end_block;
-  Pending pend;
+  GroupState s;
   __m256 o0 = _mm256_setzero_ps(), o1 = _mm256_setzero_ps();
-  for (int j = 0; j < g.n_blocks; ++j, w += stride) {
-    __m256 z = _mm256_loadu_ps(w + ni * kInferLanes);
-    for (int i = 0; i < ni; ++i)
-      z = _mm256_fmadd_ps(_mm256_loadu_ps(w + i * kInferLanes), NI > 0 ? xb[i] : _mm256_broadcast_ss(x + i), z);
-    const TanhParts t = tanh_parts(z, kh);
-    const __m256 a0 = _mm256_mul_ps(_mm256_loadu_ps(w + (ni + 1) * kInferLanes), t.c);
-    const __m256 a1 = _mm256_mul_ps(_mm256_loadu_ps(w + (ni + 2) * kInferLanes), t.c);
-    if (j != end) {
-      o0 = _mm256_fmadd_ps(a0, t.r, o0);
-      o1 = _mm256_fmadd_ps(a1, t.r, o1);
-      continue;
-    }
-    // net `net` ends in this block at lane split; the next one (if any) begins there
-    const __m256 v0 = _mm256_mul_ps(a0, t.r), v1 = _mm256_mul_ps(a1, t.r);
-    const __m256 m = _mm256_load_ps(reinterpret_cast<const float*>(kLaneMasks.v[nets[net].split]));
-    if (pend.n == kPending) reduce_pending(pend, slots);
-    pend.o[pend.n][0] = _mm256_add_ps(o0, _mm256_and_ps(v0, m));
-    pend.o[pend.n][1] = _mm256_add_ps(o1, _mm256_and_ps(v1, m));
-    pend.net[pend.n++] = &nets[net];
-    if (++net == n_nets) break;
-    o0 = _mm256_andnot_ps(m, v0);
-    o1 = _mm256_andnot_ps(m, v1);
-    end = nets[net].end_block;
+  s.net = g.net0;
+  s.end = nets[s.net].end_block;
+  bool more = true;
+  // t1: block j + 1 after stage 1, t0: block j after stage 2
+  const TanhConsts* kh = hide(&k);
+  TanhParts t0 = block_start<NI>(w, ni, xb, x, *kh), t1 = t0;
+  t0.r = tanh_ratio(t0.r, *kh);
+  if (n > 1) t1 = block_start<NI>(w + stride, ni, xb, x, *kh);
+  int j = 0;
+  for (; j + 2 < n && more; ++j) {
+    kh = hide(kh);  // per block: no constant loads hoisted out of the loop (16 registers are too few for them)
+    const TanhParts t2 = block_start<NI>(w + (j + 2) * stride, ni, xb, x, *kh);
+    const TanhParts t1r{t1.c, tanh_ratio(t1.r, *kh)};
+    more = block_finish(o0, o1, s, j, w + j * stride + w2_row, t0, nets, n_nets, slots);
+    t0 = t1r;
+    t1 = t2;
   }
-  reduce_pending(pend, slots);
-  return net < n_nets;
+  if (j + 1 < n && more) {  // the last two blocks
+    const TanhParts t1r{t1.c, tanh_ratio(t1.r, *kh)};
+    more = block_finish(o0, o1, s, j, w + j * stride + w2_row, t0, nets, n_nets, slots);
+    t0 = t1r;
+    ++j;
+  }
+  if (j < n && more) more = block_finish(o0, o1, s, j, w + j * stride + w2_row, t0, nets, n_nets, slots);
+  reduce_pending(s.pend, slots);
+  return more && s.net < n_nets;
 }
 
 FS_AVX2 void run_plan_avx2(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets,
