@@ -195,7 +195,9 @@ FormationWeights random_weights(const Scheme& scheme, std::vector<int> hidden, A
 // The float inference on both paths (AVX2 rational tanh, portable Eigen tanh) against the double-precision
 // nets, over the pitch: the 11 targets within 1e-4 m. The benchmark's 2-36-2 ball nets and 2-/4-36-2 modular
 // nets, and ensembles of 2 members of different sizes (36 + 7 units: blocks shared across members) with
-// logistic units.
+// logistic units; small ball nets whose units share blocks across agents in every way the packing allows
+// (3 units: a net that would begin and end inside one block moves to the next; 5 + 6: nets ending at
+// varying lanes).
 TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnBothPaths) {
   struct Case {
     const char* scheme;
@@ -203,7 +205,8 @@ TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnBothPaths) {
     Activation act;
   };
   for (const Case& c : {Case{"ball", {36}, Activation::kTanh}, Case{"modular", {36}, Activation::kTanh},
-                        Case{"modular", {36, 7}, Activation::kLogistic}}) {
+                        Case{"modular", {36, 7}, Activation::kLogistic}, Case{"ball", {3}, Activation::kTanh},
+                        Case{"ball", {5, 6}, Activation::kLogistic}}) {
     const FormationWeights w = random_weights(*Scheme::builtin(c.scheme), c.hidden, c.act);
     const auto m = FormationModel::create(w);
     ASSERT_TRUE(m.ok()) << m.error().message;

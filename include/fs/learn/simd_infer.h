@@ -35,10 +35,10 @@ struct InferGroup {
 };
 
 /// Runs nets[0..n_nets) (in plan order; a group may read slots written by an earlier group) and stops after
-/// net n_nets - 1: groups[0..n_groups) must hold them in order. AVX2: one stream of blocks per group with all
-/// values in registers (pre-activation, tanh, output accumulation); a net's two sums are reduced and stored in
-/// the block where it ends (masked at the lane where the next net begins). Portable: the same arithmetic with
-/// Eigen's tanh.
+/// net n_nets - 1: groups[0..n_groups) must hold them in order. AVX2: one software-pipelined stream of blocks
+/// per group with all values in registers (pre-activation, tanh, output accumulation); where a net ends, its
+/// two accumulators are split at its lane with a mask and set aside, and the group's nets' sums are reduced
+/// together when the group ends. Portable: the same arithmetic with Eigen's tanh.
 void run_plan(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets, const float* weights,
               const int* in_slots, float* slots);
 
