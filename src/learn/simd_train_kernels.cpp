@@ -9,7 +9,11 @@
 #include <vector>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// GCC 12 warns about the _mm512_undefined_*() inside some AVX-512 intrinsics (a false positive, GCC PR 105593).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
 #define FS_LEARN_HAVE_AVX512_KERNELS 1
 #endif
 
@@ -115,6 +119,73 @@ __attribute__((target("avx2,fma"))) double forward_float_avx2(const TrainNetF& n
       const __m256d lo = _mm256_cvtps_pd(_mm256_castps256_ps128(err)), hi = _mm256_cvtps_pd(_mm256_extractf128_ps(err, 1));
       sse = _mm256_fmadd_pd(lo, lo, _mm256_fmadd_pd(hi, hi, sse));
     }
+  }
+  alignas(32) double v[4];
+  _mm256_store_pd(v, sse);
+  return (v[0] + v[1]) + (v[2] + v[3]);
+}
+
+// tanh8f in 16 lanes with the same operations in the same order, so every lane's result is bit for bit
+// tanh8f's: the trainer's trajectory does not depend on which of the two forward passes ran.
+__attribute__((target("avx512f,fma"))) inline __m512 tanh16f(__m512 x) {
+  const __m512i sign_mask = _mm512_set1_epi32(static_cast<int>(0x80000000u));
+  const __m512i xi = _mm512_castps_si512(x);
+  const __m512i sign = _mm512_and_si512(xi, sign_mask);
+  const __m512 ax = _mm512_min_ps(_mm512_castsi512_ps(_mm512_andnot_si512(sign_mask, xi)), _mm512_set1_ps(9.0f));
+  const __m512 y = _mm512_add_ps(ax, ax);
+  const __m512 k = _mm512_roundscale_ps(_mm512_mul_ps(y, _mm512_set1_ps(1.44269504088896341f)),
+                                        _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  __m512 r = _mm512_fnmadd_ps(k, _mm512_set1_ps(0.693145751953125f), y);
+  r = _mm512_fnmadd_ps(k, _mm512_set1_ps(1.42860682030941723e-6f), r);
+  __m512 p = _mm512_fmadd_ps(_mm512_set1_ps(1.0f / 5040), r, _mm512_set1_ps(1.0f / 720));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.0f / 120));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.0f / 24));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.0f / 6));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(0.5f));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.0f));
+  const __m512 q = _mm512_mul_ps(p, r);
+  const __m512 two_k =
+      _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(_mm512_cvtps_epi32(k), _mm512_set1_epi32(127)), 23));
+  const __m512 em1 = _mm512_fmadd_ps(two_k, q, _mm512_sub_ps(two_k, _mm512_set1_ps(1.0f)));
+  const __m512 t = _mm512_div_ps(em1, _mm512_add_ps(em1, _mm512_set1_ps(2.0f)));
+  return _mm512_castsi512_ps(_mm512_or_si512(_mm512_castps_si512(t), sign));
+}
+
+// forward_float_avx2 with 16 samples per vector (a last block of 8 masked). Bit for bit the same activations,
+// errors and SSE: the lanes compute the same operations, and the SSE takes each 8-sample half's squares in
+// forward_float_avx2's order (first half's outputs, then the second half's) into the same 4 double lanes.
+__attribute__((target("avx512f,fma"))) double forward_float_avx512(const TrainNetF& net, const float* xt,
+                                                                   const float* t, int n, int ld, float* a, float* e) {
+  const int H = net.n_hidden, I = net.n_in, O = net.n_out;
+  const __m512 half = _mm512_set1_ps(0.5f);
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  __m256d sse = _mm256_setzero_pd();
+  for (int s = 0; s < ld; s += 16) {
+    const int halves = ld - s >= 16 ? 2 : 1;
+    const __mmask16 rows = halves == 2 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>(0x00FF);
+    const __mmask16 valid = _mm512_cmpgt_epi32_mask(_mm512_set1_epi32(n - s), iota);
+    __m512 x[kMaxRegInputs], y[4];
+    for (int i = 0; i < I; ++i) x[i] = _mm512_maskz_loadu_ps(rows, xt + i * ld + s);
+    for (int o = 0; o < O; ++o) y[o] = _mm512_set1_ps(net.b2[o]);
+    for (int h = 0; h < H; ++h) {
+      __m512 v = _mm512_set1_ps(net.b1[h]);
+      for (int i = 0; i < I; ++i) v = _mm512_fmadd_ps(_mm512_set1_ps(net.w1[h + H * i]), x[i], v);
+      __m512 act = net.logistic ? _mm512_fmadd_ps(half, tanh16f(_mm512_mul_ps(half, v)), half) : tanh16f(v);
+      act = _mm512_maskz_mov_ps(valid, act);
+      _mm512_mask_storeu_ps(a + h * ld + s, rows, act);
+      for (int o = 0; o < O; ++o) y[o] = _mm512_fmadd_ps(_mm512_set1_ps(net.w2[o + O * h]), act, y[o]);
+    }
+    __m512 err[4];
+    for (int o = 0; o < O; ++o) {
+      err[o] = _mm512_maskz_mov_ps(valid, _mm512_sub_ps(y[o], _mm512_maskz_loadu_ps(rows, t + o * ld + s)));
+      _mm512_mask_storeu_ps(e + o * ld + s, rows, err[o]);
+    }
+    for (int hf = 0; hf < halves; ++hf)
+      for (int o = 0; o < O; ++o) {
+        const __m256 eh = _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(err[o]), hf));
+        const __m256d lo = _mm256_cvtps_pd(_mm256_castps256_ps128(eh)), hi = _mm256_cvtps_pd(_mm256_extractf128_ps(eh, 1));
+        sse = _mm256_fmadd_pd(lo, lo, _mm256_fmadd_pd(hi, hi, sse));
+      }
   }
   alignas(32) double v[4];
   _mm256_store_pd(v, sse);
@@ -285,7 +356,7 @@ void set_avx512(Avx512 mode) { g_avx512_mode.store(static_cast<int>(mode), std::
 double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e) {
 #ifdef FS_LEARN_HAVE_AVX512_KERNELS
   if (use_avx2() && net.n_in <= kMaxRegInputs && net.n_out <= 4 && ld % 8 == 0)
-    return forward_float_avx2(net, xt, t, n, ld, a, e);
+    return use_avx512() ? forward_float_avx512(net, xt, t, n, ld, a, e) : forward_float_avx2(net, xt, t, n, ld, a, e);
 #endif
   return forward_float_portable(net, xt, t, n, ld, a, e);
 }

@@ -72,6 +72,41 @@ TEST_P(TrainKernelPaths, FloatForwardPassEqualsTheMlp) {
   }
 }
 
+// The AVX-512 forward pass must reproduce the AVX2 one bit for bit (activations, errors, SSE), so the trainer's
+// trajectory does not depend on which one ran: row counts with and without a last 8-sample half, padding rows.
+TEST(FloatForwardPass, Avx512IsBitwiseTheAvx2Pass) {
+  if (!simd::use_avx2()) GTEST_SKIP() << "CPU without AVX2";
+  simd::set_avx512(simd::Avx512::kOn);
+  const bool have512 = simd::use_avx512();
+  simd::set_avx512(simd::Avx512::kDefault);
+  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  for (const Activation act : {Activation::kTanh, Activation::kLogistic})
+    for (const auto& [n, ld] : {std::pair{29, 32}, std::pair{37, 40}, std::pair{668, 672}, std::pair{96, 96}}) {
+      const int ni = 2, nh = 36, no = 2;
+      Mlp net(ni, nh, no, act);
+      std::mt19937_64 rng(static_cast<std::uint64_t>(n));
+      net.init_nguyen_widrow(rng);
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      std::vector<float> xt(ni * ld, 0.0f), t(no * ld, 0.0f);
+      for (int s = 0; s < n; ++s) {
+        for (int i = 0; i < ni; ++i) xt[i * ld + s] = static_cast<float>(u(rng));
+        for (int o = 0; o < no; ++o) t[o * ld + s] = static_cast<float>(u(rng));
+      }
+      const Eigen::VectorXf w = (3.0 * net.params()).cast<float>();  // larger pre-activations: tanh's whole range
+      const simd::TrainNetF tn{w.data(), w.data() + nh * ni, w.data() + nh * (ni + 1), w.data() + nh * (ni + 1) + no * nh,
+                               ni, nh, no, act == Activation::kLogistic};
+      std::vector<float> a2(nh * ld, 9.0f), e2(no * ld, 9.0f), a5(nh * ld, 7.0f), e5(no * ld, 7.0f);
+      simd::set_avx512(simd::Avx512::kOff);
+      const double sse2 = simd::forward_float(tn, xt.data(), t.data(), n, ld, a2.data(), e2.data());
+      simd::set_avx512(simd::Avx512::kOn);
+      const double sse5 = simd::forward_float(tn, xt.data(), t.data(), n, ld, a5.data(), e5.data());
+      simd::set_avx512(simd::Avx512::kDefault);
+      EXPECT_EQ(sse5, sse2) << n;
+      EXPECT_EQ(a5, a2) << n;
+      EXPECT_EQ(e5, e2) << n;
+    }
+}
+
 // Row counts that are and are not multiples of the 16-lane vector or of the 256-row block; column counts whose
 // tiles overhang the matrix, with tile columns at every offset inside a 16-column panel.
 TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {
