@@ -320,7 +320,7 @@ bool LmTrainer::solve_step_schur(double damping) {
   // Y = B'A U^-1, S = WW .* (B'B - Y Y') + d I (upper triangles)
   xk_ = ba_;
   simd::solve_right_upper(ku_, xk_);
-  simd::schur_update_upper(bb_, xk_, wwx_, nh_, sc_);
+  simd::schur_update_upper_train(bb_, xk_, wwx_, nh_, sc_);
   sc_.diagonal().array() += damping;
   if (!simd::cholesky_upper(sc_)) return false;
   // Right-hand side -g = [rh; ro]: z_o = K^-1 ro_o, S x = rh - sum_o C_o z_o, y_o = K^-1 (ro_o - C_o' x).

@@ -192,6 +192,60 @@ __attribute__((target("avx512f,fma"))) double forward_float_avx512(const TrainNe
   return (v[0] + v[1]) + (v[2] + v[3]);
 }
 
+// The first `left` of 8 lanes (all for left >= 8, none for left <= 0).
+inline __mmask8 rows_mask(int left) {
+  return left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << std::max(left, 0)) - 1);
+}
+
+// schur_update_upper's AVX2 tiles (simd_kernels.cpp) in 16 x 12 tiles of S: per column q of Y, 2 row vectors of
+// 8 doubles and 12 broadcasts for 24 FMAs. Every entry is accumulated over q in the same order with the same
+// FMAs as in the AVX2 kernel, so S is bit for bit the same. Rows beyond y's (padded) rows are read as zeros,
+// rows >= m are not written.
+template <int NC>
+__attribute__((target("avx512f,fma"))) inline void schur_tile16(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y,
+                                                                const Eigen::MatrixXd& wcols, int nh, int r0, int c0,
+                                                                Eigen::MatrixXd& s) {
+  const int m = static_cast<int>(s.rows()), k = static_cast<int>(y.cols()), ly = static_cast<int>(y.rows());
+  const Eigen::Index ldy = y.rows();
+  const double* yd = y.data();
+  const __mmask8 l0 = rows_mask(ly - r0), l1 = rows_mask(ly - r0 - 8);
+  __m512d acc[NC][2];
+#pragma GCC unroll 12
+  for (int j = 0; j < NC; ++j) acc[j][0] = acc[j][1] = _mm512_setzero_pd();
+  for (int q = 0; q < k; ++q) {
+    const double* yq = yd + q * ldy;
+    const __m512d a0 = _mm512_maskz_loadu_pd(l0, yq + r0), a1 = _mm512_maskz_loadu_pd(l1, yq + r0 + 8);
+#pragma GCC unroll 12
+    for (int j = 0; j < NC; ++j) {
+      const __m512d f = _mm512_set1_pd(yq[c0 + j]);
+      acc[j][0] = _mm512_fmadd_pd(a0, f, acc[j][0]);
+      acc[j][1] = _mm512_fmadd_pd(a1, f, acc[j][1]);
+    }
+  }
+  const __mmask8 m0 = rows_mask(m - r0), m1 = rows_mask(m - r0 - 8);
+#pragma GCC unroll 12
+  for (int j = 0; j < NC; ++j) {
+    const double* bc = b.data() + (c0 + j) * b.rows() + r0;
+    const double* wc = wcols.data() + ((c0 + j) % nh) * wcols.rows() + r0;
+    double* sc = s.data() + (c0 + j) * s.rows() + r0;
+    const __m512d v0 = _mm512_mul_pd(_mm512_maskz_loadu_pd(m0, wc), _mm512_sub_pd(_mm512_maskz_loadu_pd(m0, bc), acc[j][0]));
+    const __m512d v1 = _mm512_mul_pd(_mm512_maskz_loadu_pd(m1, wc + 8), _mm512_sub_pd(_mm512_maskz_loadu_pd(m1, bc + 8), acc[j][1]));
+    _mm512_mask_storeu_pd(sc, m0, v0);
+    _mm512_mask_storeu_pd(sc + 8, m1, v1);
+  }
+}
+
+__attribute__((target("avx512f,fma"))) void schur_update_upper_avx512(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y,
+                                                                      const Eigen::MatrixXd& wcols, int nh,
+                                                                      Eigen::MatrixXd& s) {
+  const int m = static_cast<int>(s.rows());
+  int c0 = 0;
+  for (; c0 + 12 <= m; c0 += 12)
+    for (int r0 = 0; r0 < c0 + 12; r0 += 16) schur_tile16<12>(b, y, wcols, nh, r0, c0, s);
+  for (; c0 < m; ++c0)
+    for (int r0 = 0; r0 <= c0; r0 += 16) schur_tile16<1>(b, y, wcols, nh, r0, c0, s);
+}
+
 // The AVX-512 form of gram_lower's packed kernel (simd_kernels.cpp): rows in blocks of kGram16Kc, packed into
 // panels of 16 columns (P16[t][k][0..15] = A(k0 + k, 16t..16t+15), 64-byte aligned, zeros beyond A's columns); a
 // 32 x 12 tile of G keeps 24 zmm accumulators (2 vectors along G's rows x 12 columns), per k 2 aligned loads and
@@ -283,10 +337,6 @@ __attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::Matri
 // runs down the rows, 8 per vector and RC vectors per pass, with L(jb + c, k) broadcast: no horizontal sums
 // (the dot-product form of cholesky_upper needs one per entry). Then the block's 4 columns are factored in
 // turn (axpy, sqrt, scale), again down the rows. Fixed order: deterministic. n % 4 == 0.
-inline __mmask8 rows_mask(int left) {
-  return left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << std::max(left, 0)) - 1);
-}
-
 template <int RC>
 __attribute__((target("avx512f,fma"))) inline void chol_update(double* m, Eigen::Index ld, int jb, int r0, int n) {
   __mmask8 mask[RC];
@@ -370,6 +420,17 @@ void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
   }
 #endif
   gram_lower(a, g);
+}
+
+void schur_update_upper_train(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y, const Eigen::MatrixXd& wcols, int nh,
+                              Eigen::MatrixXd& s) {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  if (use_avx512() && wcols.rows() == y.rows() && y.rows() >= s.rows()) {
+    schur_update_upper_avx512(b, y, wcols, nh, s);
+    return;
+  }
+#endif
+  schur_update_upper(b, y, wcols, nh, s);
 }
 
 bool cholesky_lower(Eigen::MatrixXd& a) {

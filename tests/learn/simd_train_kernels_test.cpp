@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "fs/learn/mlp.h"
@@ -105,6 +106,38 @@ TEST(FloatForwardPass, Avx512IsBitwiseTheAvx2Pass) {
       EXPECT_EQ(a5, a2) << n;
       EXPECT_EQ(e5, e2) << n;
     }
+}
+
+// The AVX-512 Schur update must give the AVX2 kernel's upper triangle bit for bit (same trajectory whichever runs),
+// for sizes whose 16 x 12 tiles overhang (m not a multiple of 16 or 12, a column tail) and Y's padding rows.
+TEST(SchurUpdate, Avx512IsBitwiseTheAvx2Kernel) {
+  if (!simd::use_avx2()) GTEST_SKIP() << "CPU without AVX2";
+  simd::set_avx512(simd::Avx512::kOn);
+  const bool have512 = simd::use_avx512();
+  simd::set_avx512(simd::Avx512::kDefault);
+  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  std::mt19937 rng(13);
+  std::normal_distribution<double> nd;
+  for (const auto& [m, k, nh] : {std::tuple{108, 37, 36}, std::tuple{13, 5, 4}, std::tuple{50, 9, 7}, std::tuple{6, 1, 3},
+                                 std::tuple{30, 11, 10}}) {
+    const int mp = static_cast<int>(simd::padded(m, 8));
+    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(mp, k), wcols = Eigen::MatrixXd::Zero(mp, nh);
+    for (int c = 0; c < k; ++c)
+      for (int r = 0; r < m; ++r) y(r, c) = nd(rng);
+    wcols.topRows(m).setRandom();
+    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(m, m);
+    Eigen::MatrixXd s2 = Eigen::MatrixXd::Constant(m, m, 7.0), s5 = s2;
+    simd::set_avx512(simd::Avx512::kOff);
+    simd::schur_update_upper_train(b, y, wcols, nh, s2);
+    simd::set_avx512(simd::Avx512::kOn);
+    simd::schur_update_upper_train(b, y, wcols, nh, s5);
+    simd::set_avx512(simd::Avx512::kDefault);
+    int differ = 0;
+    for (int c = 0; c < m; ++c)
+      for (int r = 0; r <= c; ++r) differ += s5(r, c) != s2(r, c);
+    EXPECT_EQ(differ, 0) << m << " " << k;
+    EXPECT_NE(s5(0, m - 1), 7.0);
+  }
 }
 
 // Row counts that are and are not multiples of the 16-lane vector or of the 256-row block; column counts whose

@@ -41,6 +41,12 @@ double forward_float(const TrainNetF& net, const float* xt, const float* t, int 
 /// 16-column sample-major panels and a 32 x 12 outer-product microkernel; else `gram_lower`.
 void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
 
+/// `schur_update_upper` (same contract) by 16 x 12 AVX-512 tiles where use_avx512() (wcols.rows() == y.rows()),
+/// bit for bit the AVX2 kernel's result (each entry's sum over Y's columns in the same order); else
+/// `schur_update_upper`.
+void schur_update_upper_train(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y, const Eigen::MatrixXd& wcols, int nh,
+                              Eigen::MatrixXd& s);
+
 /// Cholesky factorisation in place: the lower triangle of the square `a` becomes L with LL' = A (read from the
 /// lower triangle); false when A is not positive definite (then `a` is garbage). AVX-512 path (n % 4 == 0): a
 /// left-looking kernel whose inner loops run down L's contiguous columns with broadcast factors, no horizontal
