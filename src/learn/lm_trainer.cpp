@@ -319,7 +319,7 @@ bool LmTrainer::solve_step_schur(double damping) {
   if (!simd::cholesky_upper(ku_)) return false;
   // Y = B'A U^-1, S = WW .* (B'B - Y Y') + d I (upper triangles)
   xk_ = ba_;
-  simd::solve_right_upper(ku_, xk_);
+  simd::solve_right_upper_train(ku_, xk_);
   simd::schur_update_upper_train(bb_, xk_, wwx_, nh_, sc_);
   sc_.diagonal().array() += damping;
   if (!simd::cholesky_upper(sc_)) return false;

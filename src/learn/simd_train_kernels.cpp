@@ -246,6 +246,38 @@ __attribute__((target("avx512f,fma"))) void schur_update_upper_avx512(const Eige
     for (int r0 = 0; r0 <= c0; r0 += 16) schur_tile16<1>(b, y, wcols, nh, r0, c0, s);
 }
 
+// Y := Y U^-1 as solve_right_upper's AVX2 kernel (simd_kernels.cpp) computes it, with 64 rows (8 zmm) per pass
+// instead of 8: the AVX2 kernel's two dependency chains per column (the sum over j < c) left the FMA units
+// waiting on their latency; 8 independent chains hide it. Each entry is the same sequence of FNMAs and the same
+// final product, so Y is bit for bit the AVX2 kernel's. Rows beyond y's are masked.
+__attribute__((target("avx512f,fma"))) void solve_right_upper_avx512(const Eigen::MatrixXd& u, Eigen::MatrixXd& y) {
+  constexpr int kRv = 8;
+  const int m = static_cast<int>(y.rows()), k = static_cast<int>(y.cols());
+  const Eigen::Index ldy = y.rows(), ldu = u.rows();
+  double* yd = y.data();
+  const double* ud = u.data();
+  for (int r = 0; r < m; r += 8 * kRv) {
+    __mmask8 mk[kRv];
+#pragma GCC unroll 8
+    for (int v = 0; v < kRv; ++v) mk[v] = rows_mask(m - r - 8 * v);
+    for (int c = 0; c < k; ++c) {
+      double* yc = yd + c * ldy + r;
+      __m512d acc[kRv];
+#pragma GCC unroll 8
+      for (int v = 0; v < kRv; ++v) acc[v] = _mm512_maskz_loadu_pd(mk[v], yc + 8 * v);
+      for (int j = 0; j < c; ++j) {
+        const __m512d f = _mm512_set1_pd(ud[j + c * ldu]);
+        const double* yj = yd + j * ldy + r;
+#pragma GCC unroll 8
+        for (int v = 0; v < kRv; ++v) acc[v] = _mm512_fnmadd_pd(f, _mm512_maskz_loadu_pd(mk[v], yj + 8 * v), acc[v]);
+      }
+      const __m512d inv = _mm512_set1_pd(1.0 / ud[c + c * ldu]);
+#pragma GCC unroll 8
+      for (int v = 0; v < kRv; ++v) _mm512_mask_storeu_pd(yc + 8 * v, mk[v], _mm512_mul_pd(acc[v], inv));
+    }
+  }
+}
+
 // The AVX-512 form of gram_lower's packed kernel (simd_kernels.cpp): rows in blocks of kGram16Kc, packed into
 // panels of 16 columns (P16[t][k][0..15] = A(k0 + k, 16t..16t+15), 64-byte aligned, zeros beyond A's columns); a
 // 32 x 12 tile of G keeps 24 zmm accumulators (2 vectors along G's rows x 12 columns), per k 2 aligned loads and
@@ -431,6 +463,16 @@ void schur_update_upper_train(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y
   }
 #endif
   schur_update_upper(b, y, wcols, nh, s);
+}
+
+void solve_right_upper_train(const Eigen::MatrixXd& u, Eigen::MatrixXd& y) {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  if (use_avx512()) {
+    solve_right_upper_avx512(u, y);
+    return;
+  }
+#endif
+  solve_right_upper(u, y);
 }
 
 bool cholesky_lower(Eigen::MatrixXd& a) {

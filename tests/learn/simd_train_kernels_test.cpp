@@ -108,9 +108,9 @@ TEST(FloatForwardPass, Avx512IsBitwiseTheAvx2Pass) {
     }
 }
 
-// The AVX-512 Schur update must give the AVX2 kernel's upper triangle bit for bit (same trajectory whichever runs),
-// for sizes whose 16 x 12 tiles overhang (m not a multiple of 16 or 12, a column tail) and Y's padding rows.
-TEST(SchurUpdate, Avx512IsBitwiseTheAvx2Kernel) {
+// The AVX-512 Schur kernels must give the AVX2 kernels' Y U^-1 and upper triangle of S bit for bit (same
+// trajectory whichever runs), for sizes whose 16 x 12 tiles overhang (m not a multiple of 16 or 12, a column tail) and Y's padding rows.
+TEST(SchurKernels, Avx512IsBitwiseTheAvx2Kernels) {
   if (!simd::use_avx2()) GTEST_SKIP() << "CPU without AVX2";
   simd::set_avx512(simd::Avx512::kOn);
   const bool have512 = simd::use_avx512();
@@ -125,6 +125,18 @@ TEST(SchurUpdate, Avx512IsBitwiseTheAvx2Kernel) {
     for (int c = 0; c < k; ++c)
       for (int r = 0; r < m; ++r) y(r, c) = nd(rng);
     wcols.topRows(m).setRandom();
+    Eigen::MatrixXd u = Eigen::MatrixXd::Zero(k, k);
+    for (int c = 0; c < k; ++c) {
+      for (int r = 0; r < c; ++r) u(r, c) = 0.3 * nd(rng);
+      u(c, c) = 1.0 + std::abs(nd(rng));
+    }
+    Eigen::MatrixXd y2 = y, y5 = y;
+    simd::set_avx512(simd::Avx512::kOff);
+    simd::solve_right_upper_train(u, y2);
+    simd::set_avx512(simd::Avx512::kOn);
+    simd::solve_right_upper_train(u, y5);
+    EXPECT_TRUE(y5 == y2) << m << " " << k;
+    EXPECT_FALSE(y5 == y);
     const Eigen::MatrixXd b = Eigen::MatrixXd::Random(m, m);
     Eigen::MatrixXd s2 = Eigen::MatrixXd::Constant(m, m, 7.0), s5 = s2;
     simd::set_avx512(simd::Avx512::kOff);

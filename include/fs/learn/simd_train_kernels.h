@@ -41,6 +41,10 @@ double forward_float(const TrainNetF& net, const float* xt, const float* t, int 
 /// 16-column sample-major panels and a 32 x 12 outer-product microkernel; else `gram_lower`.
 void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
 
+/// `solve_right_upper` (same contract) by an AVX-512 kernel where use_avx512() (64 rows per pass, any row count),
+/// bit for bit the AVX2 kernel's Y; else `solve_right_upper`.
+void solve_right_upper_train(const Eigen::MatrixXd& u, Eigen::MatrixXd& y);
+
 /// `schur_update_upper` (same contract) by 16 x 12 AVX-512 tiles where use_avx512() (wcols.rows() == y.rows()),
 /// bit for bit the AVX2 kernel's result (each entry's sum over Y's columns in the same order); else
 /// `schur_update_upper`.
