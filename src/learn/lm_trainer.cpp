@@ -316,13 +316,13 @@ bool LmTrainer::solve_step_schur(double damping) {
   // K = U'U
   ku_.triangularView<Eigen::Upper>() = kaa_;
   ku_.diagonal().array() += damping;
-  if (!simd::cholesky_upper_train(ku_)) return false;
+  if (!simd::cholesky_upper(ku_)) return false;
   // Y = B'A U^-1, S = WW .* (B'B - Y Y') + d I (upper triangles)
   xk_ = ba_;
   simd::solve_right_upper_train(ku_, xk_);
   simd::schur_update_upper_train(bb_, xk_, wwx_, nh_, sc_);
   sc_.diagonal().array() += damping;
-  if (!simd::cholesky_upper_train(sc_)) return false;
+  if (!simd::cholesky_upper(sc_)) return false;
   // Right-hand side -g = [rh; ro]: z_o = K^-1 ro_o, S x = rh - sum_o C_o z_o, y_o = K^-1 (ro_o - C_o' x).
   rh_ = -g_.head(nhid);
   for (int o = 0; o < no_; ++o)

@@ -31,15 +31,6 @@ bool cpu_avx512() {
 #endif
 }
 
-bool cpu_avx512vl() {
-#ifdef FS_LEARN_HAVE_AVX512_KERNELS
-  static const bool has = __builtin_cpu_supports("avx512vl");
-  return has;
-#else
-  return false;
-#endif
-}
-
 bool avx512_wanted() {
   static const bool env_off = std::getenv("FS_LEARN_NO_AVX512") != nullptr;
   switch (static_cast<Avx512>(g_avx512_mode.load(std::memory_order_relaxed))) {
@@ -287,111 +278,6 @@ __attribute__((target("avx512f,fma"))) void solve_right_upper_avx512(const Eigen
   }
 }
 
-// cholesky_upper's AVX2 kernel (simd_kernels.cpp: left-looking dot-product form, U's columns contiguous in k)
-// with the 32 ymm registers of AVX-512VL: tiles of 4 rows x 6 columns (24 accumulators) instead of 4 x 3, so half
-// the loads of U's 4 rows per FMA and half the tiles. Every entry's arithmetic is the AVX2 kernel's (its 4 partial
-// sums over k mod 4, the same horizontal reduction, the same 4 x 4 forward substitution), so U is bit for bit
-// the same (tested).
-struct CholDiagBlock {
-  double u01, u02, u03, u12, u13, u23;  // U(jb + r, jb + c)
-  double inv0, inv1, inv2, inv3;        // 1 / U(jb + r, jb + r)
-};
-
-template <int NC>
-__attribute__((target("avx2,fma,avx512f,avx512vl"))) inline void chol_tile_vl(double* m, Eigen::Index ld, int jb, int i,
-                                                                              const CholDiagBlock* db) {
-  if (jb > 0) {
-    const double* uj = m + jb * ld;
-    __m256d acc[NC][4];
-    for (auto& c : acc)
-      for (auto& v : c) v = _mm256_setzero_pd();
-    for (int k = 0; k < jb; k += 4) {
-      const __m256d r0 = _mm256_loadu_pd(uj + k), r1 = _mm256_loadu_pd(uj + ld + k),
-                    r2 = _mm256_loadu_pd(uj + 2 * ld + k), r3 = _mm256_loadu_pd(uj + 3 * ld + k);
-#pragma GCC unroll 6
-      for (int c = 0; c < NC; ++c) {
-        const __m256d v = _mm256_loadu_pd(m + (i + c) * ld + k);
-        acc[c][0] = _mm256_fmadd_pd(r0, v, acc[c][0]);
-        acc[c][1] = _mm256_fmadd_pd(r1, v, acc[c][1]);
-        acc[c][2] = _mm256_fmadd_pd(r2, v, acc[c][2]);
-        acc[c][3] = _mm256_fmadd_pd(r3, v, acc[c][3]);
-      }
-    }
-#pragma GCC unroll 6
-    for (int c = 0; c < NC; ++c) {
-      const __m256d t0 = _mm256_hadd_pd(acc[c][0], acc[c][1]), t1 = _mm256_hadd_pd(acc[c][2], acc[c][3]);
-      const __m256d sum = _mm256_add_pd(_mm256_permute2f128_pd(t0, t1, 0x20), _mm256_permute2f128_pd(t0, t1, 0x31));
-      double* col = m + (i + c) * ld + jb;
-      if (i + c >= jb + 3) {
-        _mm256_storeu_pd(col, _mm256_sub_pd(_mm256_loadu_pd(col), sum));
-      } else {
-        alignas(32) double sv[4];
-        _mm256_store_pd(sv, sum);
-        for (int r = 0; jb + r <= i + c; ++r) col[r] -= sv[r];
-      }
-    }
-  }
-  if (db)
-    for (int c = 0; c < NC; ++c) {
-      double* x = m + (i + c) * ld + jb;
-      const double x0 = x[0] * db->inv0;
-      const double x1 = (x[1] - db->u01 * x0) * db->inv1;
-      const double x2 = (x[2] - db->u02 * x0 - db->u12 * x1) * db->inv2;
-      const double x3 = (x[3] - db->u03 * x0 - db->u13 * x1 - db->u23 * x2) * db->inv3;
-      x[0] = x0;
-      x[1] = x1;
-      x[2] = x2;
-      x[3] = x3;
-    }
-}
-
-__attribute__((target("avx2,fma,avx512f,avx512vl"))) bool cholesky_upper_avx512vl(Eigen::MatrixXd& a) {
-  const int n = static_cast<int>(a.rows());
-  const Eigen::Index ld = a.rows();
-  double* m = a.data();
-  auto at = [&](int r, int c) -> double& { return m[r + c * ld]; };
-  int jb = 0;
-  for (; jb + 4 <= n; jb += 4) {
-    chol_tile_vl<3>(m, ld, jb, jb, nullptr);
-    chol_tile_vl<1>(m, ld, jb, jb + 3, nullptr);
-    double inv[4];
-    for (int j = jb; j < jb + 4; ++j) {
-      double d = at(j, j);
-      for (int k = jb; k < j; ++k) d -= at(k, j) * at(k, j);
-      if (!(d > 0.0) || !std::isfinite(d)) return false;
-      at(j, j) = std::sqrt(d);
-      inv[j - jb] = 1.0 / at(j, j);
-      for (int i = j + 1; i < jb + 4; ++i) {
-        double v = at(j, i);
-        for (int k = jb; k < j; ++k) v -= at(k, j) * at(k, i);
-        at(j, i) = v * inv[j - jb];
-      }
-    }
-    const CholDiagBlock db{at(jb, jb + 1), at(jb, jb + 2), at(jb, jb + 3), at(jb + 1, jb + 2), at(jb + 1, jb + 3),
-                           at(jb + 2, jb + 3), inv[0], inv[1], inv[2], inv[3]};
-    int i = jb + 4;
-    for (; i + 6 <= n; i += 6) chol_tile_vl<6>(m, ld, jb, i, &db);
-    if (n - i >= 3) {
-      chol_tile_vl<3>(m, ld, jb, i, &db);
-      i += 3;
-    }
-    if (n - i == 2) chol_tile_vl<2>(m, ld, jb, i, &db);
-    if (n - i == 1) chol_tile_vl<1>(m, ld, jb, i, &db);
-  }
-  for (int j = jb; j < n; ++j) {
-    double d = at(j, j);
-    for (int k = 0; k < j; ++k) d -= at(k, j) * at(k, j);
-    if (!(d > 0.0) || !std::isfinite(d)) return false;
-    at(j, j) = std::sqrt(d);
-    for (int i = j + 1; i < n; ++i) {
-      double v = at(j, i);
-      for (int k = 0; k < j; ++k) v -= at(k, j) * at(k, i);
-      at(j, i) = v / at(j, j);
-    }
-  }
-  return true;
-}
-
 // The AVX-512 form of gram_lower's packed kernel (simd_kernels.cpp): rows in blocks of kGram16Kc, packed into
 // panels of 16 columns (P16[t][k][0..15] = A(k0 + k, 16t..16t+15), 64-byte aligned, zeros beyond A's columns); a
 // 32 x 12 tile of G keeps 24 zmm accumulators (2 vectors along G's rows x 12 columns), per k 2 aligned loads and
@@ -587,13 +473,6 @@ void solve_right_upper_train(const Eigen::MatrixXd& u, Eigen::MatrixXd& y) {
   }
 #endif
   solve_right_upper(u, y);
-}
-
-bool cholesky_upper_train(Eigen::MatrixXd& a) {
-#ifdef FS_LEARN_HAVE_AVX512_KERNELS
-  if (use_avx512() && cpu_avx512vl()) return cholesky_upper_avx512vl(a);
-#endif
-  return cholesky_upper(a);
 }
 
 bool cholesky_lower(Eigen::MatrixXd& a) {

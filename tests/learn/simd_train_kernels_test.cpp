@@ -152,40 +152,6 @@ TEST(SchurKernels, Avx512IsBitwiseTheAvx2Kernels) {
   }
 }
 
-// The AVX-512VL upper Cholesky must give the AVX2 kernel's factor bit for bit, for every size up to 2-36-2's
-// J'J (all tile remainders and the partial last block), and reject what it rejects.
-TEST(UpperCholesky, Avx512vlIsBitwiseTheAvx2Kernel) {
-  if (!simd::use_avx2()) GTEST_SKIP() << "CPU without AVX2";
-  simd::set_avx512(simd::Avx512::kOn);
-  const bool have512 = simd::use_avx512();
-  simd::set_avx512(simd::Avx512::kDefault);
-  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
-  std::mt19937 rng(14);
-  std::normal_distribution<double> nd;
-  int checked = 0;
-  for (int n = 1; n <= 182; n += (n < 40 ? 1 : 7)) {
-    Eigen::MatrixXd b(n, n + 2);
-    for (Eigen::Index i = 0; i < b.size(); ++i) b.data()[i] = nd(rng);
-    Eigen::MatrixXd spd = b * b.transpose() + 1e-6 * Eigen::MatrixXd::Identity(n, n);
-    spd.triangularView<Eigen::StrictlyLower>().setConstant(7.0);
-    Eigen::MatrixXd u2 = spd, u5 = spd;
-    simd::set_avx512(simd::Avx512::kOff);
-    const bool ok2 = simd::cholesky_upper_train(u2);
-    simd::set_avx512(simd::Avx512::kOn);
-    const bool ok5 = simd::cholesky_upper_train(u5);
-    simd::set_avx512(simd::Avx512::kDefault);
-    ASSERT_TRUE(ok2 && ok5) << n;
-    EXPECT_TRUE(u5 == u2) << n;
-    Eigen::MatrixXd bad = spd;
-    bad(n / 2, n / 2) = -1.0;
-    simd::set_avx512(simd::Avx512::kOn);
-    EXPECT_FALSE(simd::cholesky_upper_train(bad)) << n;
-    simd::set_avx512(simd::Avx512::kDefault);
-    ++checked;
-  }
-  EXPECT_GT(checked, 40);
-}
-
 // Row counts that are and are not multiples of the 16-lane vector or of the 256-row block; column counts whose
 // tiles overhang the matrix, with tile columns at every offset inside a 16-column panel.
 TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {

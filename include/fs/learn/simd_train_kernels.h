@@ -51,10 +51,6 @@ void solve_right_upper_train(const Eigen::MatrixXd& u, Eigen::MatrixXd& y);
 void schur_update_upper_train(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y, const Eigen::MatrixXd& wcols, int nh,
                               Eigen::MatrixXd& s);
 
-/// `cholesky_upper` (same contract) with 4 x 6 tiles in the 32 ymm registers of AVX-512VL where use_avx512() and
-/// the CPU has AVX-512VL, bit for bit the AVX2 kernel's factor; else `cholesky_upper`.
-bool cholesky_upper_train(Eigen::MatrixXd& a);
-
 /// Cholesky factorisation in place: the lower triangle of the square `a` becomes L with LL' = A (read from the
 /// lower triangle); false when A is not positive definite (then `a` is garbage). AVX-512 path (n % 4 == 0): a
 /// left-looking kernel whose inner loops run down L's contiguous columns with broadcast factors, no horizontal
