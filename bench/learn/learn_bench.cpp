@@ -1,13 +1,14 @@
 // Benchmarks of the learn module on /work/shared/data (skipped with a message when absent):
 //  - training the 11 nets 2-36-2 (LM, early stopping, 70/10/20 split) on normal-955.csv, 1 and 2 threads,
 //    with the test error as a counter;
-//  - the epoch's kernels at the trained shape (668 samples, 2-36-2): the float Gram of M = [B A 1 E] and the
-//    damped step solve;
+//  - the epoch's kernels at the trained shape (668 samples, 2-36-2): the float Gram of M = [B A 1 E], and the
+//    Schur step's kernels (Cholesky of S, Y U^-1 and the S update) with the AVX2 and the default kernels;
 //  - one team's 11 targets: FormationModel (ball scheme and modular scheme, 2-36-2 / 4-36-2 nets) beside
 //    the project's Delaunay baseline (955 and HELIOS' 115 samples).
 // Run: FS_SHARED_DIR=/work/shared build/bin/learn_bench
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -77,6 +78,52 @@ void BM_GramLower672x147(benchmark::State& state) {
   state.counters["GFLOP/s"] = benchmark::Counter(668.0 * 147 * 148, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_GramLower672x147);
+
+// The float path's step kernels on a 2-36-2 net's shapes, Arg 0 = AVX-512 off, 1 = the default (AVX-512 where the
+// CPU has it), timed apart (wall clock, us per iteration): cholesky_us = the trainer's 108 x 108 upper Cholesky of S
+// (cholesky_upper, AVX2 on both), lower_cholesky_us = cholesky_lower for comparison (the AVX-512 broadcast form,
+// Eigen's LLT with Arg 0), y_and_s_us = Y U^-1 (112 x 37) and the S update as the trainer calls them.
+void BM_SchurStepKernels(benchmark::State& state) {
+  fs::learn::simd::set_avx512(state.range(0) ? fs::learn::simd::Avx512::kDefault : fs::learn::simd::Avx512::kOff);
+  std::mt19937 rng(4);
+  std::normal_distribution<double> nd;
+  const int m = 108, k = 37, nh = 36;
+  Eigen::MatrixXd b(m, m + 5);
+  for (Eigen::Index i = 0; i < b.size(); ++i) b.data()[i] = nd(rng);
+  const Eigen::MatrixXd spd = b * b.transpose() + 1e-3 * Eigen::MatrixXd::Identity(m, m);
+  Eigen::MatrixXd u = Eigen::MatrixXd::Identity(k, k), y0 = Eigen::MatrixXd::Zero(112, k), w = Eigen::MatrixXd::Zero(112, nh);
+  for (int c = 0; c < k; ++c) {
+    for (int r = 0; r < c; ++r) u(r, c) = 0.1 * nd(rng);
+    for (int r = 0; r < m; ++r) y0(r, c) = 0.1 * nd(rng);
+  }
+  w.topRows(m).setOnes();
+  Eigen::MatrixXd a(m, m), y(112, k), s(m, m);
+  double chol_s = 0, schur_s = 0;
+  Eigen::MatrixXd lo(m, m);
+  double lower_s = 0;
+  for (auto _ : state) {
+    auto tl = std::chrono::steady_clock::now();
+    lo = spd;
+    benchmark::DoNotOptimize(fs::learn::simd::cholesky_lower(lo));
+    auto t0 = std::chrono::steady_clock::now();
+    lower_s += std::chrono::duration<double>(t0 - tl).count();
+    a = spd;
+    benchmark::DoNotOptimize(fs::learn::simd::cholesky_upper(a));
+    auto t1 = std::chrono::steady_clock::now();
+    y = y0;
+    fs::learn::simd::solve_right_upper_train(u, y);
+    fs::learn::simd::schur_update_upper_train(spd, y, w, nh, s);
+    benchmark::DoNotOptimize(s.data());
+    auto t2 = std::chrono::steady_clock::now();
+    chol_s += std::chrono::duration<double>(t1 - t0).count();
+    schur_s += std::chrono::duration<double>(t2 - t1).count();
+  }
+  fs::learn::simd::set_avx512(fs::learn::simd::Avx512::kDefault);
+  state.counters["lower_cholesky_us"] = benchmark::Counter(lower_s * 1e6, benchmark::Counter::kAvgIterations);
+  state.counters["cholesky_us"] = benchmark::Counter(chol_s * 1e6, benchmark::Counter::kAvgIterations);
+  state.counters["y_and_s_us"] = benchmark::Counter(schur_s * 1e6, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_SchurStepKernels)->Arg(0)->Arg(1);
 
 // Random Nguyen-Widrow weights of the trained shape: inference time does not depend on the values.
 FormationWeights random_weights(const std::string& scheme, int hidden) {
