@@ -197,22 +197,6 @@ void LmTrainer::build_m(MatM& m) {
   m.col(nhid + nh_).head(n).setOnes();
 }
 
-// B's columns of the float M from its A columns (written by the forward pass); padding rows stay zero.
-void LmTrainer::build_b_float() {
-  const Eigen::Index n = n_;
-  const int nhid = nh_ * (ni_ + 1);
-  for (int h = 0; h < nh_; ++h) {
-    const auto a = mf_.col(nhid + h).head(n).array();
-    auto d = mf_.col(h + nh_ * ni_).head(n).array();
-    if (act_ == Activation::kTanh) {
-      d = 1.0f - a.square();
-    } else {
-      d = a * (1.0f - a);
-    }
-    for (int i = 0; i < ni_; ++i) mf_.col(h + nh_ * i).head(n).array() = d * xtf_.col(i).head(n).array();
-  }
-}
-
 // J'e from the Gram of [B A 1 E]: output part (o, h) = A'E, hidden part (h, i) = sum_o w2(o, h) (B'E)((h, i), o).
 void LmTrainer::gradient_from_gram(const Eigen::VectorXd& w) {
   const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
@@ -260,7 +244,7 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
   // Small problems and the Bayesian trace (which needs J'J's small eigenvalues) use double.
   if (float_path_) {
     // The forward pass at w wrote A and E; E's columns make the gradient a by-product of the Gram matrix.
-    build_b_float();
+    simd::hidden_columns(mf_, {xtf_.data(), xtf_.rows(), static_cast<int>(n_), ni_, nh_, act_ == Activation::kLogistic});
     simd::gram_lower_train(mf_, gf_);
     gradient_from_gram(w);
     schur_blocks(w);

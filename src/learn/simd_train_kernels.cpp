@@ -278,6 +278,38 @@ __attribute__((target("avx512f,fma"))) void solve_right_upper_avx512(const Eigen
   }
 }
 
+// hidden_columns in 16 lanes: d = 1 - a a (logistic: a (1 - a)), then d x_i, each product and difference rounded
+// on its own as in the Eigen (SSE2) version, whose code has no FMA: the empty asm statements keep GCC from
+// contracting them into one. Rows >= n are masked (f'(0) = 1 would put ones into B's padding rows).
+__attribute__((target("avx512f,fma"))) void hidden_columns_avx512(Eigen::MatrixXf& m, const HiddenColumns& hc) {
+  const int n = hc.n, H = hc.n_hidden, I = hc.n_in, nb = hc.count();
+  const Eigen::Index ld = m.rows();
+  float* md = m.data();
+  const __m512 one = _mm512_set1_ps(1.0f);
+  for (int h = 0; h < H; ++h) {
+    const float* a = md + (nb + h) * ld;
+    float* dcol = md + (h + H * I) * ld;
+    for (int s = 0; s < n; s += 16) {
+      const __mmask16 k = n - s >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << (n - s)) - 1);
+      const __m512 av = _mm512_maskz_loadu_ps(k, a + s);
+      __m512 d;
+      if (hc.logistic) {
+        __m512 om = _mm512_sub_ps(one, av);
+        asm("" : "+v"(om));
+        d = _mm512_mul_ps(av, om);
+      } else {
+        __m512 sq = _mm512_mul_ps(av, av);
+        asm("" : "+v"(sq));
+        d = _mm512_sub_ps(one, sq);
+      }
+      asm("" : "+v"(d));
+      _mm512_mask_storeu_ps(dcol + s, k, d);
+      for (int i = 0; i < I; ++i)
+        _mm512_mask_storeu_ps(md + (h + H * i) * ld + s, k, _mm512_mul_ps(d, _mm512_maskz_loadu_ps(k, hc.xt + i * hc.ldx + s)));
+    }
+  }
+}
+
 // The AVX-512 form of gram_lower's packed kernel (simd_kernels.cpp): rows in blocks of kGram16Kc, packed into
 // panels of 16 columns (P16[t][k][0..15] = A(k0 + k, 16t..16t+15), 64-byte aligned, zeros beyond A's columns); a
 // 32 x 12 tile of G keeps 24 zmm accumulators (2 vectors along G's rows x 12 columns), per k 2 aligned loads and
@@ -463,6 +495,27 @@ void schur_update_upper_train(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y
   }
 #endif
   schur_update_upper(b, y, wcols, nh, s);
+}
+
+void hidden_columns(Eigen::MatrixXf& m, const HiddenColumns& hc) {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  if (use_avx512()) {
+    hidden_columns_avx512(m, hc);
+    return;
+  }
+#endif
+  const Eigen::Index n = hc.n;
+  const Eigen::Map<const Eigen::MatrixXf> xt(hc.xt, hc.ldx, hc.n_in);
+  for (int h = 0; h < hc.n_hidden; ++h) {
+    const auto a = m.col(hc.count() + h).head(n).array();
+    auto d = m.col(h + hc.n_hidden * hc.n_in).head(n).array();
+    if (hc.logistic) {
+      d = a * (1.0f - a);
+    } else {
+      d = 1.0f - a.square();
+    }
+    for (int i = 0; i < hc.n_in; ++i) m.col(h + hc.n_hidden * i).head(n).array() = d * xt.col(i).head(n).array();
+  }
 }
 
 void solve_right_upper_train(const Eigen::MatrixXd& u, Eigen::MatrixXd& y) {

@@ -152,6 +152,40 @@ TEST(SchurKernels, Avx512IsBitwiseTheAvx2Kernels) {
   }
 }
 
+// B's columns of M from its A columns: the AVX-512 kernel must write the Eigen version's values bit for bit (the
+// trainer's trajectory must not change), f'(a) x_i and f'(a) for tanh and logistic, and leave the padding rows
+// alone (f'(0) = 1 there); row counts with and without a last partial vector.
+TEST(HiddenColumns, Avx512IsBitwiseTheEigenVersionAndKeepsPaddingRows) {
+  simd::set_avx512(simd::Avx512::kOn);
+  const bool have512 = simd::use_avx512();
+  simd::set_avx512(simd::Avx512::kDefault);
+  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  std::mt19937 rng(22);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (const bool logistic : {false, true})
+    for (const auto& [n, ld, ni, nh] : {std::tuple{668, 672, 2, 36}, std::tuple{29, 32, 3, 5}, std::tuple{96, 96, 4, 7},
+                                             std::tuple{41, 48, 2, 9}}) {
+      const int nb = nh * (ni + 1);
+      Eigen::MatrixXf m = Eigen::MatrixXf::Constant(ld, nb + nh + 3, 5.0f), xt = Eigen::MatrixXf::Zero(ld, ni);
+      for (int s = 0; s < n; ++s) {
+        for (int i = 0; i < ni; ++i) xt(s, i) = u(rng);
+        for (int h = 0; h < nh; ++h) m(s, nb + h) = logistic ? 0.5f + 0.5f * u(rng) : u(rng);
+      }
+      Eigen::MatrixXf ref = m;
+      const simd::HiddenColumns hc{xt.data(), xt.rows(), n, ni, nh, logistic};
+      simd::set_avx512(simd::Avx512::kOff);
+      simd::hidden_columns(ref, hc);
+      simd::set_avx512(simd::Avx512::kOn);
+      simd::hidden_columns(m, hc);
+      simd::set_avx512(simd::Avx512::kDefault);
+      EXPECT_TRUE(m == ref) << n << (logistic ? " logistic" : " tanh");
+      if (ld > n) EXPECT_EQ(m.bottomRows(ld - n).leftCols(nb).cwiseAbs().minCoeff(), 5.0f) << n;  // untouched
+      const float a = m(n - 1, nb), d = logistic ? a * (1.0f - a) : 1.0f - a * a;
+      EXPECT_EQ(m(n - 1, nh * ni), d);
+      EXPECT_EQ(m(n - 1, 0), d * xt(n - 1, 0));
+    }
+}
+
 // Row counts that are and are not multiples of the 16-lane vector or of the 256-row block; column counts whose
 // tiles overhang the matrix, with tile columns at every offset inside a 16-column panel.
 TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {

@@ -92,7 +92,6 @@ class LmTrainer {
   void fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x);
   template <class MatM>
   void build_m(MatM& m);
-  void build_b_float();
   void gradient_from_gram(const Eigen::VectorXd& w);
   template <class MatG>
   void assemble_jtj(const MatG& gm, const Eigen::VectorXd& w);

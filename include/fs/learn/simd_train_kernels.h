@@ -41,6 +41,20 @@ double forward_float(const TrainNetF& net, const float* xt, const float* t, int 
 /// 16-column sample-major panels and a 32 x 12 outer-product microkernel; else `gram_lower`.
 void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
 
+/// The hidden-layer columns of LmTrainer's M = [B A 1 E] for a net with H = n_hidden units and I = n_in inputs:
+/// B(s, h + H i) = f'(a_sh) x_si for i < I and f'(a_sh) for i = I, f' from the activation a = M(s, H (I + 1) + h)
+/// (1 - a^2 for tanh, a (1 - a) for logistic), x_si = xt[i * ldx + s]; rows s >= n are not written.
+struct HiddenColumns {
+  const float* xt;
+  Eigen::Index ldx;
+  int n, n_in, n_hidden;
+  bool logistic;
+  int count() const { return n_hidden * (n_in + 1); }
+};
+/// Writes B's columns into m (columns 0 .. hc.count() - 1) from its A columns. AVX-512 where use_avx512() (16 rows
+/// per vector, every product and difference rounded on its own), else Eigen; bit for bit the same either way.
+void hidden_columns(Eigen::MatrixXf& m, const HiddenColumns& hc);
+
 /// `solve_right_upper` (same contract) by an AVX-512 kernel where use_avx512() (64 rows per pass, any row count),
 /// bit for bit the AVX2 kernel's Y; else `solve_right_upper`.
 void solve_right_upper_train(const Eigen::MatrixXd& u, Eigen::MatrixXd& y);
