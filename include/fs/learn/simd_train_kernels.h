@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// Kernels of LmTrainer's float path (>= LmTrainer::kFloatProductsMinSamples training samples, not Bayesian):
-/// a float forward pass that writes the activations and errors straight into the columns of M, the Gram
-/// matrix of M (AVX-512 where the CPU has it, see use_avx512) and a lower Cholesky in double. Dispatched at run time like
+/// a float forward pass that writes the activations and errors straight into the columns of M, B's columns of M,
+/// the Gram matrix of M, the Schur step's Y U^-1 and S update (AVX-512 where the CPU has it, see use_avx512; all
+/// but the Gram bit for bit their AVX2 / Eigen forms) and a lower Cholesky in double. Dispatched at run time like
 /// simd_kernels.h (its use_avx2() / force_portable() apply); internal to fs_learn (public only for its tests).
 
 #include <Eigen/Core>
@@ -34,7 +35,8 @@ struct TrainNetF {
 /// xt[i * ld + s] inputs, t[o * ld + s] targets; writes the activations a[h * ld + s] and the errors
 /// e[o * ld + s] = y - t, both 0 for n <= s < ld (they are columns of M, whose padding rows must stay zero), and
 /// returns the SSE accumulated in double. AVX2 path: 8 samples per vector, float tanh from exp(2|x|) - 1
-/// (max abs error ~1e-7, tested); portable: std::tanh.
+/// (max abs error ~1e-7, tested); AVX-512 (use_avx512()): 16 per vector, bit for bit the AVX2 results (tested);
+/// portable: std::tanh.
 double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e);
 
 /// `gram_lower` (same contract) by a 16-lane AVX-512 kernel where use_avx512() (rows % 8 == 0, any column count):
