@@ -182,7 +182,8 @@ __attribute__((target("avx512f,fma"))) double forward_float_avx512(const TrainNe
     }
     for (int hf = 0; hf < halves; ++hf)
       for (int o = 0; o < O; ++o) {
-        const __m256 eh = _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(err[o]), hf));
+        const __m512d ed = _mm512_castps_pd(err[o]);  // (the extract's index must be an immediate, also at -O0)
+        const __m256 eh = _mm256_castpd_ps(hf == 0 ? _mm512_extractf64x4_pd(ed, 0) : _mm512_extractf64x4_pd(ed, 1));
         const __m256d lo = _mm256_cvtps_pd(_mm256_castps256_ps128(eh)), hi = _mm256_cvtps_pd(_mm256_extractf128_ps(eh, 1));
         sse = _mm256_fmadd_pd(lo, lo, _mm256_fmadd_pd(hi, hi, sse));
       }
