@@ -9,7 +9,11 @@
 #include <vector>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// GCC 12 warns about the _mm512_undefined_*() inside some AVX-512 intrinsics (a false positive, GCC PR 105593).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
 #define FS_LEARN_HAVE_AVX512_KERNELS 1
 #endif
 
@@ -121,6 +125,192 @@ __attribute__((target("avx2,fma"))) double forward_float_avx2(const TrainNetF& n
   return (v[0] + v[1]) + (v[2] + v[3]);
 }
 
+// tanh8f in 16 lanes with the same operations in the same order, so every lane's result is bit for bit
+// tanh8f's: the trainer's trajectory does not depend on which of the two forward passes ran.
+__attribute__((target("avx512f,fma"))) inline __m512 tanh16f(__m512 x) {
+  const __m512i sign_mask = _mm512_set1_epi32(static_cast<int>(0x80000000u));
+  const __m512i xi = _mm512_castps_si512(x);
+  const __m512i sign = _mm512_and_si512(xi, sign_mask);
+  const __m512 ax = _mm512_min_ps(_mm512_castsi512_ps(_mm512_andnot_si512(sign_mask, xi)), _mm512_set1_ps(9.0f));
+  const __m512 y = _mm512_add_ps(ax, ax);
+  const __m512 k = _mm512_roundscale_ps(_mm512_mul_ps(y, _mm512_set1_ps(1.44269504088896341f)),
+                                        _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  __m512 r = _mm512_fnmadd_ps(k, _mm512_set1_ps(0.693145751953125f), y);
+  r = _mm512_fnmadd_ps(k, _mm512_set1_ps(1.42860682030941723e-6f), r);
+  __m512 p = _mm512_fmadd_ps(_mm512_set1_ps(1.0f / 5040), r, _mm512_set1_ps(1.0f / 720));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.0f / 120));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.0f / 24));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.0f / 6));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(0.5f));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.0f));
+  const __m512 q = _mm512_mul_ps(p, r);
+  const __m512 two_k =
+      _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_add_epi32(_mm512_cvtps_epi32(k), _mm512_set1_epi32(127)), 23));
+  const __m512 em1 = _mm512_fmadd_ps(two_k, q, _mm512_sub_ps(two_k, _mm512_set1_ps(1.0f)));
+  const __m512 t = _mm512_div_ps(em1, _mm512_add_ps(em1, _mm512_set1_ps(2.0f)));
+  return _mm512_castsi512_ps(_mm512_or_si512(_mm512_castps_si512(t), sign));
+}
+
+// forward_float_avx2 with 16 samples per vector (a last block of 8 masked). Bit for bit the same activations,
+// errors and SSE: the lanes compute the same operations, and the SSE takes each 8-sample half's squares in
+// forward_float_avx2's order (first half's outputs, then the second half's) into the same 4 double lanes.
+__attribute__((target("avx512f,fma"))) double forward_float_avx512(const TrainNetF& net, const float* xt,
+                                                                   const float* t, int n, int ld, float* a, float* e) {
+  const int H = net.n_hidden, I = net.n_in, O = net.n_out;
+  const __m512 half = _mm512_set1_ps(0.5f);
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  __m256d sse = _mm256_setzero_pd();
+  for (int s = 0; s < ld; s += 16) {
+    const int halves = ld - s >= 16 ? 2 : 1;
+    const __mmask16 rows = halves == 2 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>(0x00FF);
+    const __mmask16 valid = _mm512_cmpgt_epi32_mask(_mm512_set1_epi32(n - s), iota);
+    __m512 x[kMaxRegInputs], y[4];
+    for (int i = 0; i < I; ++i) x[i] = _mm512_maskz_loadu_ps(rows, xt + i * ld + s);
+    for (int o = 0; o < O; ++o) y[o] = _mm512_set1_ps(net.b2[o]);
+    for (int h = 0; h < H; ++h) {
+      __m512 v = _mm512_set1_ps(net.b1[h]);
+      for (int i = 0; i < I; ++i) v = _mm512_fmadd_ps(_mm512_set1_ps(net.w1[h + H * i]), x[i], v);
+      __m512 act = net.logistic ? _mm512_fmadd_ps(half, tanh16f(_mm512_mul_ps(half, v)), half) : tanh16f(v);
+      act = _mm512_maskz_mov_ps(valid, act);
+      _mm512_mask_storeu_ps(a + h * ld + s, rows, act);
+      for (int o = 0; o < O; ++o) y[o] = _mm512_fmadd_ps(_mm512_set1_ps(net.w2[o + O * h]), act, y[o]);
+    }
+    __m512 err[4];
+    for (int o = 0; o < O; ++o) {
+      err[o] = _mm512_maskz_mov_ps(valid, _mm512_sub_ps(y[o], _mm512_maskz_loadu_ps(rows, t + o * ld + s)));
+      _mm512_mask_storeu_ps(e + o * ld + s, rows, err[o]);
+    }
+    for (int hf = 0; hf < halves; ++hf)
+      for (int o = 0; o < O; ++o) {
+        const __m512d ed = _mm512_castps_pd(err[o]);  // (the extract's index must be an immediate, also at -O0)
+        const __m256 eh = _mm256_castpd_ps(hf == 0 ? _mm512_extractf64x4_pd(ed, 0) : _mm512_extractf64x4_pd(ed, 1));
+        const __m256d lo = _mm256_cvtps_pd(_mm256_castps256_ps128(eh)), hi = _mm256_cvtps_pd(_mm256_extractf128_ps(eh, 1));
+        sse = _mm256_fmadd_pd(lo, lo, _mm256_fmadd_pd(hi, hi, sse));
+      }
+  }
+  alignas(32) double v[4];
+  _mm256_store_pd(v, sse);
+  return (v[0] + v[1]) + (v[2] + v[3]);
+}
+
+// The first `left` of 8 lanes (all for left >= 8, none for left <= 0).
+inline __mmask8 rows_mask(int left) {
+  return left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << std::max(left, 0)) - 1);
+}
+
+// schur_update_upper's AVX2 tiles (simd_kernels.cpp) in 16 x 12 tiles of S: per column q of Y, 2 row vectors of
+// 8 doubles and 12 broadcasts for 24 FMAs. Every entry is accumulated over q in the same order with the same
+// FMAs as in the AVX2 kernel, so S is bit for bit the same. Rows beyond y's (padded) rows are read as zeros,
+// rows >= m are not written.
+template <int NC>
+__attribute__((target("avx512f,fma"))) inline void schur_tile16(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y,
+                                                                const Eigen::MatrixXd& wcols, int nh, int r0, int c0,
+                                                                Eigen::MatrixXd& s) {
+  const int m = static_cast<int>(s.rows()), k = static_cast<int>(y.cols()), ly = static_cast<int>(y.rows());
+  const Eigen::Index ldy = y.rows();
+  const double* yd = y.data();
+  const __mmask8 l0 = rows_mask(ly - r0), l1 = rows_mask(ly - r0 - 8);
+  __m512d acc[NC][2];
+#pragma GCC unroll 12
+  for (int j = 0; j < NC; ++j) acc[j][0] = acc[j][1] = _mm512_setzero_pd();
+  for (int q = 0; q < k; ++q) {
+    const double* yq = yd + q * ldy;
+    const __m512d a0 = _mm512_maskz_loadu_pd(l0, yq + r0), a1 = _mm512_maskz_loadu_pd(l1, yq + r0 + 8);
+#pragma GCC unroll 12
+    for (int j = 0; j < NC; ++j) {
+      const __m512d f = _mm512_set1_pd(yq[c0 + j]);
+      acc[j][0] = _mm512_fmadd_pd(a0, f, acc[j][0]);
+      acc[j][1] = _mm512_fmadd_pd(a1, f, acc[j][1]);
+    }
+  }
+  const __mmask8 m0 = rows_mask(m - r0), m1 = rows_mask(m - r0 - 8);
+#pragma GCC unroll 12
+  for (int j = 0; j < NC; ++j) {
+    const double* bc = b.data() + (c0 + j) * b.rows() + r0;
+    const double* wc = wcols.data() + ((c0 + j) % nh) * wcols.rows() + r0;
+    double* sc = s.data() + (c0 + j) * s.rows() + r0;
+    const __m512d v0 = _mm512_mul_pd(_mm512_maskz_loadu_pd(m0, wc), _mm512_sub_pd(_mm512_maskz_loadu_pd(m0, bc), acc[j][0]));
+    const __m512d v1 = _mm512_mul_pd(_mm512_maskz_loadu_pd(m1, wc + 8), _mm512_sub_pd(_mm512_maskz_loadu_pd(m1, bc + 8), acc[j][1]));
+    _mm512_mask_storeu_pd(sc, m0, v0);
+    _mm512_mask_storeu_pd(sc + 8, m1, v1);
+  }
+}
+
+__attribute__((target("avx512f,fma"))) void schur_update_upper_avx512(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y,
+                                                                      const Eigen::MatrixXd& wcols, int nh,
+                                                                      Eigen::MatrixXd& s) {
+  const int m = static_cast<int>(s.rows());
+  int c0 = 0;
+  for (; c0 + 12 <= m; c0 += 12)
+    for (int r0 = 0; r0 < c0 + 12; r0 += 16) schur_tile16<12>(b, y, wcols, nh, r0, c0, s);
+  for (; c0 < m; ++c0)
+    for (int r0 = 0; r0 <= c0; r0 += 16) schur_tile16<1>(b, y, wcols, nh, r0, c0, s);
+}
+
+// Y := Y U^-1 as solve_right_upper's AVX2 kernel (simd_kernels.cpp) computes it, with 64 rows (8 zmm) per pass
+// instead of 8: the AVX2 kernel's two dependency chains per column (the sum over j < c) left the FMA units
+// waiting on their latency; 8 independent chains hide it. Each entry is the same sequence of FNMAs and the same
+// final product, so Y is bit for bit the AVX2 kernel's. Rows beyond y's are masked.
+__attribute__((target("avx512f,fma"))) void solve_right_upper_avx512(const Eigen::MatrixXd& u, Eigen::MatrixXd& y) {
+  constexpr int kRv = 8;
+  const int m = static_cast<int>(y.rows()), k = static_cast<int>(y.cols());
+  const Eigen::Index ldy = y.rows(), ldu = u.rows();
+  double* yd = y.data();
+  const double* ud = u.data();
+  for (int r = 0; r < m; r += 8 * kRv) {
+    __mmask8 mk[kRv];
+#pragma GCC unroll 8
+    for (int v = 0; v < kRv; ++v) mk[v] = rows_mask(m - r - 8 * v);
+    for (int c = 0; c < k; ++c) {
+      double* yc = yd + c * ldy + r;
+      __m512d acc[kRv];
+#pragma GCC unroll 8
+      for (int v = 0; v < kRv; ++v) acc[v] = _mm512_maskz_loadu_pd(mk[v], yc + 8 * v);
+      for (int j = 0; j < c; ++j) {
+        const __m512d f = _mm512_set1_pd(ud[j + c * ldu]);
+        const double* yj = yd + j * ldy + r;
+#pragma GCC unroll 8
+        for (int v = 0; v < kRv; ++v) acc[v] = _mm512_fnmadd_pd(f, _mm512_maskz_loadu_pd(mk[v], yj + 8 * v), acc[v]);
+      }
+      const __m512d inv = _mm512_set1_pd(1.0 / ud[c + c * ldu]);
+#pragma GCC unroll 8
+      for (int v = 0; v < kRv; ++v) _mm512_mask_storeu_pd(yc + 8 * v, mk[v], _mm512_mul_pd(acc[v], inv));
+    }
+  }
+}
+
+// hidden_columns in 16 lanes: d = 1 - a a (logistic: a (1 - a)), then d x_i, each product and difference rounded
+// on its own as in the Eigen (SSE2) version, whose code has no FMA: the empty asm statements keep GCC from
+// contracting them into one. Rows >= n are masked (f'(0) = 1 would put ones into B's padding rows).
+__attribute__((target("avx512f,fma"))) void hidden_columns_avx512(Eigen::MatrixXf& m, const HiddenColumns& hc) {
+  const int n = hc.n, H = hc.n_hidden, I = hc.n_in, nb = hc.count();
+  const Eigen::Index ld = m.rows();
+  float* md = m.data();
+  const __m512 one = _mm512_set1_ps(1.0f);
+  for (int h = 0; h < H; ++h) {
+    const float* a = md + (nb + h) * ld;
+    float* dcol = md + (h + H * I) * ld;
+    for (int s = 0; s < n; s += 16) {
+      const __mmask16 k = n - s >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << (n - s)) - 1);
+      const __m512 av = _mm512_maskz_loadu_ps(k, a + s);
+      __m512 d;
+      if (hc.logistic) {
+        __m512 om = _mm512_sub_ps(one, av);
+        asm("" : "+v"(om));
+        d = _mm512_mul_ps(av, om);
+      } else {
+        __m512 sq = _mm512_mul_ps(av, av);
+        asm("" : "+v"(sq));
+        d = _mm512_sub_ps(one, sq);
+      }
+      asm("" : "+v"(d));
+      _mm512_mask_storeu_ps(dcol + s, k, d);
+      for (int i = 0; i < I; ++i)
+        _mm512_mask_storeu_ps(md + (h + H * i) * ld + s, k, _mm512_mul_ps(d, _mm512_maskz_loadu_ps(k, hc.xt + i * hc.ldx + s)));
+    }
+  }
+}
+
 // The AVX-512 form of gram_lower's packed kernel (simd_kernels.cpp): rows in blocks of kGram16Kc, packed into
 // panels of 16 columns (P16[t][k][0..15] = A(k0 + k, 16t..16t+15), 64-byte aligned, zeros beyond A's columns); a
 // 32 x 12 tile of G keeps 24 zmm accumulators (2 vectors along G's rows x 12 columns), per k 2 aligned loads and
@@ -212,10 +402,6 @@ __attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::Matri
 // runs down the rows, 8 per vector and RC vectors per pass, with L(jb + c, k) broadcast: no horizontal sums
 // (the dot-product form of cholesky_upper needs one per entry). Then the block's 4 columns are factored in
 // turn (axpy, sqrt, scale), again down the rows. Fixed order: deterministic. n % 4 == 0.
-inline __mmask8 rows_mask(int left) {
-  return left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << std::max(left, 0)) - 1);
-}
-
 template <int RC>
 __attribute__((target("avx512f,fma"))) inline void chol_update(double* m, Eigen::Index ld, int jb, int r0, int n) {
   __mmask8 mask[RC];
@@ -285,7 +471,7 @@ void set_avx512(Avx512 mode) { g_avx512_mode.store(static_cast<int>(mode), std::
 double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e) {
 #ifdef FS_LEARN_HAVE_AVX512_KERNELS
   if (use_avx2() && net.n_in <= kMaxRegInputs && net.n_out <= 4 && ld % 8 == 0)
-    return forward_float_avx2(net, xt, t, n, ld, a, e);
+    return use_avx512() ? forward_float_avx512(net, xt, t, n, ld, a, e) : forward_float_avx2(net, xt, t, n, ld, a, e);
 #endif
   return forward_float_portable(net, xt, t, n, ld, a, e);
 }
@@ -299,6 +485,48 @@ void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
   }
 #endif
   gram_lower(a, g);
+}
+
+void schur_update_upper_train(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y, const Eigen::MatrixXd& wcols, int nh,
+                              Eigen::MatrixXd& s) {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  if (use_avx512() && wcols.rows() == y.rows() && y.rows() >= s.rows()) {
+    schur_update_upper_avx512(b, y, wcols, nh, s);
+    return;
+  }
+#endif
+  schur_update_upper(b, y, wcols, nh, s);
+}
+
+void hidden_columns(Eigen::MatrixXf& m, const HiddenColumns& hc) {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  if (use_avx512()) {
+    hidden_columns_avx512(m, hc);
+    return;
+  }
+#endif
+  const Eigen::Index n = hc.n;
+  const Eigen::Map<const Eigen::MatrixXf> xt(hc.xt, hc.ldx, hc.n_in);
+  for (int h = 0; h < hc.n_hidden; ++h) {
+    const auto a = m.col(hc.count() + h).head(n).array();
+    auto d = m.col(h + hc.n_hidden * hc.n_in).head(n).array();
+    if (hc.logistic) {
+      d = a * (1.0f - a);
+    } else {
+      d = 1.0f - a.square();
+    }
+    for (int i = 0; i < hc.n_in; ++i) m.col(h + hc.n_hidden * i).head(n).array() = d * xt.col(i).head(n).array();
+  }
+}
+
+void solve_right_upper_train(const Eigen::MatrixXd& u, Eigen::MatrixXd& y) {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  if (use_avx512()) {
+    solve_right_upper_avx512(u, y);
+    return;
+  }
+#endif
+  solve_right_upper(u, y);
 }
 
 bool cholesky_lower(Eigen::MatrixXd& a) {

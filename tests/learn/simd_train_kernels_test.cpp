@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "fs/learn/mlp.h"
@@ -70,6 +71,119 @@ TEST_P(TrainKernelPaths, FloatForwardPassEqualsTheMlp) {
     }
     EXPECT_NEAR(sse, ref_sse, 1e-5 * ref_sse);
   }
+}
+
+// The AVX-512 forward pass must reproduce the AVX2 one bit for bit (activations, errors, SSE), so the trainer's
+// trajectory does not depend on which one ran: row counts with and without a last 8-sample half, padding rows.
+TEST(FloatForwardPass, Avx512IsBitwiseTheAvx2Pass) {
+  if (!simd::use_avx2()) GTEST_SKIP() << "CPU without AVX2";
+  simd::set_avx512(simd::Avx512::kOn);
+  const bool have512 = simd::use_avx512();
+  simd::set_avx512(simd::Avx512::kDefault);
+  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  for (const Activation act : {Activation::kTanh, Activation::kLogistic})
+    for (const auto& [n, ld] : {std::pair{29, 32}, std::pair{37, 40}, std::pair{668, 672}, std::pair{96, 96}}) {
+      const int ni = 2, nh = 36, no = 2;
+      Mlp net(ni, nh, no, act);
+      std::mt19937_64 rng(static_cast<std::uint64_t>(n));
+      net.init_nguyen_widrow(rng);
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      std::vector<float> xt(ni * ld, 0.0f), t(no * ld, 0.0f);
+      for (int s = 0; s < n; ++s) {
+        for (int i = 0; i < ni; ++i) xt[i * ld + s] = static_cast<float>(u(rng));
+        for (int o = 0; o < no; ++o) t[o * ld + s] = static_cast<float>(u(rng));
+      }
+      const Eigen::VectorXf w = (3.0 * net.params()).cast<float>();  // larger pre-activations: tanh's whole range
+      const simd::TrainNetF tn{w.data(), w.data() + nh * ni, w.data() + nh * (ni + 1), w.data() + nh * (ni + 1) + no * nh,
+                               ni, nh, no, act == Activation::kLogistic};
+      std::vector<float> a2(nh * ld, 9.0f), e2(no * ld, 9.0f), a5(nh * ld, 7.0f), e5(no * ld, 7.0f);
+      simd::set_avx512(simd::Avx512::kOff);
+      const double sse2 = simd::forward_float(tn, xt.data(), t.data(), n, ld, a2.data(), e2.data());
+      simd::set_avx512(simd::Avx512::kOn);
+      const double sse5 = simd::forward_float(tn, xt.data(), t.data(), n, ld, a5.data(), e5.data());
+      simd::set_avx512(simd::Avx512::kDefault);
+      EXPECT_EQ(sse5, sse2) << n;
+      EXPECT_EQ(a5, a2) << n;
+      EXPECT_EQ(e5, e2) << n;
+    }
+}
+
+// The AVX-512 Schur kernels must give the AVX2 kernels' Y U^-1 and upper triangle of S bit for bit (same
+// trajectory whichever runs), for sizes whose 16 x 12 tiles overhang (m not a multiple of 16 or 12, a column tail) and Y's padding rows.
+TEST(SchurKernels, Avx512IsBitwiseTheAvx2Kernels) {
+  if (!simd::use_avx2()) GTEST_SKIP() << "CPU without AVX2";
+  simd::set_avx512(simd::Avx512::kOn);
+  const bool have512 = simd::use_avx512();
+  simd::set_avx512(simd::Avx512::kDefault);
+  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  std::mt19937 rng(13);
+  std::normal_distribution<double> nd;
+  for (const auto& [m, k, nh] : {std::tuple{108, 37, 36}, std::tuple{13, 5, 4}, std::tuple{50, 9, 7}, std::tuple{6, 1, 3},
+                                 std::tuple{30, 11, 10}}) {
+    const int mp = static_cast<int>(simd::padded(m, 8));
+    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(mp, k), wcols = Eigen::MatrixXd::Zero(mp, nh);
+    for (int c = 0; c < k; ++c)
+      for (int r = 0; r < m; ++r) y(r, c) = nd(rng);
+    wcols.topRows(m).setRandom();
+    Eigen::MatrixXd u = Eigen::MatrixXd::Zero(k, k);
+    for (int c = 0; c < k; ++c) {
+      for (int r = 0; r < c; ++r) u(r, c) = 0.3 * nd(rng);
+      u(c, c) = 1.0 + std::abs(nd(rng));
+    }
+    Eigen::MatrixXd y2 = y, y5 = y;
+    simd::set_avx512(simd::Avx512::kOff);
+    simd::solve_right_upper_train(u, y2);
+    simd::set_avx512(simd::Avx512::kOn);
+    simd::solve_right_upper_train(u, y5);
+    EXPECT_TRUE(y5 == y2) << m << " " << k;
+    EXPECT_FALSE(y5 == y);
+    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(m, m);
+    Eigen::MatrixXd s2 = Eigen::MatrixXd::Constant(m, m, 7.0), s5 = s2;
+    simd::set_avx512(simd::Avx512::kOff);
+    simd::schur_update_upper_train(b, y, wcols, nh, s2);
+    simd::set_avx512(simd::Avx512::kOn);
+    simd::schur_update_upper_train(b, y, wcols, nh, s5);
+    simd::set_avx512(simd::Avx512::kDefault);
+    int differ = 0;
+    for (int c = 0; c < m; ++c)
+      for (int r = 0; r <= c; ++r) differ += s5(r, c) != s2(r, c);
+    EXPECT_EQ(differ, 0) << m << " " << k;
+    EXPECT_NE(s5(0, m - 1), 7.0);
+  }
+}
+
+// B's columns of M from its A columns: the AVX-512 kernel must write the Eigen version's values bit for bit (the
+// trainer's trajectory must not change), f'(a) x_i and f'(a) for tanh and logistic, and leave the padding rows
+// alone (f'(0) = 1 there); row counts with and without a last partial vector.
+TEST(HiddenColumns, Avx512IsBitwiseTheEigenVersionAndKeepsPaddingRows) {
+  simd::set_avx512(simd::Avx512::kOn);
+  const bool have512 = simd::use_avx512();
+  simd::set_avx512(simd::Avx512::kDefault);
+  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  std::mt19937 rng(22);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (const bool logistic : {false, true})
+    for (const auto& [n, ld, ni, nh] : {std::tuple{668, 672, 2, 36}, std::tuple{29, 32, 3, 5}, std::tuple{96, 96, 4, 7},
+                                             std::tuple{41, 48, 2, 9}}) {
+      const int nb = nh * (ni + 1);
+      Eigen::MatrixXf m = Eigen::MatrixXf::Constant(ld, nb + nh + 3, 5.0f), xt = Eigen::MatrixXf::Zero(ld, ni);
+      for (int s = 0; s < n; ++s) {
+        for (int i = 0; i < ni; ++i) xt(s, i) = u(rng);
+        for (int h = 0; h < nh; ++h) m(s, nb + h) = logistic ? 0.5f + 0.5f * u(rng) : u(rng);
+      }
+      Eigen::MatrixXf ref = m;
+      const simd::HiddenColumns hc{xt.data(), xt.rows(), n, ni, nh, logistic};
+      simd::set_avx512(simd::Avx512::kOff);
+      simd::hidden_columns(ref, hc);
+      simd::set_avx512(simd::Avx512::kOn);
+      simd::hidden_columns(m, hc);
+      simd::set_avx512(simd::Avx512::kDefault);
+      EXPECT_TRUE(m == ref) << n << (logistic ? " logistic" : " tanh");
+      if (ld > n) EXPECT_EQ(m.bottomRows(ld - n).leftCols(nb).cwiseAbs().minCoeff(), 5.0f) << n;  // untouched
+      const float a = m(n - 1, nb), d = logistic ? a * (1.0f - a) : 1.0f - a * a;
+      EXPECT_EQ(m(n - 1, nh * ni), d);
+      EXPECT_EQ(m(n - 1, 0), d * xt(n - 1, 0));
+    }
 }
 
 // Row counts that are and are not multiples of the 16-lane vector or of the 256-row block; column counts whose

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// Kernels of LmTrainer's float path (>= LmTrainer::kFloatProductsMinSamples training samples, not Bayesian):
-/// a float forward pass that writes the activations and errors straight into the columns of M, the Gram
-/// matrix of M (AVX-512 where the CPU has it, see use_avx512) and a lower Cholesky in double. Dispatched at run time like
+/// a float forward pass that writes the activations and errors straight into the columns of M, B's columns of M,
+/// the Gram matrix of M, the Schur step's Y U^-1 and S update (AVX-512 where the CPU has it, see use_avx512; all
+/// but the Gram bit for bit their AVX2 / Eigen forms) and a lower Cholesky in double. Dispatched at run time like
 /// simd_kernels.h (its use_avx2() / force_portable() apply); internal to fs_learn (public only for its tests).
 
 #include <Eigen/Core>
@@ -34,12 +35,37 @@ struct TrainNetF {
 /// xt[i * ld + s] inputs, t[o * ld + s] targets; writes the activations a[h * ld + s] and the errors
 /// e[o * ld + s] = y - t, both 0 for n <= s < ld (they are columns of M, whose padding rows must stay zero), and
 /// returns the SSE accumulated in double. AVX2 path: 8 samples per vector, float tanh from exp(2|x|) - 1
-/// (max abs error ~1e-7, tested); portable: std::tanh.
+/// (max abs error ~1e-7, tested); AVX-512 (use_avx512()): 16 per vector, bit for bit the AVX2 results (tested);
+/// portable: std::tanh.
 double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e);
 
 /// `gram_lower` (same contract) by a 16-lane AVX-512 kernel where use_avx512() (rows % 8 == 0, any column count):
 /// 16-column sample-major panels and a 32 x 12 outer-product microkernel; else `gram_lower`.
 void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
+
+/// The hidden-layer columns of LmTrainer's M = [B A 1 E] for a net with H = n_hidden units and I = n_in inputs:
+/// B(s, h + H i) = f'(a_sh) x_si for i < I and f'(a_sh) for i = I, f' from the activation a = M(s, H (I + 1) + h)
+/// (1 - a^2 for tanh, a (1 - a) for logistic), x_si = xt[i * ldx + s]; rows s >= n are not written.
+struct HiddenColumns {
+  const float* xt;
+  Eigen::Index ldx;
+  int n, n_in, n_hidden;
+  bool logistic;
+  int count() const { return n_hidden * (n_in + 1); }
+};
+/// Writes B's columns into m (columns 0 .. hc.count() - 1) from its A columns. AVX-512 where use_avx512() (16 rows
+/// per vector, every product and difference rounded on its own), else Eigen; bit for bit the same either way.
+void hidden_columns(Eigen::MatrixXf& m, const HiddenColumns& hc);
+
+/// `solve_right_upper` (same contract) by an AVX-512 kernel where use_avx512() (64 rows per pass, any row count),
+/// bit for bit the AVX2 kernel's Y; else `solve_right_upper`.
+void solve_right_upper_train(const Eigen::MatrixXd& u, Eigen::MatrixXd& y);
+
+/// `schur_update_upper` (same contract) by 16 x 12 AVX-512 tiles where use_avx512() (wcols.rows() == y.rows()),
+/// bit for bit the AVX2 kernel's result (each entry's sum over Y's columns in the same order); else
+/// `schur_update_upper`.
+void schur_update_upper_train(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y, const Eigen::MatrixXd& wcols, int nh,
+                              Eigen::MatrixXd& s);
 
 /// Cholesky factorisation in place: the lower triangle of the square `a` becomes L with LL' = A (read from the
 /// lower triangle); false when A is not positive definite (then `a` is garbage). AVX-512 path (n % 4 == 0): a
