@@ -1,9 +1,14 @@
 # fs_gtest(NAME SOURCES... DEPS ... [LABELS ...]): one GoogleTest binary, its tests registered with ctest.
 # Tests run with the source tree's tests/data and ../shared (if present) on hand via environment variables:
 #   FS_TEST_DATA  = <source>/tests/data
-#   FS_SHARED_DIR = <source>/../shared   (tests that need it skip with a message when it is absent)
+#   FS_SHARED_DIR = $FS_SHARED_DIR at configure time, else <source>/../shared   (tests that need it skip with a
+#                   message when it is absent)
 set(FS_TEST_DATA ${PROJECT_SOURCE_DIR}/tests/data)
-get_filename_component(FS_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+if(DEFINED ENV{FS_SHARED_DIR})
+  set(FS_SHARED_DIR $ENV{FS_SHARED_DIR})
+else()
+  get_filename_component(FS_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+endif()
 
 function(fs_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
