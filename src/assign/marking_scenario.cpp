@@ -9,7 +9,6 @@
 namespace fs::assign {
 
 namespace {
-std::string num(double v) { return std::to_string(v); }
 
 Vector2D step_toward(const Vector2D& from, const Vector2D& to, double max_step) {
   const Vector2D d = to - from;
@@ -25,14 +24,14 @@ Status MarkingScenario::validate() const {
     return Error{"MarkingScenario.opponents = " + std::to_string(opponents) + ": must be >= 1"};
   if (cycles < 1) return Error{"MarkingScenario.cycles = " + std::to_string(cycles) + ": must be >= 1"};
   if (!(opponent_speed >= 0.0) || !std::isfinite(opponent_speed))
-    return Error{"MarkingScenario.opponent_speed = " + num(opponent_speed) + ": must be finite and >= 0"};
+    return Error{"MarkingScenario.opponent_speed = " + std::to_string(opponent_speed) + ": must be finite and >= 0"};
   if (!(opponent_heading_noise_deg >= 0.0) || !std::isfinite(opponent_heading_noise_deg))
-    return Error{"MarkingScenario.opponent_heading_noise_deg = " + num(opponent_heading_noise_deg) +
+    return Error{"MarkingScenario.opponent_heading_noise_deg = " + std::to_string(opponent_heading_noise_deg) +
                  ": must be finite and >= 0"};
   if (!(defender_speed > 0.0) || !std::isfinite(defender_speed))
-    return Error{"MarkingScenario.defender_speed = " + num(defender_speed) + ": must be finite and > 0"};
+    return Error{"MarkingScenario.defender_speed = " + std::to_string(defender_speed) + ": must be finite and > 0"};
   if (!(observation_noise >= 0.0) || !std::isfinite(observation_noise))
-    return Error{"MarkingScenario.observation_noise = " + num(observation_noise) +
+    return Error{"MarkingScenario.observation_noise = " + std::to_string(observation_noise) +
                  ": must be finite and >= 0"};
   return ok_status();
 }
@@ -129,12 +128,12 @@ Result<ScenarioRun> run_marking_scenario(const MarkingScenario& sc, MarkingPolic
 Status MarkingObjectiveOptions::validate() const {
   if (auto s = metrics.validate(); !s.ok()) return s;
   if (!(time_weight >= 0.0) || !std::isfinite(time_weight))
-    return Error{"MarkingObjectiveOptions.time_weight = " + num(time_weight) + ": must be finite and >= 0"};
+    return Error{"MarkingObjectiveOptions.time_weight = " + std::to_string(time_weight) + ": must be finite and >= 0"};
   if (!(unmarked_weight >= 0.0) || !std::isfinite(unmarked_weight))
-    return Error{"MarkingObjectiveOptions.unmarked_weight = " + num(unmarked_weight) +
+    return Error{"MarkingObjectiveOptions.unmarked_weight = " + std::to_string(unmarked_weight) +
                  ": must be finite and >= 0"};
   if (!(double_weight >= 0.0) || !std::isfinite(double_weight))
-    return Error{"MarkingObjectiveOptions.double_weight = " + num(double_weight) +
+    return Error{"MarkingObjectiveOptions.double_weight = " + std::to_string(double_weight) +
                  ": must be finite and >= 0"};
   if (threads < 1)
     return Error{"MarkingObjectiveOptions.threads = " + std::to_string(threads) + ": must be >= 1"};

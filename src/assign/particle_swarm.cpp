@@ -11,7 +11,6 @@
 namespace fs::assign {
 
 namespace {
-std::string num(double v) { return std::to_string(v); }
 
 // Evaluates f at every position, `threads` at a time; each result goes to its own slot so the outcome does
 // not depend on scheduling. Returns the first exception's message, if any.
@@ -51,7 +50,7 @@ Status PsoOptions::validate() const {
                  std::to_string(lower.size())};
   for (std::size_t d = 0; d < lower.size(); ++d)
     if (!std::isfinite(lower[d]) || !std::isfinite(upper[d]) || !(upper[d] > lower[d]))
-      return Error{"PsoOptions bounds[" + std::to_string(d) + "] = [" + num(lower[d]) + ", " + num(upper[d]) +
+      return Error{"PsoOptions bounds[" + std::to_string(d) + "] = [" + std::to_string(lower[d]) + ", " + std::to_string(upper[d]) +
                    "]: must be finite with lower < upper"};
   if (!initial.empty()) {
     if (initial.size() != lower.size())
@@ -59,20 +58,20 @@ Status PsoOptions::validate() const {
                    std::to_string(lower.size())};
     for (std::size_t d = 0; d < lower.size(); ++d)
       if (!(initial[d] >= lower[d] && initial[d] <= upper[d]))
-        return Error{"PsoOptions.initial[" + std::to_string(d) + "] = " + num(initial[d]) +
+        return Error{"PsoOptions.initial[" + std::to_string(d) + "] = " + std::to_string(initial[d]) +
                      ": outside the bounds"};
   }
   if (particles < 1) return Error{"PsoOptions.particles = " + std::to_string(particles) + ": must be >= 1"};
   if (iterations < 0)
     return Error{"PsoOptions.iterations = " + std::to_string(iterations) + ": must be >= 0"};
   if (!(inertia >= 0.0 && inertia < 1.0))
-    return Error{"PsoOptions.inertia = " + num(inertia) + ": must be in [0, 1)"};
+    return Error{"PsoOptions.inertia = " + std::to_string(inertia) + ": must be in [0, 1)"};
   if (!(cognitive >= 0.0) || !std::isfinite(cognitive))
-    return Error{"PsoOptions.cognitive = " + num(cognitive) + ": must be finite and >= 0"};
+    return Error{"PsoOptions.cognitive = " + std::to_string(cognitive) + ": must be finite and >= 0"};
   if (!(social >= 0.0) || !std::isfinite(social))
-    return Error{"PsoOptions.social = " + num(social) + ": must be finite and >= 0"};
+    return Error{"PsoOptions.social = " + std::to_string(social) + ": must be finite and >= 0"};
   if (!(max_velocity_fraction > 0.0 && max_velocity_fraction <= 1.0))
-    return Error{"PsoOptions.max_velocity_fraction = " + num(max_velocity_fraction) + ": must be in (0, 1]"};
+    return Error{"PsoOptions.max_velocity_fraction = " + std::to_string(max_velocity_fraction) + ": must be in (0, 1]"};
   if (threads < 1) return Error{"PsoOptions.threads = " + std::to_string(threads) + ": must be >= 1"};
   return ok_status();
 }

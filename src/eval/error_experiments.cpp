@@ -25,14 +25,6 @@ std::string fmt(const char* f, double a) {
 }
 std::string f3(double v) { return fmt("%.3f", v); }
 
-void say(const EvalOptions& o, const std::string& s) {
-  if (o.progress) o.progress(s);
-}
-
-std::string path_in(const EvalOptions& o, const std::string& file) {
-  return (std::filesystem::path(o.out_dir) / file).string();
-}
-
 Result<ErrorStats> train_and_test(const Scheme& scheme, const SnapshotTable& train, const SnapshotTable& val,
                                   const SnapshotTable& test, const learn::TrainOptions& t) {
   auto m = train_model(scheme, train, val, t);
@@ -100,7 +92,7 @@ Result<ExperimentReport> run_hidden(const EvalOptions& o, const ExperimentData& 
         failed = s.error();
         return;
       }
-      say(o, "hidden " + std::to_string(h) + ": mean " + f3(s->mean.mean) + " m, max " + f3(s->max.mean) + " m");
+      o.say("hidden " + std::to_string(h) + ": mean " + f3(s->mean.mean) + " m, max " + f3(s->max.mean) + " m");
       csv.rows.push_back({double(h), s->mean.mean, s->mean.std, s->max.mean, s->max.std});
       xs.push_back(h);
       mean.push_back(s->mean.mean);
@@ -110,8 +102,8 @@ Result<ExperimentReport> run_hidden(const EvalOptions& o, const ExperimentData& 
     }
   });
   if (!failed) return failed.error();
-  if (auto st = write_csv(path_in(o, "hidden.csv"), csv); !st) return st.error();
-  if (auto st = save_plot(path_in(o, "hidden.png"), "Fig. 8: hidden units vs test error",
+  if (auto st = write_csv(o.out_path("hidden.csv"), csv); !st) return st.error();
+  if (auto st = save_plot(o.out_path("hidden.png"), "Fig. 8: hidden units vs test error",
                           "hidden units", xs, {{"mean error", {mean, mean_sd}}, {"max error", {max, max_sd}}});
       !st)
     return st.error();
@@ -164,7 +156,7 @@ Result<ExperimentReport> run_samples(const EvalOptions& o, const ExperimentData&
         failed = s.error();
         return;
       }
-      say(o, "samples " + std::to_string(n) + ": mean " + f3(s->mean.mean) + " m, max " + f3(s->max.mean) + " m");
+      o.say("samples " + std::to_string(n) + ": mean " + f3(s->mean.mean) + " m, max " + f3(s->max.mean) + " m");
       csv.rows.push_back({double(n), s->mean.mean, s->mean.std, s->max.mean, s->max.std});
       xs.push_back(n);
       mean.push_back(s->mean.mean);
@@ -174,8 +166,8 @@ Result<ExperimentReport> run_samples(const EvalOptions& o, const ExperimentData&
     }
   });
   if (!failed) return failed.error();
-  if (auto st = write_csv(path_in(o, "samples.csv"), csv); !st) return st.error();
-  if (auto st = save_plot(path_in(o, "samples.png"),
+  if (auto st = write_csv(o.out_path("samples.csv"), csv); !st) return st.error();
+  if (auto st = save_plot(o.out_path("samples.png"),
                           "Fig. 9: training samples vs test error",
                           "training samples", xs, {{"mean error", {mean, mean_sd}}, {"max error", {max, max_sd}}});
       !st)
@@ -220,7 +212,7 @@ Result<ExperimentReport> run_noise(const EvalOptions& o, const ExperimentData& d
           means[v].push_back(e->all.mean_error_m);
           variances[v].push_back(e->all.std_m * e->all.std_m);
         }
-      say(o, "noise: seed " + std::to_string(k + 1) + "/" + std::to_string(o.seeds) + " done");
+      o.say("noise: seed " + std::to_string(k + 1) + "/" + std::to_string(o.seeds) + " done");
     }
   });
   if (!failed) return failed.error();
@@ -235,12 +227,12 @@ Result<ExperimentReport> run_noise(const EvalOptions& o, const ExperimentData& d
     csv.rows.push_back({vars[v], std::sqrt(vars[v]), mean[v], var, std::sqrt(var)});
     md += "| " + fmt("%.2f", vars[v]) + " | " + f3(mean[v]) + " | " + f3(var) + " | " + fmt("%.2f", paper_mean[v]) +
           " | " + fmt("%.3f", paper_var[v]) + " |\n";
-    say(o, "noise variance " + fmt("%.2f", vars[v]) + ": mean " + f3(mean[v]) + " m");
+    o.say("noise variance " + fmt("%.2f", vars[v]) + ": mean " + f3(mean[v]) + " m");
   }
   md += "\nNoise: Gaussian on ball x and y of the test samples, variance as in the paper's column (sd = sqrt); " +
         std::to_string(o.seeds) + " trained formations x " + std::to_string(repeats) + " noise draws.\n";
   r.markdown = md;
-  if (auto st = write_csv(path_in(o, "noise.csv"), csv); !st) return st.error();
+  if (auto st = write_csv(o.out_path("noise.csv"), csv); !st) return st.error();
   for (size_t v = 1; v < vars.size(); ++v)
     check(r, mean[v] >= mean[v - 1] - 0.02, "error fell by more than 0.02 m with more noise at " + fmt("%.2f", vars[v]));
   check(r, mean[0] > 0 && mean[0] < 5.0, "noise-free error out of (0, 5) m");
@@ -260,11 +252,11 @@ Result<ExperimentReport> run_update(const EvalOptions& o, const ExperimentData& 
   if (!on) return on.error();
   if (!off) return off.error();
   const double change = 100.0 * (off->mean.mean / on->mean.mean - 1.0);
-  say(o, "update on: mean " + f3(on->mean.mean) + " m, off: " + f3(off->mean.mean) + " m (" + fmt("%+.1f", change) + " %)");
+  o.say("update on: mean " + f3(on->mean.mean) + " m, off: " + f3(off->mean.mean) + " m (" + fmt("%+.1f", change) + " %)");
   CsvTable csv{{"update", "mean_error_m", "mean_error_sd", "std_m", "max_error_m"},
                {{1, on->mean.mean, on->mean.std, on->std.mean, on->max.mean},
                 {0, off->mean.mean, off->mean.std, off->std.mean, off->max.mean}}};
-  if (auto st = write_csv(path_in(o, "update.csv"), csv); !st) return st.error();
+  if (auto st = write_csv(o.out_path("update.csv"), csv); !st) return st.error();
   r.markdown = "### Data-set update (`update.csv`), modular scheme\n\n"
                "| data-set update | mean error [m] | std [m] | max error [m] | paper |\n|---|---:|---:|---:|---|\n"
                "| on | " + f3(on->mean.mean) + " +- " + f3(on->mean.std) + " | " + f3(on->std.mean) + " | " +
@@ -384,13 +376,13 @@ Result<ExperimentReport> run_observe(const EvalOptions& o) {
   if (!failed) return failed.error();
   const auto m = mean_std(means), s = mean_std(stds), x = mean_std(maxes);
   const auto pm = mean_std(mm), ps = mean_std(ms), px = mean_std(mx), qm = mean_std(tm), qs = mean_std(ts), qx = mean_std(tx);
-  say(o, "observe SBSP: mean " + f3(m.mean) + " m, std " + f3(s.mean) + " m; in motion: " + f3(pm.mean) +
+  o.say("observe SBSP: mean " + f3(m.mean) + " m, std " + f3(s.mean) + " m; in motion: " + f3(pm.mean) +
              " m (vs targets " + f3(qm.mean) + " m)");
   CsvTable csv{{"source", "rows", "mean_error_m", "mean_error_sd", "std_m", "max_error_m"},
                {{0, double(t->rows()), m.mean, m.std, s.mean, x.mean},
                 {1, double(moving.rows()), pm.mean, pm.std, ps.mean, px.mean},
                 {2, double(moving.rows()), qm.mean, qm.std, qs.mean, qx.mean}}};
-  if (auto st = write_csv(path_in(o, "observe.csv"), csv); !st) return st.error();
+  if (auto st = write_csv(o.out_path("observe.csv"), csv); !st) return st.error();
   r.markdown = "### Learning SBSP by observation (`observe.csv`), ball scheme, " + std::to_string(o.hidden) +
                " hidden units\n\n| observed | mean error [m] | std [m] | max error [m] |\n|---|---:|---:|---:|\n"
                "| SBSP targets at " + std::to_string(t->rows()) + " random balls (`fs_player --dump-sbsp`) | " +
@@ -448,10 +440,10 @@ Result<ExperimentReport> run_quality(const EvalOptions& o, const ExperimentData&
   if (!ex) return ex.error();
   if (!nv) return nv.error();
   const double dm = 100.0 * (nv->mean.mean / ex->mean.mean - 1.0), dx = 100.0 * (nv->max.mean / ex->max.mean - 1.0);
-  say(o, "quality: expert mean " + f3(ex->mean.mean) + " m, novice " + f3(nv->mean.mean) + " m");
+  o.say("quality: expert mean " + f3(ex->mean.mean) + " m, novice " + f3(nv->mean.mean) + " m");
   CsvTable csv{{"novice", "mean_error_m", "std_m", "max_error_m"},
                {{0, ex->mean.mean, ex->std.mean, ex->max.mean}, {1, nv->mean.mean, nv->std.mean, nv->max.mean}}};
-  if (auto st = write_csv(path_in(o, "quality.csv"), csv); !st) return st.error();
+  if (auto st = write_csv(o.out_path("quality.csv"), csv); !st) return st.error();
   r.markdown = "### Data quality (`quality.csv`), ball scheme, " + std::to_string(o.hidden) +
                " hidden units\n\nExpert data: " + expert_source + "; novice data: " + novice_source +
                ". Each set is tested on its own constant test part (as the paper).\n\n"

@@ -12,6 +12,14 @@
 
 namespace fs::eval {
 
+std::string EvalOptions::out_path(const std::string& file) const {
+  return (std::filesystem::path(out_dir) / file).string();
+}
+
+void EvalOptions::say(const std::string& line) const {
+  if (progress) progress(line);
+}
+
 Status EvalOptions::validate() const {
   if (out_dir.empty()) return Error{"EvalOptions.out_dir: must not be empty"};
   if (seeds < 1) return Error{"EvalOptions.seeds = " + std::to_string(seeds) + ": must be >= 1"};

@@ -18,13 +18,6 @@ std::string f2(double v) {
   std::snprintf(b, sizeof b, "%.2f", v);
   return b;
 }
-std::string path_in(const EvalOptions& o, const std::string& file) {
-  return (std::filesystem::path(o.out_dir) / file).string();
-}
-void say(const EvalOptions& o, const std::string& s) {
-  if (o.progress) o.progress(s);
-}
-
 // The data row whose ball is nearest `ball`: the agents' start guess.
 Positions nearest_sample(const learn::SnapshotTable& t, Vector2D ball) {
   const int bx = t.column("ball_x"), by = t.column("ball_y");
@@ -175,9 +168,9 @@ Result<ExperimentReport> run_fig7(const EvalOptions& o, const ExperimentData& d)
       m.shape_err += w * k.shape_err;
     }
     ms.push_back(m);
-    say(o, "fig7 " + variants[v].first + ": empty circle " + f2(m.empty_mean) + " m, reversals " + f2(m.reversals));
+    o.say("fig7 " + variants[v].first + ": empty circle " + f2(m.empty_mean) + " m, reversals " + f2(m.reversals));
     const std::string png = "fig7_" + variants[v].first + ".png";
-    if (auto st = draw_traces(path_in(o, png), "Fig. 7 " + variants[v].second, tr); !st) return st.error();
+    if (auto st = draw_traces(o.out_path(png), "Fig. 7 " + variants[v].second, tr); !st) return st.error();
     CsvTable trace{{"cycle", "chaser", "ball_x", "ball_y"}, {}};
     for (int u = 1; u <= learn::kNumAgents; ++u) {
       trace.header.push_back(learn::agent_column(u, 'x'));
@@ -188,7 +181,7 @@ Result<ExperimentReport> run_fig7(const EvalOptions& o, const ExperimentData& d)
       for (const auto& p : tr.agents[c]) row.insert(row.end(), {p.x, p.y});
       trace.rows.push_back(row);
     }
-    if (auto st = write_csv(path_in(o, "fig7_" + variants[v].first + "_trace.csv"), trace); !st) return st.error();
+    if (auto st = write_csv(o.out_path("fig7_" + variants[v].first + "_trace.csv"), trace); !st) return st.error();
     csv.rows.push_back(
         {double(v), m.empty_mean, m.empty_max, m.cover_mean, m.reversals, m.def_spread, m.mid_spread, m.shape_err});
     table += "| " + variants[v].second + " | " + f2(m.empty_mean) + " / " + f2(m.empty_max) + " | " + f2(m.cover_mean) +
@@ -197,7 +190,7 @@ Result<ExperimentReport> run_fig7(const EvalOptions& o, const ExperimentData& d)
     for (const auto& p : tr.agents.back())
       check(r, std::isfinite(p.x) && std::abs(p.x) < 80 && std::abs(p.y) < 60, variants[v].first + ": agent off the field");
   }
-  if (auto st = write_csv(path_in(o, "fig7.csv"), csv); !st) return st.error();
+  if (auto st = write_csv(o.out_path("fig7.csv"), csv); !st) return st.error();
   md += table + "\nvariant index in `fig7.csv`: 0 = ball, 1 = ball_teammates, 2 = modular, 3 = modular_direct. "
         "Per cycle, averaged over the run: empty circle = largest circle in our half touching no agent (vacant "
         "space); ball-goal line = nearest non-chasing outfield agent to the segment ball - our goal centre "
@@ -262,7 +255,7 @@ Result<ExperimentReport> run_smooth(const EvalOptions& o, const ExperimentData& 
     const auto a = mean_std(angles), dm = mean_std(dists), ab = mean_std(angles_big);
     angle_stats.push_back(a);
     team_dist += (team_dist.empty() ? "" : " / ") + f2(dm.mean * learn::kNumAgents);
-    say(o, "smooth noise " + f2(noises[k]) + ": angle change " + f2(a.mean) + " +- " + f2(a.std) + " deg, distance " +
+    o.say("smooth noise " + f2(noises[k]) + ": angle change " + f2(a.mean) + " +- " + f2(a.std) + " deg, distance " +
                f2(dm.mean) + " m");
     csv.rows.push_back({noises[k], a.mean, a.std, dm.mean, dm.std, double(a.n), ab.mean, ab.std});
     md += "| " + f2(noises[k]) + " | " + f2(a.mean) + " / " + f2(a.std) + " (moves > 0.1 m: " + f2(ab.mean) + " / " +
@@ -280,8 +273,8 @@ Result<ExperimentReport> run_smooth(const EvalOptions& o, const ExperimentData& 
     check(r, dm.mean >= 0 && dm.mean <= 0.5 + 1e-9, "distance per cycle above the 0.5 m limit");
   }
   check(r, angle_stats[1].mean >= angle_stats[0].mean - 1.0, "noise made the movement smoother");
-  if (auto st = plot.save_png(path_in(o, "smooth.png")); !st) return st.error();
-  if (auto st = write_csv(path_in(o, "smooth.csv"), csv); !st) return st.error();
+  if (auto st = plot.save_png(o.out_path("smooth.png")); !st) return st.error();
+  if (auto st = write_csv(o.out_path("smooth.csv"), csv); !st) return st.error();
   md += "\n![smooth](smooth.png)\n\nThe paper's distance (0.64 m, \"the average total distance that all agents moved "
         "in each cycle\") exceeds the 0.5 m/cycle limit it states, so it cannot be a per-agent figure; ours is per "
         "agent and cycle, summed over the 11 agents it is " + team_dist + " m (without / with noise).\n";

@@ -15,9 +15,9 @@
 namespace fs::learn {
 namespace {
 
-using Json = nlohmann::ordered_json;
+using OrderedJson = nlohmann::ordered_json;
 
-Json stats_json(const ErrorStats& s) { return Json::parse(to_json(s)); }
+OrderedJson stats_json(const ErrorStats& s) { return OrderedJson::parse(to_json(s)); }
 
 void print_row(const char* part, const char* what, const ErrorStats& s) {
   std::printf("  %-5s %-16s samples %4d  mean %.3f m  std %.3f m  max %.3f m  sse %.1f\n", part, what, s.samples,
@@ -170,8 +170,8 @@ Status run_train(TrainCommand cmd) {
     dlm = std::move(*d);
   }
 
-  Json rep;
-  Json del_part, delm_part;
+  OrderedJson rep;
+  OrderedJson del_part, delm_part;
   std::printf("errors (nets | Delaunay of the train+validation samples%s):\n", dlm ? " | Delaunay + mirrored samples" : "");
   const std::pair<const char*, const SnapshotTable*> parts[] = {{"train", &sp.train}, {"val", &sp.val}, {"test", &sp.test}};
   for (auto [name, tab] : parts) {
@@ -197,14 +197,14 @@ Status run_train(TrainCommand cmd) {
   rep["delaunay"] = del_part;
   if (dlm) rep["delaunay_mirror"] = delm_part;
 
-  Json agents = Json::array();
+  OrderedJson agents = OrderedJson::array();
   Result<EvalResult> test_eval = sp.test.rows() > 0 ? evaluate(*model, sp.test) : Result<EvalResult>(EvalResult{});
   Result<EvalResult> train_eval = evaluate(*model, sp.train);
   for (const AgentReport& a : tr->agents) {
-    Json ja;
+    OrderedJson ja;
     ja["agent"] = a.unum;
     ja["level"] = a.level;
-    Json from = Json::array();
+    OrderedJson from = OrderedJson::array();
     for (const auto& s : scheme->sources(a.unum)) from.push_back(s.to_string());
     ja["from"] = from;
     ja["train_rows"] = a.train_rows;
@@ -212,9 +212,9 @@ Status run_train(TrainCommand cmd) {
     ja["dropped_rows"] = a.dropped_rows;
     ja["train_mean_error_m"] = train_eval->agents[a.unum - 1].mean_error_m;
     if (sp.test.rows() > 0) ja["test_mean_error_m"] = test_eval->agents[a.unum - 1].mean_error_m;
-    Json nets = Json::array();
+    OrderedJson nets = OrderedJson::array();
     for (const LmSummary& s : a.nets) {
-      Json jn;
+      OrderedJson jn;
       jn["epochs"] = s.epochs;
       jn["stop"] = to_string(s.status);
       jn["message"] = s.message;
@@ -264,7 +264,7 @@ Status run_eval(const EvalCommand& cmd) {
   if (!data) return data.error();
   auto n = evaluate(*model, *data);
   if (!n) return n.error();
-  Json rep;
+  OrderedJson rep;
   rep["data"] = cmd.data;
   rep["weights"] = cmd.weights;
   rep["context"] = model->context();
@@ -279,7 +279,7 @@ Status run_eval(const EvalCommand& cmd) {
     rep["delaunay"] = {{"test", stats_json(d->all)}};
     print_row("data", "delaunay", d->all);
   }
-  Json agents = Json::array();
+  OrderedJson agents = OrderedJson::array();
   for (int u = 1; u <= kNumAgents; ++u)
     agents.push_back({{"agent", u}, {"mean_error_m", n->agents[u - 1].mean_error_m}, {"samples", n->agents[u - 1].samples}});
   rep["agents"] = agents;

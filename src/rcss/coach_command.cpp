@@ -9,7 +9,7 @@ namespace {
 using detail::error_at;
 using detail::excerpt;
 
-Result<CoachCommand> parse_init(const sexp::Value& list) {
+Result<CoachCommand> parse_coach_init(const sexp::Value& list) {
   CoachInitCommand c;
   sexp::Value v = list.first().next();
   if (v.is_atom()) {
@@ -33,7 +33,7 @@ Result<CoachCommand> coach_command_from_sexp(const sexp::Value& list) {
     return error_at(list, "expected a (command ...) list, got '" + excerpt(list) + "'");
   const std::string_view h = list.first().text();
   const std::size_t args = list.size() - 1;
-  if (h == "init") return parse_init(list);
+  if (h == "init") return parse_coach_init(list);
   if (h == "eye") {
     if (args == 1 && list[1].is("on")) return CoachCommand(EyeCommand{true});
     if (args == 1 && list[1].is("off")) return CoachCommand(EyeCommand{false});

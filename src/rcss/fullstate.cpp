@@ -10,7 +10,7 @@ using detail::excerpt;
 using detail::get_double;
 using detail::get_int;
 
-Result<FullState::Player> parse_player(const sexp::Value& obj) {
+Result<FullState::Player> parse_fullstate_player(const sexp::Value& obj) {
   FullState::Player p;
   const sexp::Value name = obj.first();
   // (p SIDE UNUM [g] TYPE)
@@ -125,7 +125,7 @@ Result<FullState> FullState::from_sexp(const sexp::Value& list) {
       have_ball = true;
     } else if (head.is_list() && head.first().is("p")) {
       Player p;
-      FS_RCSS_TRY(p, parse_player(s));
+      FS_RCSS_TRY(p, parse_fullstate_player(s));
       f.players.push_back(std::move(p));
     } else {
       return error_at(s, "fullstate: unknown section '" + excerpt(s) + "'");

@@ -25,7 +25,7 @@ Status arity(const sexp::Value& list, std::size_t args) {
     if (!fs_rcss_st_) return fs_rcss_st_.error(); \
   } while (0)
 
-Result<PlayerCommand> parse_init(const sexp::Value& list) {
+Result<PlayerCommand> parse_player_init(const sexp::Value& list) {
   InitCommand c;
   const sexp::Value team = list[1];
   if (!team.is_atom()) return error_at(list, "init: missing team name");
@@ -227,7 +227,7 @@ Result<PlayerCommand> player_command_from_sexp(const sexp::Value& list) {
     FS_RCSS_TRY(level, get_int(list[1], "compression level"));
     return PlayerCommand(CompressionCommand{level});
   }
-  if (h == "init") return parse_init(list);
+  if (h == "init") return parse_player_init(list);
   if (h == "reconnect") {
     FS_RCSS_CHECK(arity(list, 2));
     if (!list[1].is_atom()) return error_at(list[1], "reconnect: expected a team name");

@@ -61,8 +61,6 @@ Result<Side> to_side(const Value& v) {
   return Error{"expected side l or r, got " + (v.valid() ? got(v) : std::string("nothing"))};
 }
 
-char side_char(Side s) { return s == Side::Left ? 'l' : 'r'; }
-
 #define FS_TRY(var, expr)               \
   auto var##_r = (expr);                \
   if (!var##_r) return var##_r.error(); \
@@ -117,7 +115,7 @@ Status parse_player_field(const Value& sub, RcgPlayer& p) {
 }
 
 /// ((SIDE UNUM) TYPE STATE X Y VX VY BODY NECK [POINT_X POINT_Y] (v ...) (fp ...) (s ...) [(f ...)] (c ...)).
-Result<RcgPlayer> parse_player(const Value& e) {
+Result<RcgPlayer> parse_show_player(const Value& e) {
   const Value id = e.first();
   if (id.size() != 2) return Error{"player: expected (SIDE UNUM) at its start"};
   RcgPlayer p;
@@ -208,7 +206,7 @@ Status parse_show(const Value& e, RcgShow& show, RcgLog* log) {
       have_ball = true;
       continue;
     }
-    FS_TRY(p, parse_player(obj));
+    FS_TRY(p, parse_show_player(obj));
     for (const RcgPlayer& q : show.players)
       if (q.side == p.side && q.unum == p.unum)
         return Error{std::string("show: player (") + side_char(p.side) + " " + std::to_string(p.unum) +

@@ -10,7 +10,6 @@
 namespace fs::sim {
 
 namespace {
-constexpr int kBall = 2 * kMaxPlayers;
 
 bool is_stoppage_mode(PlayMode pm) {
   switch (pm) {
@@ -73,7 +72,7 @@ Engine::Engine(const rcss::ServerParam& sp, EngineOptions opt)
     players_[i].pos = {-3.0 * players_[i].unum * players_[i].sign(), -37.0};  // where rcssserver parks them
     players_[i].synch_see = false;  // shown as (v h 90) while not connected
   }
-  for (int i = 0; i <= kBall; ++i) order_[i] = i;
+  for (int i = 0; i <= kBallIndex; ++i) order_[i] = i;
   referee_ = std::make_unique<Referee>(*this);
   kick_off_wait_ = opt_.auto_kick_off_wait;
   referee_msgs_.reserve(16);
@@ -382,10 +381,10 @@ void Engine::step() {
 }
 
 void Engine::inc_movable_objects() {
-  for (int i = kBall; i > 0; --i) std::swap(order_[i], order_[static_cast<int>(rng_() % (i + 1))]);
-  for (int k = 0; k <= kBall; ++k) {
+  for (int i = kBallIndex; i > 0; --i) std::swap(order_[i], order_[static_cast<int>(rng_() % (i + 1))]);
+  for (int k = 0; k <= kBallIndex; ++k) {
     const int i = order_[k];
-    if (i == kBall || players_[i].enabled) move_object(i);
+    if (i == kBallIndex || players_[i].enabled) move_object(i);
   }
   collisions();
   if (catcher_ >= 0) {

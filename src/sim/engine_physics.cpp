@@ -9,8 +9,6 @@
 namespace fs::sim {
 
 namespace {
-constexpr int kBall = 2 * kMaxPlayers;
-constexpr double kEps = 1.0e-10;
 
 /// Centre of the goal post nearest to `pos` (rcssserver object.cpp nearestPost).
 Vector2D nearest_post(const Vector2D& pos, double goal_width) {
@@ -45,7 +43,7 @@ Vector2D reflect(const Vector2D& v, const Vector2D& normal) {
 }  // namespace
 
 void Engine::move_object(int idx) {
-  const bool is_ball = idx == kBall;
+  const bool is_ball = idx == kBallIndex;
   PlayerState* p = is_ball ? nullptr : &players_[idx];
   Vector2D& pos = is_ball ? ball_.pos : p->pos;
   Vector2D& vel = is_ball ? ball_.vel : p->vel;
@@ -104,11 +102,11 @@ void Engine::move_object(int idx) {
 
 void Engine::collisions() {
   // Positions are accumulated per object and averaged (MPObject::collide / moveToCollisionPos).
-  std::array<Vector2D, kBall + 1> acc{};
-  std::array<int, kBall + 1> cnt{};
-  std::array<bool, kBall + 1> collided{};
-  auto obj_pos = [&](int i) -> Vector2D& { return i == kBall ? ball_.pos : players_[i].pos; };
-  auto obj_size = [&](int i) { return i == kBall ? sp_.ball_size : type_of(players_[i]).player_size; };
+  std::array<Vector2D, kBallIndex + 1> acc{};
+  std::array<int, kBallIndex + 1> cnt{};
+  std::array<bool, kBallIndex + 1> collided{};
+  auto obj_pos = [&](int i) -> Vector2D& { return i == kBallIndex ? ball_.pos : players_[i].pos; };
+  auto obj_size = [&](int i) { return i == kBallIndex ? sp_.ball_size : type_of(players_[i]).player_size; };
   auto collide_pos = [&](int i, const Vector2D& at) {
     acc[i] += at;
     ++cnt[i];
@@ -140,7 +138,7 @@ void Engine::collisions() {
     bool col = false;
     acc.fill({});
     cnt.fill(0);
-    for (int i = 0; i < kBall; ++i) {
+    for (int i = 0; i < kBallIndex; ++i) {
       PlayerState& p = players_[i];
       if (!p.enabled || i == catcher_) continue;
       const double r = sp_.ball_size + type_of(p).player_size;
@@ -150,18 +148,18 @@ void Engine::collisions() {
       p.state |= state_bit::kBallCollide;
       referee_->ball_touched(p);
       if (pm_ == PlayMode::PlayOn) {
-        separate(kBall, i);
+        separate(kBallIndex, i);
       } else {  // calcBallCollisionPos: the ball stays, the player is moved
         Vector2D b2p = p.pos - ball_.pos;
         b2p = (b2p.x == 0.0 && b2p.y == 0.0) ? Vector2D::polar(r + kEps, drand(-180.0, 180.0))
                                              : b2p.with_length(r + kEps);
-        collide_pos(kBall, ball_.pos);
+        collide_pos(kBallIndex, ball_.pos);
         collide_pos(i, ball_.pos + b2p);
       }
     }
-    for (int i = 0; i < kBall - 1; ++i) {
+    for (int i = 0; i < kBallIndex - 1; ++i) {
       if (!players_[i].enabled) continue;
-      for (int j = i + 1; j < kBall; ++j) {
+      for (int j = i + 1; j < kBallIndex; ++j) {
         if (!players_[j].enabled) continue;
         const double r = type_of(players_[i]).player_size + type_of(players_[j]).player_size;
         if ((players_[i].pos - players_[j].pos).length_sq() >= r * r) continue;
@@ -173,13 +171,13 @@ void Engine::collisions() {
         separate(i, j);
       }
     }
-    for (int i = 0; i <= kBall; ++i)
+    for (int i = 0; i <= kBallIndex; ++i)
       if (cnt[i] > 0) obj_pos(i) = acc[i] / cnt[i];
     if (!col) break;
   }
-  for (int i = 0; i <= kBall; ++i) {
+  for (int i = 0; i <= kBallIndex; ++i) {
     if (!collided[i]) continue;
-    if (i == kBall) ball_.vel *= -0.1;
+    if (i == kBallIndex) ball_.vel *= -0.1;
     else players_[i].vel *= -0.1;
   }
 }

@@ -10,7 +10,6 @@
 namespace fs::sim {
 
 namespace {
-Side other(Side s) { return s == Side::Left ? Side::Right : s == Side::Right ? Side::Left : Side::Neutral; }
 }  // namespace
 
 int Referee::idx(const PlayerState& p) const { return Engine::index(p.side, p.unum); }
@@ -241,7 +240,7 @@ bool Referee::check_goal() {
   const int normal = e_.half_time_cycles() * sp.nr_normal_halfs;
   for (Side goal_side : {Side::Left, Side::Right}) {
     if ((c && c->side != goal_side) || !cross_goal_line(goal_side, prev_ball_pos_)) continue;
-    const Side scorer = other(goal_side);
+    const Side scorer = opposite(goal_side);
     int& score = scorer == Side::Left ? e_.score_l_ : e_.score_r_;
     ++score;
     e_.announce(std::string(scorer == Side::Left ? "goal_l_" : "goal_r_") + std::to_string(score));
@@ -276,7 +275,7 @@ void Referee::touch_analyse() {
       else if (e_.catcher_ < 0) award_goal_kick(Side::Left, b);
     } else if (std::fabs(b.y) > geom::kPitchWidth * 0.5 + sp.ball_size) {
       if (last == Side::Neutral) award_drop_ball(b);
-      else award_kick_in(other(last), b);
+      else award_kick_in(opposite(last), b);
     }
   }
   prev_ball_pos_ = e_.ball_.pos;
@@ -363,7 +362,7 @@ void Referee::catch_analyse() {
 void Referee::call_back_pass(Side side) {
   Vector2D pos = move_out_of_goal_area(side, truncate_to_pitch(e_.ball_.pos));
   e_.catcher_ = -1;
-  e_.place_ball_for(side == Side::Left ? PlayMode::Back_Pass_Left : PlayMode::Back_Pass_Right, other(side), pos);
+  e_.place_ball_for(side == Side::Left ? PlayMode::Back_Pass_Left : PlayMode::Back_Pass_Right, opposite(side), pos);
   last_back_passer_ = -1;
   after_back_pass_time_ = 0;
 }
@@ -371,7 +370,7 @@ void Referee::call_back_pass(Side side) {
 void Referee::call_catch_fault(Side side, Vector2D pos) {
   pos = move_out_of_penalty(side, truncate_to_pitch(pos));
   e_.catcher_ = -1;
-  e_.place_ball_for(side == Side::Left ? PlayMode::CatchFault_Left : PlayMode::CatchFault_Right, other(side), pos);
+  e_.place_ball_for(side == Side::Left ? PlayMode::CatchFault_Left : PlayMode::CatchFault_Right, opposite(side), pos);
   after_catch_fault_time_ = 0;
 }
 

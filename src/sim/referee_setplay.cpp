@@ -9,8 +9,6 @@
 namespace fs::sim {
 
 namespace {
-Side other(Side s) { return s == Side::Left ? Side::Right : s == Side::Right ? Side::Left : Side::Neutral; }
-constexpr double kEps = 1.0e-10;
 constexpr double kHalfL = geom::kPitchLength * 0.5;
 constexpr double kHalfW = geom::kPitchWidth * 0.5;
 
@@ -163,7 +161,7 @@ void Referee::clear_players_from_ball(Side side) {
 // ---- awards ---------------------------------------------------------------------------------------------
 
 void Referee::award_free_kick(Side side, Vector2D pos) {
-  pos = move_out_of_penalty(other(side), truncate_to_pitch(pos));
+  pos = move_out_of_penalty(opposite(side), truncate_to_pitch(pos));
   e_.place_ball_for(side == Side::Left ? PlayMode::FreeKick_Left : PlayMode::FreeKick_Right, side, pos);
 }
 
@@ -320,7 +318,7 @@ void Referee::call_free_kick_fault(Side side, Vector2D pos) {
   pos = move_out_of_penalty(side, truncate_to_pitch(pos));
   e_.catcher_ = -1;
   e_.place_ball_for(side == Side::Left ? PlayMode::Free_Kick_Fault_Left : PlayMode::Free_Kick_Fault_Right,
-                    other(side), pos);
+                    opposite(side), pos);
   after_fk_fault_time_ = 0;
 }
 
@@ -330,7 +328,7 @@ void Referee::free_kick_kick(const PlayerState& p) {
   if (is_goal_kick(pm)) {
     const Side owner = pm == PlayMode::GoalKick_Left ? Side::Left : Side::Right;
     if (p.side != owner) {
-      award_goal_kick(other(p.side), e_.ball_.pos);
+      award_goal_kick(opposite(p.side), e_.ball_.pos);
       goal_kick_count_ = -1;
       kick_taken_ = false;
       return;
@@ -365,7 +363,7 @@ void Referee::free_kick_kick(const PlayerState& p) {
 void Referee::free_kick_touch(const PlayerState& p) {
   const PlayMode pm = e_.pm_;
   if ((pm == PlayMode::GoalKick_Left && p.side != Side::Left) || (pm == PlayMode::GoalKick_Right && p.side != Side::Right)) {
-    award_goal_kick(other(p.side), e_.ball_.pos);
+    award_goal_kick(opposite(p.side), e_.ball_.pos);
     goal_kick_count_ = -1;
     kick_taken_ = false;
     return;
@@ -428,7 +426,7 @@ void Referee::free_kick_analyse() {
   e_.place_players_in_field();
   const bool after_goal = pm == PlayMode::AfterGoal_Left || pm == PlayMode::AfterGoal_Right;
   if (pm != PlayMode::PlayOn && pm != PlayMode::TimeOver && !is_goal_kick(pm) && (!is_stoppage(pm) || after_goal))
-    clear_players_from_ball(other(e_.kick_off_side_));
+    clear_players_from_ball(opposite(e_.kick_off_side_));
   if (is_free_kick(pm)) {
     if (fk_timer_ > -1) --fk_timer_;
     if (fk_timer_ == 0) award_drop_ball(e_.ball_.pos);

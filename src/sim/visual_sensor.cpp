@@ -7,7 +7,6 @@
 namespace fs::sim {
 
 namespace {
-constexpr double kEps = 1.0e-10;
 constexpr double kDirQStep = 0.1;  // quantize_step_dir
 
 /// Order in which rcssserver lists the landmarks in a see (observed in captures), as kLandmarks indices.

@@ -10,7 +10,7 @@
 namespace fs::agent {
 namespace {
 
-world::FullstatePlayer player(world::SideId side, int unum, Vector2D pos) {
+world::FullstatePlayer lineup_player(world::SideId side, int unum, Vector2D pos) {
   world::FullstatePlayer p;
   p.side = side;
   p.unum = unum;
@@ -34,7 +34,7 @@ world::WorldModel world_of(int unum, rcss::PlayMode mode, Vector2D ball, std::ve
 // Our 11 standing on the static formation's targets, with optional per-player offsets.
 std::vector<world::FullstatePlayer> team_on_targets(const Targets& t) {
   std::vector<world::FullstatePlayer> ps;
-  for (int u = 1; u <= 11; ++u) ps.push_back(player(world::SideId::Left, u, t[static_cast<std::size_t>(u - 1)]));
+  for (int u = 1; u <= 11; ++u) ps.push_back(lineup_player(world::SideId::Left, u, t[static_cast<std::size_t>(u - 1)]));
   return ps;
 }
 
@@ -200,7 +200,7 @@ TEST(TeamAssignment, NoisyWorldModelsMostlyAgree) {
         for (int u = 1; u <= 11; ++u) {
           Vector2D p = truth[static_cast<std::size_t>(u - 1)];
           if (u != observer) p += Vector2D{noise(rng), noise(rng)};
-          ps.push_back(player(world::SideId::Left, u, p));
+          ps.push_back(lineup_player(world::SideId::Left, u, p));
         }
         return world_of(observer, rcss::PlayMode::PlayOn, ball, ps);
       };
@@ -228,8 +228,8 @@ TEST(TeamAssignment, MarkingAssignsDistinctOpponents) {
   auto ps = team_on_targets(t);
   const std::vector<Vector2D> theirs = {{-40.0, -10.0}, {-38.0, 0.0}, {-42.0, 12.0}, {-30.0, 20.0}, {-25.0, -5.0}};
   for (std::size_t i = 0; i < theirs.size(); ++i)
-    ps.push_back(player(world::SideId::Right, static_cast<int>(i) + 2, theirs[i]));
-  ps.push_back(player(world::SideId::Right, 9, {10.0, 0.0}));  // in their half: not marked
+    ps.push_back(lineup_player(world::SideId::Right, static_cast<int>(i) + 2, theirs[i]));
+  ps.push_back(lineup_player(world::SideId::Right, 9, {10.0, 0.0}));  // in their half: not marked
   auto wm = world_of(4, rcss::PlayMode::PlayOn, ball, ps);
   TeamAssignment ta;
   ta.set_mark_weights(assign::MarkWeights{});
@@ -253,8 +253,8 @@ TEST(TeamAssignment, DecisionWritesMarkAndRoleIntoTheTrace) {
   StaticFormation f;
   const Targets t = f.targets_for(ball, "play_on");
   auto ps = team_on_targets(t);
-  ps.push_back(player(world::SideId::Right, 7, {-40.0, -8.0}));
-  ps.push_back(player(world::SideId::Right, 8, {-38.0, 10.0}));
+  ps.push_back(lineup_player(world::SideId::Right, 7, {-40.0, -8.0}));
+  ps.push_back(lineup_player(world::SideId::Right, 8, {-38.0, 10.0}));
   DecisionOptions o;
   o.mark_context = "play_on";  // the built-in context mapping has no "mark" context
   Decision d(std::make_unique<StaticFormation>(), o);

@@ -14,7 +14,7 @@ Condition parse(const std::string& text) {
   return c.ok() ? *c : Condition::negate(Condition::always());
 }
 
-std::string error_of(const std::string& text) {
+std::string condition_error(const std::string& text) {
   auto c = parse_condition_text(text, "when");
   return c.ok() ? "ok" : c.error().message;
 }
@@ -87,27 +87,27 @@ TEST(Condition, BallControlFromInterceptTimes) {
 
 TEST(Condition, ErrorsNameThePlace) {
   EXPECT_EQ(
-      error_of(R"({"playmode": ["kick_in_ourz"]})"),
+      condition_error(R"({"playmode": ["kick_in_ourz"]})"),
       "when.playmode[0]: unknown play mode 'kick_in_ourz' (an rcssserver name such as play_on or kick_in_l, "
       "or one with _ours/_theirs for _l/_r)");
-  EXPECT_EQ(error_of(R"({"all": [{"ball_x": {"gt": 1}}, {"ball_x": {"gte": 1}}]})"),
+  EXPECT_EQ(condition_error(R"({"all": [{"ball_x": {"gt": 1}}, {"ball_x": {"gte": 1}}]})"),
             "when.all[1].ball_x: unknown comparison 'gte' (expected gt, ge, lt, le)");
-  EXPECT_EQ(error_of(R"({"ball_z": {"gt": 1}})"),
+  EXPECT_EQ(condition_error(R"({"ball_z": {"gt": 1}})"),
             "when: unknown condition 'ball_z' (expected one of all, any, not, playmode, ball_control, "
             "ball_x, ball_y, "
             "ball_abs_y, score_diff, time, broke_through)");
   EXPECT_EQ(
-      error_of(R"({"ball_x": {"gt": 1}, "ball_y": {"gt": 1}})"),
+      condition_error(R"({"ball_x": {"gt": 1}, "ball_y": {"gt": 1}})"),
       "when: a condition must be true, false or an object with exactly one key (all, any, not, playmode, "
       "ball_control, ball_x, ball_y, ball_abs_y, score_diff, time, broke_through)");
-  EXPECT_EQ(error_of(R"({"any": []})"), "when.any: must be a non-empty array of conditions");
-  EXPECT_EQ(error_of(R"({"ball_control": ["mine"]})"),
+  EXPECT_EQ(condition_error(R"({"any": []})"), "when.any: must be a non-empty array of conditions");
+  EXPECT_EQ(condition_error(R"({"ball_control": ["mine"]})"),
             "when.ball_control[0]: unknown ball control \"mine\" (expected ours, theirs, contested)");
-  EXPECT_EQ(error_of(R"({"ball_x": {"gt": 5, "lt": 1}})"),
+  EXPECT_EQ(condition_error(R"({"ball_x": {"gt": 5, "lt": 1}})"),
             "when.ball_x: empty range (lower bound above upper bound)");
-  EXPECT_EQ(error_of(R"({"ball_x": {"gt": "5"}})"), "when.ball_x.gt: must be a number");
-  EXPECT_EQ(error_of(R"({"broke_through": 1})"), "when.broke_through: must be true or false");
-  EXPECT_EQ(error_of(R"({"not": {"playmode": "play_on"}})"),
+  EXPECT_EQ(condition_error(R"({"ball_x": {"gt": "5"}})"), "when.ball_x.gt: must be a number");
+  EXPECT_EQ(condition_error(R"({"broke_through": 1})"), "when.broke_through: must be true or false");
+  EXPECT_EQ(condition_error(R"({"not": {"playmode": "play_on"}})"),
             "when.not.playmode: must be a non-empty array of play-mode names");
 }
 

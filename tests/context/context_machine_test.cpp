@@ -30,7 +30,7 @@ constexpr const char* kModel = R"({
   ]
 })";
 
-ContextConfig model(const std::string& text = kModel) {
+ContextConfig machine_config(const std::string& text = kModel) {
   auto cfg = parse_context_config(text, "model.json");
   EXPECT_TRUE(cfg.ok()) << cfg.error().message;
   return cfg.ok() ? *cfg : ContextConfig{};
@@ -45,7 +45,7 @@ GameState play_on(double ball_x, bool broke = false) {
 }
 
 TEST(ContextMachine, ConditionHeldForMinCyclesSwitches) {
-  ContextMachine m(model());
+  ContextMachine m(machine_config());
   EXPECT_EQ(m.current().name, "normal");
   EXPECT_EQ(m.update(play_on(20)).name, "normal");
   EXPECT_EQ(m.update(play_on(20)).name, "normal");
@@ -58,7 +58,7 @@ TEST(ContextMachine, ConditionHeldForMinCyclesSwitches) {
 }
 
 TEST(ContextMachine, FlickeringConditionNeverSwitches) {
-  ContextMachine m(model());
+  ContextMachine m(machine_config());
   for (int t = 0; t < 200; ++t) {
     m.update(play_on(t % 2 == 0 ? 20 : 5));
     ASSERT_EQ(m.current().name, "normal") << "cycle " << t;
@@ -71,7 +71,7 @@ TEST(ContextMachine, FlickeringConditionNeverSwitches) {
 }
 
 TEST(ContextMachine, DeadBallSwitchesImmediatelyBothWays) {
-  ContextMachine m(model());
+  ContextMachine m(machine_config());
   GameState corner = play_on(40);
   corner.play_mode = PlayMode::CornerKick_Left;  // we are left: ours
   EXPECT_EQ(m.update(corner).name, "corner_ours");
@@ -85,12 +85,12 @@ TEST(ContextMachine, DeadBallSwitchesImmediatelyBothWays) {
 }
 
 TEST(ContextMachine, HigherPriorityWinsAmongReadyTransitions) {
-  ContextMachine m(model());
+  ContextMachine m(machine_config());
   // Ball far forward and a break-through at once: attack needs 3 cycles, panic 2 and has priority 50.
   m.update(play_on(20, true));
   EXPECT_EQ(m.update(play_on(20, true)).name, "panic");
   // Corner (priority 90, immediate) beats a pending panic -> normal.
-  ContextMachine m2(model());
+  ContextMachine m2(machine_config());
   m2.update(play_on(20, true));
   m2.update(play_on(20, true));
   ASSERT_EQ(m2.current().name, "panic");
@@ -100,7 +100,7 @@ TEST(ContextMachine, HigherPriorityWinsAmongReadyTransitions) {
 }
 
 TEST(ContextMachine, CountersRestartAfterASwitch) {
-  ContextMachine m(model());
+  ContextMachine m(machine_config());
   m.update(play_on(20));
   m.update(play_on(20));
   GameState corner = play_on(20);
@@ -116,7 +116,7 @@ TEST(ContextMachine, CountersRestartAfterASwitch) {
 TEST(ContextMachine, MinimumDwellDelaysNonImmediateTransitions) {
   std::string text = kModel;
   text.replace(text.find("\"min_cycles\": 3"), 15, "\"min_cycles\": 1, \"min_dwell_cycles\": 4");
-  ContextMachine m(model(text));
+  ContextMachine m(machine_config(text));
   int stay = 0;
   while (m.update(play_on(20)).name == "normal") ++stay;
   EXPECT_EQ(stay, 4);  // condition held from the first cycle, but normal must be active 4 cycles first
@@ -130,7 +130,7 @@ TEST(ContextMachine, MinimumDwellDelaysNonImmediateTransitions) {
 }
 
 TEST(ContextMachine, CallbackAndReset) {
-  ContextMachine m(model());
+  ContextMachine m(machine_config());
   std::vector<std::string> log;
   m.set_change_callback([&](const Context& from, const Context& to, const Transition& via) {
     log.push_back(from.name + "->" + to.name + " via " + via.label);

@@ -54,4 +54,10 @@ inline std::optional<std::string> env(const char* name) {
   return std::string(v);
 }
 
+/// A file of the rcss test fixtures: $FS_TEST_DATA/rcss/NAME (tests/data/rcss/NAME from the source root).
+inline std::string data_file(const char* name) {
+  auto dir = env("FS_TEST_DATA");
+  return (dir ? *dir : std::string("tests/data")) + "/rcss/" + name;
+}
+
 }  // namespace fs::rcss::testing

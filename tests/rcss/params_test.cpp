@@ -11,10 +11,7 @@
 namespace fs::rcss {
 namespace {
 
-std::string data_file(const char* name) {
-  auto dir = testing::env("FS_TEST_DATA");
-  return (dir ? *dir : std::string("tests/data")) + "/rcss/" + name;
-}
+using testing::data_file;
 
 // The first captured line whose message starts with `prefix`.
 std::string captured(const std::string& prefix) {

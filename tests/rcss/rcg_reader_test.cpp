@@ -14,7 +14,7 @@
 namespace fs::rcss {
 namespace {
 
-std::string data_file(const std::string& rel) {
+std::string fixture_path(const std::string& rel) {
   const char* d = std::getenv("FS_TEST_DATA");
   return std::string(d ? d : "tests/data") + "/" + rel;
 }
@@ -25,7 +25,7 @@ std::string temp_path(const std::string& name) {
 }
 
 TEST(RcgReader, ReadsAnRcssserver19Log) {
-  Result<RcgLog> log = read_rcg_file(data_file("sim/rcssserver19_excerpt.rcg"));
+  Result<RcgLog> log = read_rcg_file(fixture_path("sim/rcssserver19_excerpt.rcg"));
   ASSERT_TRUE(log.ok()) << log.error().message;
   EXPECT_EQ(log->version, 6);
   ASSERT_EQ(log->shows.size(), 2u);
@@ -132,7 +132,7 @@ TEST(RcgReader, BrokenLinesAreReportedWithTheirNumber) {
 }
 
 TEST(RcgReader, GzipLogReadsLikeThePlainOneAndTruncatedGzipIsAnError) {
-  const std::string plain = data_file("sim/rcssserver19_excerpt.rcg"), gz = temp_path("x.rcg.gz");
+  const std::string plain = fixture_path("sim/rcssserver19_excerpt.rcg"), gz = temp_path("x.rcg.gz");
   std::ifstream in(plain);
   std::stringstream ss;
   ss << in.rdbuf();

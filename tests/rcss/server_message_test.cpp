@@ -7,10 +7,7 @@
 namespace fs::rcss {
 namespace {
 
-std::string data_file(const char* name) {
-  auto dir = testing::env("FS_TEST_DATA");
-  return (dir ? *dir : std::string("tests/data")) + "/rcss/" + name;
-}
+using testing::data_file;
 
 // Every line parses, formats back to exactly the same text, and re-parses to an equal value.
 void expect_identity(const std::vector<testing::CapturedLine>& lines, const std::string& file) {

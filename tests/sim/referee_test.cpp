@@ -4,20 +4,15 @@
 #include <algorithm>
 
 #include "fs/sim/engine.h"
+#include "quiet_params.h"
 
 namespace fs::sim {
 namespace {
 
-rcss::ServerParam quiet() {
-  rcss::ServerParam sp;
-  sp.player_rand = 0.0;
-  sp.ball_rand = 0.0;
-  sp.kick_rand = 0.0;
-  return sp;
-}
+using testing::quiet_params;
 
 struct Match2 {
-  explicit Match2(rcss::ServerParam sp = quiet()) : e(sp) {
+  explicit Match2(rcss::ServerParam sp = quiet_params()) : e(sp) {
     EXPECT_TRUE(e.add_player(Side::Left).ok());
     EXPECT_TRUE(e.add_player(Side::Right).ok());
     e.set_referee_listener([this](const RefereeMessage& m) { said.push_back(m.text); });
@@ -147,7 +142,7 @@ TEST(SimReferee, BallPastThePostIsNoGoal) {
 }
 
 TEST(SimReferee, OffsideWhenTheCandidateTouchesTheBall) {
-  rcss::ServerParam sp = quiet();
+  rcss::ServerParam sp = quiet_params();
   Engine e(sp);
   ASSERT_TRUE(e.add_player(Side::Left).ok());   // passer
   ASSERT_TRUE(e.add_player(Side::Left).ok());   // striker beyond the defenders
@@ -169,7 +164,7 @@ TEST(SimReferee, OffsideWhenTheCandidateTouchesTheBall) {
 }
 
 TEST(SimReferee, NoOffsideBehindTheBall) {
-  rcss::ServerParam sp = quiet();
+  rcss::ServerParam sp = quiet_params();
   Engine e(sp);
   ASSERT_TRUE(e.add_player(Side::Left).ok());
   ASSERT_TRUE(e.add_player(Side::Left).ok());
@@ -222,7 +217,7 @@ TEST(SimReferee, FreeKickFaultWhenTheKickerDribblesOn) {
 }
 
 TEST(SimReferee, GoalieCatchGivesFreeKickAndAllowsTwoMoves) {
-  rcss::ServerParam sp = quiet();
+  rcss::ServerParam sp = quiet_params();
   Engine e(sp);
   ASSERT_TRUE(e.add_player(Side::Left, true).ok());
   ASSERT_TRUE(e.add_player(Side::Right).ok());
@@ -244,7 +239,7 @@ TEST(SimReferee, GoalieCatchGivesFreeKickAndAllowsTwoMoves) {
 }
 
 TEST(SimReferee, CatchOutsideThePenaltyAreaIsAFault) {
-  rcss::ServerParam sp = quiet();
+  rcss::ServerParam sp = quiet_params();
   Engine e(sp);
   ASSERT_TRUE(e.add_player(Side::Left, true).ok());
   ASSERT_TRUE(e.add_player(Side::Right).ok());
@@ -257,7 +252,7 @@ TEST(SimReferee, CatchOutsideThePenaltyAreaIsAFault) {
 }
 
 TEST(SimReferee, HalfTimeAndTimeOverAtTheRightCycles) {
-  rcss::ServerParam sp = quiet();
+  rcss::ServerParam sp = quiet_params();
   sp.half_time = 5;  // 50 cycles
   sp.nr_normal_halfs = 2;
   sp.nr_extra_halfs = 0;
@@ -299,7 +294,7 @@ bool foul_scene(Engine& e, bool intentional) {
 }
 
 TEST(SimReferee, TackleChargingADribblerIsAFoulAndGivesAFreeKick) {
-  rcss::ServerParam sp = quiet();
+  rcss::ServerParam sp = quiet_params();
   sp.foul_detect_probability = 1.0;
   for (std::uint64_t seed = 1; seed < 20; ++seed) {
     EngineOptions o;
@@ -318,7 +313,7 @@ TEST(SimReferee, TackleChargingADribblerIsAFoulAndGivesAFreeKick) {
 }
 
 TEST(SimReferee, IntentionalFoulsFreezeTheVictimAndEarnCards) {
-  rcss::ServerParam sp = quiet();
+  rcss::ServerParam sp = quiet_params();
   sp.foul_detect_probability = 1.0;
   int done = 0;
   for (std::uint64_t seed = 1; seed < 40 && done < 1; ++seed) {

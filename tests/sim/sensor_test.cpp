@@ -2,17 +2,12 @@
 #include <gtest/gtest.h>
 
 #include "fs/sim/sensors.h"
+#include "quiet_params.h"
 
 namespace fs::sim {
 namespace {
 
-rcss::ServerParam quiet() {
-  rcss::ServerParam sp;
-  sp.player_rand = 0.0;
-  sp.ball_rand = 0.0;
-  sp.kick_rand = 0.0;
-  return sp;
-}
+using testing::quiet_params;
 
 TEST(SimSensor, DistanceQuantizationFormula) {
   EXPECT_DOUBLE_EQ(Sensors::quantize_dist(10.0, 0.1), 10.0);
@@ -25,7 +20,7 @@ TEST(SimSensor, DistanceQuantizationFormula) {
 }
 
 TEST(SimSensor, SeeFromMinusTenMatchesTheCapture) {
-  Engine e(quiet());
+  Engine e(quiet_params());
   e.set_team_name(Side::Left, "TestTeam");
   ASSERT_TRUE(e.add_player(Side::Left).ok());
   ASSERT_EQ(e.queue(Side::Left, 1, cmd::Move{-10, 0}), CommandResult::Executed);
@@ -42,7 +37,7 @@ TEST(SimSensor, SeeFromMinusTenMatchesTheCapture) {
 }
 
 TEST(SimSensor, SeeAfterTurningMatchesTheCaptureUpToRandomChangeDrops) {
-  Engine e(quiet());
+  Engine e(quiet_params());
   ASSERT_TRUE(e.add_player(Side::Left).ok());
   ASSERT_TRUE(e.place_player(Side::Left, 1, {-10, 0}, 32.27).ok());
   Sensors s;
@@ -72,7 +67,7 @@ TEST(SimSensor, SeeAfterTurningMatchesTheCaptureUpToRandomChangeDrops) {
 }
 
 TEST(SimSensor, MultiPlayerSeeMatchesTheCapture) {
-  Engine e(quiet());
+  Engine e(quiet_params());
   e.set_team_name(Side::Left, "TestTeam");
   e.set_team_name(Side::Right, "OtherTeam");
   ASSERT_TRUE(e.add_player(Side::Left, true).ok());
@@ -106,7 +101,7 @@ TEST(SimSensor, MultiPlayerSeeMatchesTheCapture) {
 }
 
 TEST(SimSensor, CloseObjectsBehindAreUpperCase) {
-  Engine e(quiet());
+  Engine e(quiet_params());
   e.set_team_name(Side::Left, "TestTeam");
   e.set_team_name(Side::Right, "OtherTeam");
   ASSERT_TRUE(e.add_player(Side::Left, true).ok());  // (-3,-37)
@@ -127,7 +122,7 @@ TEST(SimSensor, CloseObjectsBehindAreUpperCase) {
 }
 
 TEST(SimSensor, LowQualityWithoutSynchSeeGivesDirectionsOnly) {
-  Engine e(quiet());
+  Engine e(quiet_params());
   ASSERT_TRUE(e.add_player(Side::Left).ok());
   ASSERT_TRUE(e.set_synch_see(Side::Left, 1, false).ok());
   ASSERT_EQ(e.queue(Side::Left, 1, cmd::Move{-10, 0}), CommandResult::Executed);
@@ -142,7 +137,7 @@ TEST(SimSensor, LowQualityWithoutSynchSeeGivesDirectionsOnly) {
 }
 
 TEST(SimSensor, UnumIsDroppedBeyondFortyMetres) {
-  Engine e(quiet());
+  Engine e(quiet_params());
   e.set_team_name(Side::Left, "A");
   e.set_team_name(Side::Right, "B");
   ASSERT_TRUE(e.add_player(Side::Left).ok());
@@ -173,7 +168,7 @@ TEST(SimSensor, UnumIsDroppedBeyondFortyMetres) {
 }
 
 TEST(SimSensor, SynchSeeTimingFollowsTheViewWidth) {
-  Engine e(quiet());
+  Engine e(quiet_params());
   ASSERT_TRUE(e.add_player(Side::Left).ok());
   Sensors s;
   auto pattern = [&] {
@@ -192,7 +187,7 @@ TEST(SimSensor, SynchSeeTimingFollowsTheViewWidth) {
 }
 
 TEST(SimSensor, SenseBodyAndFullstateAfterTwoTurnsAndADashMatchTheCapture) {
-  Engine e(quiet());
+  Engine e(quiet_params());
   ASSERT_TRUE(e.add_player(Side::Left).ok());
   ASSERT_EQ(e.queue(Side::Left, 1, cmd::Move{-10, 0}), CommandResult::Executed);
   e.kick_off();
@@ -219,7 +214,7 @@ TEST(SimSensor, SenseBodyAndFullstateAfterTwoTurnsAndADashMatchTheCapture) {
 rcss::SenseBody s_sense(const Engine& e) { return Sensors{}.sense_body(e, Side::Left, 1); }
 
 TEST(SimSensor, PointToShowsInSenseBodyLikeTheCapture) {
-  Engine e(quiet());
+  Engine e(quiet_params());
   ASSERT_TRUE(e.add_player(Side::Left).ok());
   ASSERT_TRUE(e.place_player(Side::Left, 1, {-8, 12.87}, 92.0).ok());
   e.kick_off();
@@ -236,7 +231,7 @@ TEST(SimSensor, PointToShowsInSenseBodyLikeTheCapture) {
 }
 
 TEST(SimSensor, HearDeliversSaysNextCycleWithinFiftyMetresOnePerTeam) {
-  Engine e(quiet());
+  Engine e(quiet_params());
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(e.add_player(Side::Left).ok());
   ASSERT_TRUE(e.add_player(Side::Right).ok());
   ASSERT_TRUE(e.place_player(Side::Left, 1, {0, 0}, 0.0).ok());
@@ -265,7 +260,7 @@ TEST(SimSensor, HearDeliversSaysNextCycleWithinFiftyMetresOnePerTeam) {
 }
 
 TEST(SimSensor, CoachMessagesReachEveryPlayerAndTheCoachHearsSays) {
-  Engine e(quiet());
+  Engine e(quiet_params());
   e.set_team_name(Side::Left, "TestTeam");
   ASSERT_TRUE(e.add_player(Side::Left, true).ok());
   ASSERT_TRUE(e.add_player(Side::Right).ok());

@@ -33,6 +33,10 @@ struct EvalOptions {
   int threads = 2;                       ///< training threads
   std::function<void(const std::string&)> progress;  ///< progress lines (may be empty)
   Status validate() const;
+  /// out_dir/file.
+  std::string out_path(const std::string& file) const;
+  /// Sends a progress line (if a progress sink is set).
+  void say(const std::string& line) const;
 };
 
 /// Where the default data set is looked for, in order: formations/data/normal.csv, then

@@ -25,6 +25,10 @@ std::optional<Card> card_from_string(std::string_view s);
 
 /// Side letter: `l` / `r` (Neutral has none and prints as "n").
 char side_char(Side s);
+/// The other team (Neutral stays Neutral).
+constexpr Side opposite(Side s) {
+  return s == Side::Left ? Side::Right : s == Side::Right ? Side::Left : Side::Neutral;
+}
 /// `l` -> Left, `r` -> Right, anything else nullopt.
 std::optional<Side> side_from_string(std::string_view s);
 

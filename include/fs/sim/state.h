@@ -29,7 +29,11 @@ inline constexpr double kGoalPostRadius = 0.06;
 inline constexpr double kKickOffClearDistance = 9.15;  ///< centre circle radius, set-play clearance
 }  // namespace geom
 
+/// rcssserver's EPS: the margin of collisions, set-play placement and distance quantisation.
+inline constexpr double kEps = 1.0e-10;
+
 inline constexpr int kMaxPlayers = 11;  ///< per team
+inline constexpr int kBallIndex = 2 * kMaxPlayers;  ///< the ball's slot after the 22 players (engine move order)
 
 /// rcssserver's player state bits (src/types.h), written as the hex state of .rcg show lines.
 namespace state_bit {
