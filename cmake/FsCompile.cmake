@@ -19,6 +19,11 @@ function(fs_app name source)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source})
     add_executable(${name} ${source})
     target_link_libraries(${name} PRIVATE fs_common ${ARGN})
+    # A main only parses options and calls the libraries, but header-only CLI11 makes it the slowest file to
+    # compile at -O3 (~45 s, ~25 s at -O1): nothing in it is worth the optimiser's time.
+    if(CMAKE_BUILD_TYPE MATCHES "Release|RelWithDebInfo")
+      target_compile_options(${name} PRIVATE -O1)
+    endif()
     install(TARGETS ${name} RUNTIME DESTINATION bin)
   endif()
 endfunction()
