@@ -179,7 +179,9 @@ TEST(HiddenColumns, Avx512IsBitwiseTheEigenVersionAndKeepsPaddingRows) {
       simd::hidden_columns(m, hc);
       simd::set_avx512(simd::Avx512::kDefault);
       EXPECT_TRUE(m == ref) << n << (logistic ? " logistic" : " tanh");
-      if (ld > n) EXPECT_EQ(m.bottomRows(ld - n).leftCols(nb).cwiseAbs().minCoeff(), 5.0f) << n;  // untouched
+      if (ld > n) {
+        EXPECT_EQ(m.bottomRows(ld - n).leftCols(nb).cwiseAbs().minCoeff(), 5.0f) << n;  // untouched
+      }
       const float a = m(n - 1, nb), d = logistic ? a * (1.0f - a) : 1.0f - a * a;
       EXPECT_EQ(m(n - 1, nh * ni), d);
       EXPECT_EQ(m(n - 1, 0), d * xt(n - 1, 0));
