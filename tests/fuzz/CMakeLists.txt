@@ -12,7 +12,7 @@ get_target_property(fs_rcss_sources fs_rcss SOURCES)
 get_target_property(fs_rcss_dir fs_rcss SOURCE_DIR)
 list(TRANSFORM fs_rcss_sources PREPEND ${fs_rcss_dir}/)
 add_library(fs_rcss_fuzz STATIC ${fs_rcss_sources})
-target_link_libraries(fs_rcss_fuzz PUBLIC fs_common)
+target_link_libraries(fs_rcss_fuzz PUBLIC fs_common PRIVATE ZLIB::ZLIB)  # as fs_rcss: the .rcg.gz reader
 target_compile_options(fs_rcss_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
 
 function(fs_fuzz name)
