@@ -36,6 +36,12 @@ struct OrderVisitor : boost::default_dfs_visitor {
 SchemeAgent agent(int unum, std::vector<SchemeSource> from) { return {unum, std::move(from)}; }
 SchemeSource feat(const std::string& f) { return {0, f}; }
 SchemeSource ag(int a) { return {a, {}}; }
+// Built by append: GCC 12 reports a false -Wrestrict for `"p" + std::to_string(u)` inlined here.
+SchemeSource player_feat(int unum) {
+  std::string f = "p";
+  f += std::to_string(unum);
+  return feat(f);
+}
 
 }  // namespace
 
@@ -196,7 +202,7 @@ Result<Scheme> Scheme::builtin(const std::string& name) {
     for (int u = 1; u <= kNumAgents; ++u) {
       std::vector<SchemeSource> from{feat("ball")};
       for (int v = 1; v <= kNumAgents; ++v)
-        if (v != u) from.push_back(feat("p" + std::to_string(v)));
+        if (v != u) from.push_back(player_feat(v));
       agents.push_back(agent(u, from));
     }
     return from_agents(name, agents);
@@ -210,7 +216,7 @@ Result<Scheme> Scheme::builtin(const std::string& name) {
     // Every feature that reaches an agent in the modular scheme, given directly from the data: followers
     // see the ball and their leader's observed position instead of the leader net's estimate.
     for (auto [u, leader] : modular)
-      agents.push_back(leader ? agent(u, {feat("ball"), feat("p" + std::to_string(leader))}) : agent(u, {feat("ball")}));
+      agents.push_back(leader ? agent(u, {feat("ball"), player_feat(leader)}) : agent(u, {feat("ball")}));
     return from_agents(name, agents, {4, 7, 10});
   }
   return Error{"unknown built-in scheme '" + name + "' (ball, ball_teammates, modular, modular_direct)"};

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "fs/rcss/sexp.h"
+#include "fs/rcss/types.h"
 
 namespace fs::rcss {
 namespace {

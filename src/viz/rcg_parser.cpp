@@ -5,15 +5,14 @@
 #include <utility>
 
 #include "fs/rcss/rcg_reader.h"
+#include "fs/rcss/types.h"
 
 namespace fs::viz {
 namespace {
 
-char side_char(rcss::Side s) { return s == rcss::Side::Left ? 'l' : 'r'; }
-
 PlayerState to_player(const rcss::RcgPlayer& r) {
   PlayerState p;
-  p.side = side_char(r.side);
+  p.side = rcss::side_char(r.side);
   p.unum = r.unum;
   p.type = r.type;
   p.state = r.state;
@@ -26,7 +25,7 @@ PlayerState to_player(const rcss::RcgPlayer& r) {
   p.view_high = r.high_quality;
   p.stamina = r.stamina;
   if (r.focus) {
-    p.focus_side = side_char(r.focus->side);
+    p.focus_side = rcss::side_char(r.focus->side);
     p.focus_unum = r.focus->unum;
   }
   return p;
