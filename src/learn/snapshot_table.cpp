@@ -45,7 +45,14 @@ std::string fmt_number(double v) {
 
 }  // namespace
 
-std::string agent_column(int unum, char c) { return "p" + std::to_string(unum) + "_" + c; }
+std::string agent_column(int unum, char c) {
+  // Appended, not `"p" + std::to_string(unum)`: inlined in a unity build, GCC 12 warns a false -Wrestrict.
+  std::string s = "p";
+  s += std::to_string(unum);
+  s += '_';
+  s += c;
+  return s;
+}
 
 SnapshotTable::SnapshotTable(std::vector<std::string> columns)
     : columns_(std::move(columns)), values_(0, static_cast<Eigen::Index>(columns_.size())) {}
