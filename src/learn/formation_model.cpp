@@ -6,6 +6,120 @@
 
 namespace fs::learn {
 
+namespace {
+
+// Agent aw's ensemble folded into one float net (input/output scaling, logistic units as tanh, the 1/k mean):
+// w_at(row, unit) receives the weights of its units (row: input i, n_in = b1, n_in + 1 + o = w2_o); returns b2.
+template <class WeightAt>
+std::array<float, 2> fold_agent(const AgentWeights& aw, int n_in, WeightAt&& w_at) {
+  const double inv_k = 1.0 / static_cast<double>(aw.nets.size());
+  double b2[2] = {0.0, 0.0};
+  int unit0 = 0;
+  for (const Mlp& mlp : aw.nets) {
+    const bool logistic = mlp.activation() == Activation::kLogistic;
+    const double zscale = logistic ? 0.5 : 1.0;  // logistic(z) = 0.5 + 0.5 tanh(z / 2)
+    const auto& is = mlp.input_scaling();
+    const auto& os = mlp.output_scaling();
+    for (int h = 0; h < mlp.hidden(); ++h) {
+      double b = mlp.b1()[h];
+      for (int i = 0; i < n_in; ++i) {
+        w_at(i, unit0 + h) = static_cast<float>(zscale * mlp.w1()(h, i) * is.gain[i]);
+        b += mlp.w1()(h, i) * (-is.min[i] * is.gain[i] - 1.0);
+      }
+      w_at(n_in, unit0 + h) = static_cast<float>(zscale * b);
+    }
+    for (int o = 0; o < 2; ++o) {
+      double b = mlp.b2()[o];
+      for (int h = 0; h < mlp.hidden(); ++h) {
+        const double w = logistic ? 0.5 * mlp.w2()(o, h) : mlp.w2()(o, h);
+        if (logistic) b += 0.5 * mlp.w2()(o, h);
+        w_at(n_in + 1 + o, unit0 + h) = static_cast<float>(inv_k * w / os.gain[o]);
+      }
+      b2[o] += inv_k * ((b + 1.0) / os.gain[o] + os.min[o]);
+    }
+    unit0 += mlp.hidden();
+  }
+  return {static_cast<float>(b2[0]), static_cast<float>(b2[1])};
+}
+
+int units_of(const AgentWeights& aw) {
+  int units = 0;
+  for (const Mlp& mlp : aw.nets) units += mlp.hidden();
+  return units;
+}
+
+// The plan of `weights`: agents in plan_order, agent u reading agent_ins[u - 1] and writing out_slot[u - 1]
+// (shapes checked by the caller); consecutive agents with the same inputs share a group. L = kInferLanes: each
+// group's units packed without padding between nets; L = kInferLanesWide: the group's nets side by side across
+// the lanes, wide_slices(n) lanes each (simd_infer.h).
+simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<int>& plan_order,
+                             const std::array<std::vector<int>, kNumAgents>& agent_ins,
+                             const std::array<int, kNumAgents>& out_slot, int L) {
+  simd::InferPlan p;
+  p.lanes = L;
+  for (size_t first = 0; first < plan_order.size();) {
+    const std::vector<int>& ins = agent_ins[plan_order[first] - 1];
+    size_t last = first + 1;
+    while (last < plan_order.size() && agent_ins[plan_order[last] - 1] == ins) ++last;
+    const int n_in = static_cast<int>(ins.size()), stride = (n_in + 3) * L;
+    simd::InferGroup g{};
+    g.n_in = n_in;
+    g.in_off = static_cast<int>(p.inputs.size());
+    g.w_off = static_cast<int>(p.weights.size());
+    g.net0 = static_cast<int>(p.nets.size());
+    g.n_nets = static_cast<int>(last - first);
+    p.inputs.insert(p.inputs.end(), ins.begin(), ins.end());
+    // Per net: its first unit's position (unit index in the group's stream; wide: block 0, its lane slice).
+    std::vector<int> unit_first;
+    const int slices = L == simd::kInferLanesWide ? simd::wide_slices(g.n_nets) : 0;
+    int unit_end = 0;
+    for (size_t k = first; k < last; ++k) {
+      const int units = units_of(weights.agents[plan_order[k] - 1]);
+      if (slices > 0) {
+        g.n_blocks = std::max(g.n_blocks, (units + slices - 1) / slices);
+        continue;
+      }
+      // a block holds the end of at most one net, so a net that would begin and end inside one block begins at
+      // the next
+      if (unit_end % L != 0 && units <= L - unit_end % L) unit_end += L - unit_end % L;
+      unit_first.push_back(unit_end);
+      unit_end += units;
+      g.n_blocks = (unit_end + L - 1) / L;
+    }
+    p.weights.resize(static_cast<size_t>(g.w_off) + static_cast<size_t>(g.n_blocks) * stride, 0.0f);
+    for (size_t k = first; k < last; ++k) {
+      const int u = plan_order[k], n = static_cast<int>(k - first);
+      const AgentWeights& aw = weights.agents[u - 1];
+      simd::InferNet net{};
+      net.out_slot = out_slot[u - 1];
+      std::array<float, 2> b2;
+      if (slices > 0) {  // unit h: block h / slices, lane n * slices + h % slices
+        net.end_block = g.n_blocks - 1;
+        net.split = L;
+        b2 = fold_agent(aw, n_in, [&](int row, int h) -> float& {
+          return p.weights[g.w_off + (h / slices) * stride + row * L + n * slices + h % slices];
+        });
+      } else {
+        const int end = unit_first[n] + units_of(aw);
+        net.end_block = (end - 1) / L;
+        net.split = (end - 1) % L + 1;
+        b2 = fold_agent(aw, n_in, [&](int row, int h) -> float& {
+          const int unit = unit_first[n] + h;
+          return p.weights[g.w_off + (unit / L) * stride + row * L + unit % L];
+        });
+      }
+      net.b2[0] = b2[0];
+      net.b2[1] = b2[1];
+      p.nets.push_back(net);
+    }
+    p.groups.push_back(g);
+    first = last;
+  }
+  return p;
+}
+
+}  // namespace
+
 Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
   if (auto st = weights.validate(); !st) return st.error();
   FormationModel m;
@@ -61,83 +175,18 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
       for (const int v : m.order_)
         if (depth[v - 1] == d && agent_ins[v - 1] == agent_ins[u - 1]) plan_order.push_back(v);
     }
-  constexpr int L = simd::kInferLanes;
-  int unit_end = 0;  // units used in the last group
-  for (const int u : plan_order) {
-    const AgentWeights& aw = weights.agents[u - 1];
-    const std::vector<int>& ins = agent_ins[u - 1];
-    const int n_in = static_cast<int>(ins.size());
-    int units = 0;
-    for (const Mlp& mlp : aw.nets) {
-      // (validate() checked that the net's inputs match its sources: mlp.inputs() == n_in)
+  for (const int u : plan_order)
+    for (const Mlp& mlp : weights.agents[u - 1].nets)
+      // (validate() checked that the net's inputs match its sources: mlp.inputs() == agent_ins[u - 1].size())
       if (mlp.inputs() > kMaxInputs || mlp.hidden() > kMaxHidden)
         return Error{"agent " + std::to_string(u) + ": net " + std::to_string(mlp.inputs()) + "-" +
                      std::to_string(mlp.hidden()) + "-2 exceeds the inference limits (" + std::to_string(kMaxInputs) +
                      " inputs, " + std::to_string(kMaxHidden) + " hidden)"};
-      units += mlp.hidden();
-    }
-    // Consecutive agents with the same inputs share a group, their units packed without padding; a block holds
-    // the end of at most one net, so a net that would begin and end inside one block begins at the next.
-    const bool same_inputs = !m.plan_groups_.empty() && m.plan_groups_.back().n_in == n_in &&
-                             std::equal(ins.begin(), ins.end(), m.plan_inputs_.begin() + m.plan_groups_.back().in_off);
-    if (!same_inputs) {
-      simd::InferGroup g{};
-      g.n_in = n_in;
-      g.in_off = static_cast<int>(m.plan_inputs_.size());
-      g.w_off = static_cast<int>(m.plan_weights_.size());
-      g.net0 = static_cast<int>(m.plan_.size());
-      m.plan_inputs_.insert(m.plan_inputs_.end(), ins.begin(), ins.end());
-      m.plan_groups_.push_back(g);
-      unit_end = 0;
-    } else if (unit_end % L != 0 && units <= L - unit_end % L) {
-      unit_end += L - unit_end % L;
-    }
-    simd::InferGroup& g = m.plan_groups_.back();
-    const int unit_first = unit_end;
-    unit_end += units;
-    g.n_blocks = (unit_end + L - 1) / L;
-    ++g.n_nets;
-    simd::InferNet net{};
-    net.out_slot = m.agent_slot(u);
-    net.end_block = (unit_end - 1) / L;
-    net.split = (unit_end - 1) % L + 1;
-    const int stride = (n_in + 3) * L;
-    m.plan_weights_.resize(static_cast<size_t>(g.w_off) + static_cast<size_t>(g.n_blocks) * stride, 0.0f);
-    auto w_at = [&](int row, int unit) -> float& {  // row: input i, n_in = b1, n_in + 1 + o = w2_o
-      return m.plan_weights_[g.w_off + (unit / L) * stride + row * L + unit % L];
-    };
-    const double inv_k = 1.0 / static_cast<double>(aw.nets.size());
-    double b2[2] = {0.0, 0.0};
-    int unit0 = unit_first;
-    for (const Mlp& mlp : aw.nets) {
-      const bool logistic = mlp.activation() == Activation::kLogistic;
-      const double zscale = logistic ? 0.5 : 1.0;  // logistic(z) = 0.5 + 0.5 tanh(z / 2)
-      const auto& is = mlp.input_scaling();
-      const auto& os = mlp.output_scaling();
-      for (int h = 0; h < mlp.hidden(); ++h) {
-        double b = mlp.b1()[h];
-        for (int i = 0; i < n_in; ++i) {
-          w_at(i, unit0 + h) = static_cast<float>(zscale * mlp.w1()(h, i) * is.gain[i]);
-          b += mlp.w1()(h, i) * (-is.min[i] * is.gain[i] - 1.0);
-        }
-        w_at(n_in, unit0 + h) = static_cast<float>(zscale * b);
-      }
-      for (int o = 0; o < 2; ++o) {
-        double b = mlp.b2()[o];
-        for (int h = 0; h < mlp.hidden(); ++h) {
-          const double w = logistic ? 0.5 * mlp.w2()(o, h) : mlp.w2()(o, h);
-          if (logistic) b += 0.5 * mlp.w2()(o, h);
-          w_at(n_in + 1 + o, unit0 + h) = static_cast<float>(inv_k * w / os.gain[o]);
-        }
-        b2[o] += inv_k * ((b + 1.0) / os.gain[o] + os.min[o]);
-      }
-      unit0 += mlp.hidden();
-    }
-    net.b2[0] = static_cast<float>(b2[0]);
-    net.b2[1] = static_cast<float>(b2[1]);
-    m.plan_.push_back(net);
-    m.steps_through_[u - 1] = static_cast<int>(m.plan_.size());
-  }
+  std::array<int, kNumAgents> out_slot{};
+  for (int u = 1; u <= kNumAgents; ++u) out_slot[u - 1] = m.agent_slot(u);
+  m.plan_ = compile_plan(weights, plan_order, agent_ins, out_slot, simd::kInferLanes);
+  m.plan_wide_ = compile_plan(weights, plan_order, agent_ins, out_slot, simd::kInferLanesWide);
+  for (size_t k = 0; k < plan_order.size(); ++k) m.steps_through_[plan_order[k] - 1] = static_cast<int>(k) + 1;
   return m;
 }
 
@@ -153,14 +202,13 @@ void FormationModel::run(const FormationFeatures& f, float* slots, int n_nets) c
   slots[0] = static_cast<float>(f.ball.x);
   slots[1] = static_cast<float>(f.ball.y);
   for (size_t i = 0; i < extra_.size(); ++i) slots[2 + i] = static_cast<float>(f.extra[i]);
-  simd::run_plan(plan_groups_.data(), static_cast<int>(plan_groups_.size()), plan_.data(), n_nets,
-                 plan_weights_.data(), plan_inputs_.data(), slots);
+  simd::run_plan(simd::infer_lanes() == simd::kInferLanesWide ? plan_wide_ : plan_, n_nets, slots);
 }
 
 Targets FormationModel::targets(const FormationFeatures& f) const {
   FS_DEMAND(f.extra.size() >= extra_.size());
   float slots[2 + kMaxInputs + 2 * kNumAgents];
-  run(f, slots, static_cast<int>(plan_.size()));
+  run(f, slots, static_cast<int>(plan_.nets.size()));
   Targets t;
   const float* est = slots + agent_slot(1);
   for (int u = 0; u < kNumAgents; ++u) t[u] = {est[2 * u], est[2 * u + 1]};

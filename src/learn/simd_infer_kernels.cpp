@@ -1,10 +1,16 @@
 #include <Eigen/Core>
+#include <atomic>
 
 #include "fs/learn/simd_infer.h"
 #include "fs/learn/simd_kernels.h"
+#include "fs/learn/simd_train_kernels.h"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// GCC 12 warns about the _mm512_undefined_*() inside some AVX-512 intrinsics (a false positive, GCC PR 105593).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
 #define FS_LEARN_HAVE_AVX2_KERNELS 1
 #endif
 
@@ -224,6 +230,148 @@ FS_AVX2 void run_plan_avx2(const InferGroup* groups, int n_groups, const InferNe
   }
 }
 
+
+// ---- AVX-512: 16-lane blocks (plans built with kInferLanesWide) ----
+#define FS_AVX512 __attribute__((target("avx2,fma,avx512f,avx512dq,avx512vl")))
+constexpr int kW = kInferLanesWide;
+
+// The tanh constants in registers (32 zmm registers hold them and the pipeline's values without spilling).
+struct Tanh16 {
+  __m512 hi, one, a[7], b[4];
+};
+FS_AVX512 inline Tanh16 tanh16_consts() {
+  Tanh16 k;
+  k.hi = _mm512_set1_ps(kClamp);
+  k.one = _mm512_set1_ps(1.0f);
+  for (int i = 0; i < 7; ++i) k.a[i] = _mm512_set1_ps(kAlpha[i]);
+  for (int i = 0; i < 4; ++i) k.b[i] = _mm512_set1_ps(kBeta[i]);
+  return k;
+}
+
+// tanh(x) = c P(y) / Q(y), c = x clamped to +-kClamp by one vrangeps (the operand of smaller magnitude, with
+// x's sign), y = c^2, P and Q by Horner's scheme (the stream is bound by the FP ports, not the chain: fewest
+// operations), and 1/Q as vrcp14ps (rel. error < 2^-14) refined by one Newton step, r = r0 + r0 (1 - Q r0)
+// (positive, so tanh = (c P) r keeps the sign of -0). vdivps zmm (~10 cycles per vector on the one divider,
+// 3 uops) would take the ports' time of the ~20 other operations per block. In three stages for the kernel's
+// software pipeline: tanh16_start (c, y), tanh16_ratio (c P, Q), tanh16_finish.
+struct Tanh16Clamped {
+  __m512 c, y;
+};
+struct Tanh16Ratio {
+  __m512 cp, q;
+};
+FS_AVX512 inline Tanh16Clamped tanh16_start(__m512 x, const Tanh16& k) {
+  const __m512 c = _mm512_range_ps(x, k.hi, 0x02);  // imm 0b0010: min |.|, sign of the first operand
+  return {c, _mm512_mul_ps(c, c)};
+}
+FS_AVX512 inline Tanh16Ratio tanh16_ratio(Tanh16Clamped s, const Tanh16& k) {
+  const __m512 y = s.y;
+  __m512 p = _mm512_fmadd_ps(y, k.a[0], k.a[1]);
+  for (int i = 2; i < 7; ++i) p = _mm512_fmadd_ps(p, y, k.a[i]);
+  __m512 q = _mm512_fmadd_ps(y, k.b[0], k.b[1]);
+  q = _mm512_fmadd_ps(q, y, k.b[2]);
+  q = _mm512_fmadd_ps(q, y, k.b[3]);
+  return {_mm512_mul_ps(s.c, p), q};
+}
+FS_AVX512 inline __m512 tanh16_finish(Tanh16Ratio s, const Tanh16& k) {
+  const __m512 r0 = _mm512_rcp14_ps(s.q);
+  const __m512 r = _mm512_fmadd_ps(r0, _mm512_fnmadd_ps(s.q, r0, k.one), r0);
+  return _mm512_mul_ps(s.cp, r);
+}
+FS_AVX512 inline __m512 tanh16(__m512 x, const Tanh16& k) { return tanh16_finish(tanh16_ratio(tanh16_start(x, k), k), k); }
+
+// Stage 1 of a block: pre-activation, clamped x and y.
+template <int NI>
+FS_AVX512 inline Tanh16Clamped block16_start(const float* w, int ni, const __m512* xb, const float* x,
+                                             const Tanh16& k) {
+  __m512 z = _mm512_loadu_ps(w + ni * kW);
+  for (int i = 0; i < ni; ++i)
+    z = _mm512_fmadd_ps(_mm512_loadu_ps(w + i * kW), NI > 0 ? xb[i] : _mm512_set1_ps(x[i]), z);
+  return tanh16_start(z, k);
+}
+
+// v rotated down by D lanes: lane l = v[(l + D) % 16].
+template <int D>
+FS_AVX512 inline __m512 rotate_lanes(__m512 v) {
+  const __m512i i = _mm512_castps_si512(v);
+  return _mm512_castsi512_ps(_mm512_alignr_epi32(i, i, D));
+}
+
+// One group of a 16-lane plan (NI > 0: that many inputs, broadcast once; NI == 0: n_in inputs broadcast from
+// x per block): the group's nets side by side across the lanes, so the block stream has no net ends, masks or
+// branches; two blocks per step with their stages interleaved (two independent chains in program order, two
+// pairs of sums). Each net's lanes are added at the end by log2(S) rotations.
+template <int NI>
+FS_AVX512 inline void group_avx512(const InferGroup& g, const InferNet* nets, const float* weights,
+                                   const int* in_slots, const Tanh16& k, float* slots) {
+  const int ni = NI > 0 ? NI : g.n_in;
+  const int* in = in_slots + g.in_off;
+  __m512 xb[NI > 0 ? NI : 1];
+  float x[NI > 0 ? 1 : kMaxInferInputs];
+  if constexpr (NI > 0) {
+    for (int i = 0; i < NI; ++i) xb[i] = _mm512_set1_ps(slots[in[i]]);
+  } else {
+    for (int i = 0; i < ni; ++i) x[i] = slots[in[i]];
+  }
+  const int stride = (ni + 3) * kW, w2_row = (ni + 1) * kW, n = g.n_blocks;
+  const float* w = weights + g.w_off;
+  __m512 o0a = _mm512_setzero_ps(), o1a = o0a, o0b = o0a, o1b = o0a;
+  int j = 0;
+  for (; j + 1 < n; j += 2, w += 2 * stride) {
+    const float* wb = w + stride;
+    const Tanh16Clamped ca = block16_start<NI>(w, ni, xb, x, k), cb = block16_start<NI>(wb, ni, xb, x, k);
+    const Tanh16Ratio ra = tanh16_ratio(ca, k), rb = tanh16_ratio(cb, k);
+    const __m512 ta = tanh16_finish(ra, k), tb = tanh16_finish(rb, k);
+    o0a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row), ta, o0a);
+    o1a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row + kW), ta, o1a);
+    o0b = _mm512_fmadd_ps(_mm512_loadu_ps(wb + w2_row), tb, o0b);
+    o1b = _mm512_fmadd_ps(_mm512_loadu_ps(wb + w2_row + kW), tb, o1b);
+  }
+  if (j < n) {
+    const Tanh16Clamped ca = block16_start<NI>(w, ni, xb, x, k);
+    const __m512 ta = tanh16_finish(tanh16_ratio(ca, k), k);
+    o0a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row), ta, o0a);
+    o1a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row + kW), ta, o1a);
+  }
+  __m512 o0 = _mm512_add_ps(o0a, o0b), o1 = _mm512_add_ps(o1a, o1b);
+  const int S = wide_slices(g.n_nets);
+  if (S >= 2) o0 = _mm512_add_ps(o0, rotate_lanes<1>(o0)), o1 = _mm512_add_ps(o1, rotate_lanes<1>(o1));
+  if (S >= 4) o0 = _mm512_add_ps(o0, rotate_lanes<2>(o0)), o1 = _mm512_add_ps(o1, rotate_lanes<2>(o1));
+  if (S >= 8) o0 = _mm512_add_ps(o0, rotate_lanes<4>(o0)), o1 = _mm512_add_ps(o1, rotate_lanes<4>(o1));
+  if (S >= 16) o0 = _mm512_add_ps(o0, rotate_lanes<8>(o0)), o1 = _mm512_add_ps(o1, rotate_lanes<8>(o1));
+  alignas(64) float s0[kW], s1[kW];
+  _mm512_store_ps(s0, o0);
+  _mm512_store_ps(s1, o1);
+  for (int i = 0; i < g.n_nets; ++i) {
+    const InferNet& net = nets[g.net0 + i];
+    slots[net.out_slot] = s0[i * S] + net.b2[0];
+    slots[net.out_slot + 1] = s1[i * S] + net.b2[1];
+  }
+}
+
+FS_AVX512 void run_plan_avx512(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets,
+                               const float* weights, const int* in_slots, float* slots) {
+  const Tanh16 k = tanh16_consts();
+  for (int j = 0; j < n_groups && groups[j].net0 < n_nets; ++j) {
+    switch (groups[j].n_in) {
+      case 2: group_avx512<2>(groups[j], nets, weights, in_slots, k, slots); break;
+      case 4: group_avx512<4>(groups[j], nets, weights, in_slots, k, slots); break;
+      default: group_avx512<0>(groups[j], nets, weights, in_slots, k, slots); break;
+    }
+  }
+}
+
+FS_AVX512 void tanh_avx512_impl(const float* in, float* out, int n) {
+  const Tanh16 k = tanh16_consts();
+  for (int i = 0; i < n; i += kW) _mm512_storeu_ps(out + i, tanh16(_mm512_loadu_ps(in + i), k));
+}
+
+bool cpu_avx512_infer() {
+  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                          __builtin_cpu_supports("avx512vl");
+  return has;
+}
+
 FS_AVX2 void tanh_avx2_impl(const float* in, float* out, int n) {
   for (int i = 0; i < n; i += 8) {
     const TanhParts t = tanh_parts(_mm256_loadu_ps(in + i), kTanh);
@@ -232,9 +380,10 @@ FS_AVX2 void tanh_avx2_impl(const float* in, float* out, int n) {
 }
 #endif
 
+template <int L>
 void run_plan_portable(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets,
                        const float* weights, const int* in_slots, float* slots) {
-  using Block = Eigen::Array<float, kInferLanes, 1>;
+  using Block = Eigen::Array<float, L, 1>;
   for (int k = 0; k < n_groups && groups[k].net0 < n_nets; ++k) {
     const InferGroup& g = groups[k];
     float x[kMaxInferInputs];
@@ -242,12 +391,12 @@ void run_plan_portable(const InferGroup* groups, int n_groups, const InferNet* n
     Block o0 = Block::Zero(), o1 = Block::Zero();
     const float* w = weights + g.w_off;
     int net = g.net0;
-    for (int j = 0; j < g.n_blocks; ++j, w += (g.n_in + 3) * kInferLanes) {
-      Block z = Eigen::Map<const Block>(w + g.n_in * kInferLanes);
-      for (int i = 0; i < g.n_in; ++i) z += Eigen::Map<const Block>(w + i * kInferLanes) * x[i];
+    for (int j = 0; j < g.n_blocks; ++j, w += (g.n_in + 3) * L) {
+      Block z = Eigen::Map<const Block>(w + g.n_in * L);
+      for (int i = 0; i < g.n_in; ++i) z += Eigen::Map<const Block>(w + i * L) * x[i];
       z = z.tanh();
-      const Block v0 = Eigen::Map<const Block>(w + (g.n_in + 1) * kInferLanes) * z;
-      const Block v1 = Eigen::Map<const Block>(w + (g.n_in + 2) * kInferLanes) * z;
+      const Block v0 = Eigen::Map<const Block>(w + (g.n_in + 1) * L) * z;
+      const Block v1 = Eigen::Map<const Block>(w + (g.n_in + 2) * L) * z;
       if (j != nets[net].end_block) {
         o0 += v0;
         o1 += v1;
@@ -261,26 +410,89 @@ void run_plan_portable(const InferGroup* groups, int n_groups, const InferNet* n
       if (++net == n_nets) return;
       o0 = Block::Zero();
       o1 = Block::Zero();
-      o0.tail(kInferLanes - split) = v0.tail(kInferLanes - split);
-      o1.tail(kInferLanes - split) = v1.tail(kInferLanes - split);
+      o0.tail(L - split) = v0.tail(L - split);
+      o1.tail(L - split) = v1.tail(L - split);
     }
   }
 }
 
+// The portable form of 16-lane plans (nets across the lanes, see InferGroup).
+void run_plan_portable_wide(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets,
+                            const float* weights, const int* in_slots, float* slots) {
+  constexpr int L = kInferLanesWide;
+  using Block = Eigen::Array<float, L, 1>;
+  for (int k = 0; k < n_groups && groups[k].net0 < n_nets; ++k) {
+    const InferGroup& g = groups[k];
+    float x[kMaxInferInputs];
+    for (int i = 0; i < g.n_in; ++i) x[i] = slots[in_slots[g.in_off + i]];
+    Block o0 = Block::Zero(), o1 = Block::Zero();
+    const float* w = weights + g.w_off;
+    for (int j = 0; j < g.n_blocks; ++j, w += (g.n_in + 3) * L) {
+      Block z = Eigen::Map<const Block>(w + g.n_in * L);
+      for (int i = 0; i < g.n_in; ++i) z += Eigen::Map<const Block>(w + i * L) * x[i];
+      z = z.tanh();
+      o0 += Eigen::Map<const Block>(w + (g.n_in + 1) * L) * z;
+      o1 += Eigen::Map<const Block>(w + (g.n_in + 2) * L) * z;
+    }
+    const int S = wide_slices(g.n_nets);
+    for (int i = 0; i < g.n_nets; ++i) {
+      const InferNet& net = nets[g.net0 + i];
+      slots[net.out_slot] = o0.segment(i * S, S).sum() + net.b2[0];
+      slots[net.out_slot + 1] = o1.segment(i * S, S).sum() + net.b2[1];
+    }
+  }
+}
+
+std::atomic<bool> g_force_wide{false};
+
+bool avx512_kernel() {
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+  return use_avx512() && cpu_avx512_infer();
+#else
+  return false;
+#endif
+}
+
 }  // namespace
 
-void run_plan(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets, const float* weights,
-              const int* in_slots, float* slots) {
+void force_wide_plans(bool on) { g_force_wide.store(on, std::memory_order_relaxed); }
+
+int infer_lanes() {
+  return avx512_kernel() || g_force_wide.load(std::memory_order_relaxed) ? kInferLanesWide : kInferLanes;
+}
+
+void run_plan(const InferPlan& plan, int n_nets, float* slots) {
+  const InferGroup* groups = plan.groups.data();
+  const int n_groups = static_cast<int>(plan.groups.size());
+  const InferNet* nets = plan.nets.data();
+  const float* weights = plan.weights.data();
+  const int* in_slots = plan.inputs.data();
+  if (plan.lanes == kInferLanesWide) {
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+    if (avx512_kernel()) return run_plan_avx512(groups, n_groups, nets, n_nets, weights, in_slots, slots);
+#endif
+    return run_plan_portable_wide(groups, n_groups, nets, n_nets, weights, in_slots, slots);
+  }
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS
   if (use_avx2()) return run_plan_avx2(groups, n_groups, nets, n_nets, weights, in_slots, slots);
 #endif
-  run_plan_portable(groups, n_groups, nets, n_nets, weights, in_slots, slots);
+  run_plan_portable<kInferLanes>(groups, n_groups, nets, n_nets, weights, in_slots, slots);
 }
 
 bool tanh_avx2(const float* in, float* out, int n) {
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS
   if (use_avx2()) {
     tanh_avx2_impl(in, out, n);
+    return true;
+  }
+#endif
+  return false;
+}
+
+bool tanh_avx512(const float* in, float* out, int n) {
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+  if (avx512_kernel()) {
+    tanh_avx512_impl(in, out, n);
     return true;
   }
 #endif

@@ -12,6 +12,7 @@
 
 #include "fs/learn/formation_model.h"
 #include "fs/learn/simd_infer.h"
+#include "fs/learn/simd_train_kernels.h"
 #include "test_util.h"
 
 namespace fs::learn {
@@ -192,13 +193,46 @@ FormationWeights random_weights(const Scheme& scheme, std::vector<int> hidden, A
   return w;
 }
 
-// The float inference on both paths (AVX2 rational tanh, portable Eigen tanh) against the double-precision
-// nets, over the pitch: the 11 targets within 1e-4 m. The benchmark's 2-36-2 ball nets and 2-/4-36-2 modular
-// nets, and ensembles of 2 members of different sizes (36 + 7 units: blocks shared across members) with
-// logistic units; small ball nets whose units share blocks across agents in every way the packing allows
-// (3 units: a net that would begin and end inside one block moves to the next; 5 + 6: nets ending at
-// varying lanes).
-TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnBothPaths) {
+// The inference kernels of the dispatch (simd_infer.h) as a test switches them: AVX-512 (16-lane plan; where
+// the CPU has it), AVX2 (8-lane plan, AVX-512 off; where the CPU has it), portable on the 8-lane plan and on
+// the 16-lane plan.
+enum class InferPath { kAvx512, kAvx2, kPortable, kPortableWide };
+constexpr InferPath kInferPaths[] = {InferPath::kAvx512, InferPath::kAvx2, InferPath::kPortable,
+                                     InferPath::kPortableWide};
+const char* name(InferPath p) {
+  switch (p) {
+    case InferPath::kAvx512: return "AVX-512";
+    case InferPath::kAvx2: return "AVX2";
+    case InferPath::kPortable: return "portable";
+    case InferPath::kPortableWide: return "portable 16-lane";
+  }
+  return "?";
+}
+void restore_paths() {
+  simd::force_portable(false);
+  simd::force_wide_plans(false);
+  simd::set_avx512(simd::Avx512::kDefault);
+}
+// Switches to path p; false (and the default paths restored) where the CPU lacks it.
+bool use_path(InferPath p) {
+  const bool portable = p == InferPath::kPortable || p == InferPath::kPortableWide;
+  const bool wide = p == InferPath::kAvx512 || p == InferPath::kPortableWide;
+  simd::force_portable(portable);
+  simd::force_wide_plans(p == InferPath::kPortableWide);
+  simd::set_avx512(p == InferPath::kAvx512 ? simd::Avx512::kOn : simd::Avx512::kOff);
+  const bool ok = simd::infer_lanes() == (wide ? simd::kInferLanesWide : simd::kInferLanes) &&
+                  portable != simd::use_avx2() && (p == InferPath::kAvx512) == simd::use_avx512();
+  if (!ok) restore_paths();
+  return ok;
+}
+
+// The float inference on every path against the double-precision nets, over the pitch: the 11 targets within
+// 1e-4 m. The benchmark's 2-36-2 ball nets and 2-/4-36-2
+// modular nets, and ensembles of 2 members of different sizes (36 + 7 units: blocks shared across members) with
+// logistic units; small ball nets whose units share blocks across agents in every way the packing allows, at
+// both block widths (3 units: a net that would begin and end inside one block moves to the next; 5 + 6: nets
+// ending at varying lanes; 20: in 16-lane blocks, nets ending at lanes 4, 8, 12, 16 and spanning 2-3 blocks).
+TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnEveryPath) {
   struct Case {
     const char* scheme;
     std::vector<int> hidden;
@@ -206,28 +240,36 @@ TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnBothPaths) {
   };
   for (const Case& c : {Case{"ball", {36}, Activation::kTanh}, Case{"modular", {36}, Activation::kTanh},
                         Case{"modular", {36, 7}, Activation::kLogistic}, Case{"ball", {3}, Activation::kTanh},
-                        Case{"ball", {5, 6}, Activation::kLogistic}}) {
+                        Case{"ball", {5, 6}, Activation::kLogistic}, Case{"ball", {20}, Activation::kTanh},
+                        Case{"modular", {13}, Activation::kTanh}}) {
     const FormationWeights w = random_weights(*Scheme::builtin(c.scheme), c.hidden, c.act);
     const auto m = FormationModel::create(w);
     ASSERT_TRUE(m.ok()) << m.error().message;
-    double worst[2] = {0.0, 0.0};
+    double worst[4] = {0.0, 0.0, 0.0, 0.0};
+    bool ran[4] = {false, false, false, false};
     for (double bx = -52; bx <= 52; bx += 2.6)
       for (double by = -34; by <= 34; by += 1.7) {
         const Targets want = test::reference_targets(w, {bx, by});
-        for (const bool portable : {false, true}) {
-          simd::force_portable(portable);
+        for (int k = 0; k < 4; ++k) {
+          if (!use_path(kInferPaths[k])) continue;
+          ran[k] = true;
           const Targets got = m->targets({Vector2D{bx, by}});
           for (int i = 0; i < kNumAgents; ++i) {
-            worst[portable] = std::max(worst[portable], (got[i] - want[i]).length());
-            ASSERT_EQ(m->target(i + 1, {Vector2D{bx, by}}), got[i]) << "agent " << i + 1;
+            worst[k] = std::max(worst[k], (got[i] - want[i]).length());
+            ASSERT_EQ(m->target(i + 1, {Vector2D{bx, by}}), got[i]) << name(kInferPaths[k]) << ", agent " << i + 1;
           }
         }
-        simd::force_portable(false);
+        restore_paths();
       }
-    EXPECT_LT(worst[0], 1e-4) << c.scheme;
-    EXPECT_LT(worst[1], 1e-4) << c.scheme;
-    std::printf("%s %zu member(s): max target error vs double %.3g m (dispatched, AVX2 %s), %.3g m (portable)\n",
-                c.scheme, c.hidden.size(), worst[0], simd::use_avx2() ? "on" : "off", worst[1]);
+    for (int k = 0; k < 4; ++k) {
+      if (!ran[k]) {
+        std::printf("%s %zu member(s): %s not run (CPU without it)\n", c.scheme, c.hidden.size(), name(kInferPaths[k]));
+        continue;
+      }
+      EXPECT_LT(worst[k], 1e-4) << c.scheme << " " << name(kInferPaths[k]);
+      std::printf("%s %zu member(s), %s: max target error vs double %.3g m\n", c.scheme, c.hidden.size(),
+                  name(kInferPaths[k]), worst[k]);
+    }
   }
 }
 
@@ -243,19 +285,24 @@ TEST(SimdKernels, InferenceSameShapeChainsReadTheLeadersEstimates) {
   const FormationWeights w = random_weights(*scheme, {36}, Activation::kTanh);
   const auto m = FormationModel::create(w);
   ASSERT_TRUE(m.ok()) << m.error().message;
-  for (const Vector2D ball : {Vector2D{0, 0}, Vector2D{-40, 20}, Vector2D{51, -33}}) {
-    const Targets want = test::reference_targets(w, ball), got = m->targets({ball});
-    for (int u = 1; u <= kNumAgents; ++u) {
-      EXPECT_LT((got[u - 1] - want[u - 1]).length(), 1e-4) << "agent " << u;
-      EXPECT_EQ(m->target(u, {ball}), got[u - 1]) << "agent " << u;
+  for (const InferPath path : kInferPaths) {
+    if (!use_path(path)) continue;
+    for (const Vector2D ball : {Vector2D{0, 0}, Vector2D{-40, 20}, Vector2D{51, -33}}) {
+      const Targets want = test::reference_targets(w, ball), got = m->targets({ball});
+      for (int u = 1; u <= kNumAgents; ++u) {
+        EXPECT_LT((got[u - 1] - want[u - 1]).length(), 1e-4) << name(path) << ", agent " << u;
+        EXPECT_EQ(m->target(u, {ball}), got[u - 1]) << name(path) << ", agent " << u;
+      }
     }
   }
+  restore_paths();
 }
 
-// The AVX2 (rational) tanh against libm's double tanh on a dense grid: absolute error <= 3e-7 (~4 ulp of 1; the
-// exp-based form before was 9e-8, the targets' error is dominated by the float pre-activations either way),
-// relative <= 4e-7; odd (the sign of -0 and of tiny values kept).
-TEST(SimdKernels, Avx2TanhErrorBound) {
+// The SIMD (rational) tanh of a path against libm's double tanh on a dense grid: absolute error <= 3e-7 (~4 ulp
+// of 1; the exp-based form before was 9e-8, the targets' error is dominated by the float pre-activations either
+// way), relative <= 4e-7; odd (the sign of -0 and of tiny values kept). AVX-512: vrcp14ps and a Newton step for
+// the division.
+void expect_tanh_bound(bool (*tanh_simd)(const float*, float*, int), const char* path) {
   std::vector<float> x;
   for (double v = -12.0; v <= 12.0; v += 1.0 / 4096) x.push_back(static_cast<float>(v));
   for (float v = 1e-30f; v < 1e-2f; v *= 1.5f) {
@@ -263,9 +310,11 @@ TEST(SimdKernels, Avx2TanhErrorBound) {
     x.push_back(-v);
   }
   x.push_back(-0.0f);
-  while (x.size() % 8) x.push_back(0.0f);
+  x.push_back(1e30f);
+  x.push_back(-1e30f);
+  while (x.size() % 16) x.push_back(0.0f);
   std::vector<float> y(x.size());
-  if (!simd::tanh_avx2(x.data(), y.data(), static_cast<int>(x.size()))) GTEST_SKIP() << "CPU without AVX2+FMA";
+  if (!tanh_simd(x.data(), y.data(), static_cast<int>(x.size()))) GTEST_SKIP() << "CPU without " << path;
   double abs_err = 0, rel_err = 0;
   for (size_t i = 0; i < x.size(); ++i) {
     const double ref = std::tanh(static_cast<double>(x[i]));
@@ -274,9 +323,17 @@ TEST(SimdKernels, Avx2TanhErrorBound) {
     if (ref != 0) rel_err = std::max(rel_err, e / std::abs(ref));
     EXPECT_EQ(std::signbit(y[i]), std::signbit(x[i])) << x[i];
   }
-  std::printf("AVX2 tanh: max abs error %.3g, max rel error %.3g\n", abs_err, rel_err);
+  std::printf("%s tanh: max abs error %.3g, max rel error %.3g\n", path, abs_err, rel_err);
   EXPECT_LT(abs_err, 3e-7);
   EXPECT_LT(rel_err, 4e-7);
+}
+
+TEST(SimdKernels, Avx2TanhErrorBound) { expect_tanh_bound(simd::tanh_avx2, "AVX2"); }
+
+TEST(SimdKernels, Avx512TanhErrorBound) {
+  simd::set_avx512(simd::Avx512::kOn);
+  expect_tanh_bound(simd::tanh_avx512, "AVX-512");
+  simd::set_avx512(simd::Avx512::kDefault);
 }
 
 INSTANTIATE_TEST_SUITE_P(SimdKernels, BothPaths, ::testing::Values(false, true),

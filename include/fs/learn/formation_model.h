@@ -53,11 +53,10 @@ class FormationModel final : public FormationFunction {
   std::vector<int> order_;
   std::vector<std::string> extra_;
   // The compiled plan: one net per agent (its ensemble's units back to back) in learning order, leaders
-  // first, in groups of consecutive nets with the same inputs; weights back to back.
-  std::vector<float> plan_weights_;
-  std::vector<int> plan_inputs_;
-  std::vector<simd::InferGroup> plan_groups_;
-  std::vector<simd::InferNet> plan_;
+  // first, in groups of consecutive nets with the same inputs; weights back to back. Built for both block
+  // widths (8 lanes: AVX2 and portable kernels; 16: AVX-512), run() takes the one simd::infer_lanes() names.
+  simd::InferPlan plan_;
+  simd::InferPlan plan_wide_;
   std::array<int, kNumAgents> steps_through_{};  // plan nets up to and including agent u's
 };
 

@@ -2,31 +2,40 @@
 /// @file
 /// The inference kernel of FormationModel: a compiled plan of fused affine-tanh-affine float nets with 2
 /// outputs, run in order on a flat float slot array, with the same runtime choice of instruction set as
-/// simd_kernels.h (AVX2+FMA when the CPU has it and FS_LEARN_NO_AVX2 is unset, else portable). Internal to
-/// fs_learn (public only for its tests).
+/// simd_kernels.h / simd_train_kernels.h: AVX-512 (16-lane blocks) where use_avx512() and the CPU has
+/// AVX-512DQ/VL, else AVX2+FMA (8-lane blocks) where use_avx2(), else portable. Internal to fs_learn (public
+/// only for its tests).
+
+#include <vector>
 
 namespace fs::learn::simd {
 
-/// Hidden units per block: one AVX2 vector of floats.
+/// Hidden units per block of the AVX2 and portable kernels: one AVX2 vector of floats.
 inline constexpr int kInferLanes = 8;
+/// Hidden units per block of the AVX-512 kernel: one zmm vector.
+inline constexpr int kInferLanesWide = 16;
 /// Most inputs of one net.
 inline constexpr int kMaxInferInputs = 64;
 
 /// One agent of the plan: it writes (=, not +=)
 ///   slots[out_slot + o] = b2[o] + sum_h w2_o[h] tanh(b1[h] + sum_i w1_i[h] x_i)   (o = 0, 1)
 /// over its hidden units (its ensemble's units back to back), consecutive units of its group (InferGroup).
-/// Its last unit is in the group's block `end_block`, in lanes [0, split) of it (1 <= split <= kInferLanes); a
-/// block holds the end of at most one net.
+/// 8-lane plans: its last unit is in the group's block `end_block`, in lanes [0, split) of it
+/// (1 <= split <= kInferLanes); a block holds the end of at most one net. 16-lane plans: end_block is the
+/// group's last block, split = 16 (every net of a group runs through all its blocks).
 struct InferNet {
   int out_slot, end_block, split;
   float b2[2];
 };
 
 /// Consecutive nets of the plan that read the same inputs x_i = slots[in_slots[in_off + i]] (i < n_in),
-/// nets[net0 .. net0 + n_nets), with their hidden units packed without padding between nets in `n_blocks`
-/// blocks of kInferLanes (the ball scheme's 11 nets of 36 units: 50 blocks, not 11 x 5). Block j's weights are
-/// (n_in + 3) * kInferLanes floats at weights + w_off + j * (n_in + 3) * kInferLanes: w1_0 .. w1_{n_in-1}, b1,
-/// w2_0, w2_1 (kInferLanes each; zeros in padding units), each lane those of the net its unit belongs to.
+/// nets[net0 .. net0 + n_nets), their hidden units in `n_blocks` blocks of L lanes. Block j's weights are
+/// (n_in + 3) * L floats at weights + w_off + j * (n_in + 3) * L: w1_0 .. w1_{n_in-1}, b1, w2_0, w2_1 (L each;
+/// zeros in padding units), each lane those of the net its unit belongs to. 8-lane plans: the units packed
+/// without padding between nets (the ball scheme's 11 nets of 36 units: 50 blocks, not 11 x 5). 16-lane plans:
+/// the nets side by side across the lanes, S = wide_slices(n_nets) lanes each (net n: lanes [n S, n S + S)),
+/// its unit h in block h / S, lane n S + h % S (ball scheme: 11 nets x 1 lane, 36 blocks; modular: 4 x 4 lanes,
+/// 9 blocks, ...): a block's lanes are summed per net only once, after the group's last block.
 /// Input/output scaling, logistic units and the 1/k ensemble mean are folded into these weights when the
 /// plan is built. Grouping only consecutive nets keeps the plan order (leaders before followers): a net never
 /// reads its own output, so nets with the same inputs never read each other.
@@ -34,15 +43,45 @@ struct InferGroup {
   int n_in, in_off, w_off, n_blocks, net0, n_nets;
 };
 
-/// Runs nets[0..n_nets) (in plan order; a group may read slots written by an earlier group) and stops after
-/// net n_nets - 1: groups[0..n_groups) must hold them in order. AVX2: one software-pipelined stream of blocks
-/// per group with all values in registers (pre-activation, tanh, output accumulation); where a net ends, its
-/// two accumulators are split at its lane with a mask and set aside, and the group's nets' sums are reduced
-/// together when the group ends. Portable: the same arithmetic with Eigen's tanh.
-void run_plan(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets, const float* weights,
-              const int* in_slots, float* slots);
+/// Lanes per net in a group of n nets of a 16-lane plan: the largest power of two <= kInferLanesWide / n.
+inline constexpr int wide_slices(int n_nets) {
+  int s = kInferLanesWide;
+  while (s > 1 && s * n_nets > kInferLanesWide) s /= 2;
+  return s;
+}
+
+/// A compiled plan: its nets in groups, the groups' weights back to back, their input slots (in_slots).
+struct InferPlan {
+  int lanes = kInferLanes;  // L: kInferLanes or kInferLanesWide
+  std::vector<float> weights;
+  std::vector<int> inputs;
+  std::vector<InferGroup> groups;
+  std::vector<InferNet> nets;
+};
+
+/// The block width of the kernel run_plan would pick now: kInferLanesWide when the AVX-512 kernel runs
+/// (use_avx512() and the CPU has AVX-512DQ and VL), else kInferLanes.
+int infer_lanes();
+
+/// Runs plan.nets[0..n_nets) (in plan order; a group may read slots written by an earlier group) and stops
+/// after net n_nets - 1. AVX2 (8-lane plans): one software-pipelined stream of blocks per group with all values
+/// in registers (pre-activation, tanh, output accumulation); where a net ends, its two accumulators are split at
+/// its lane with a mask and set aside, and the group's nets' sums are reduced together when the group ends.
+/// AVX-512 (16-lane plans, where infer_lanes() == 16): per group one branch-free stream of blocks in zmm
+/// registers (two blocks at a time), tanh with a reciprocal estimate and one Newton step instead of the
+/// division, the output sums per lane, and at the end each net's lanes added by rotations; it runs whole
+/// groups (writes the outputs of the group's nets after n_nets - 1 too). Portable (either width, when its
+/// kernel does not run): the same arithmetic with Eigen's tanh.
+void run_plan(const InferPlan& plan, int n_nets, float* slots);
+
+/// Tests: infer_lanes() returns kInferLanesWide even where the AVX-512 kernel does not run (then the portable
+/// kernel runs FormationModel's 16-lane plans); false restores the detection.
+void force_wide_plans(bool on);
 
 /// The AVX2 path's tanh on n floats (n % 8 == 0), for its accuracy test; false (nothing written) without AVX2.
 bool tanh_avx2(const float* in, float* out, int n);
+/// The AVX-512 path's tanh on n floats (n % 16 == 0), for its accuracy test; false (nothing written) where the
+/// AVX-512 kernel does not run.
+bool tanh_avx512(const float* in, float* out, int n);
 
 }  // namespace fs::learn::simd
