@@ -51,7 +51,7 @@ int units_of(const AgentWeights& aw) {
 // The plan of `weights`: agents in plan_order, agent u reading agent_ins[u - 1] and writing out_slot[u - 1]
 // (shapes checked by the caller); consecutive agents with the same inputs share a group. L = kInferLanes: each
 // group's units packed without padding between nets; L = kInferLanesWide: the group's nets side by side across
-// the lanes, wide_slices(n) lanes each (simd_infer.h).
+// the lanes, wide_slices(n) lanes each (simd_infer.h), in groups of a power of two nets.
 simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<int>& plan_order,
                              const std::array<std::vector<int>, kNumAgents>& agent_ins,
                              const std::array<int, kNumAgents>& out_slot, int L) {
@@ -61,6 +61,8 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
     const std::vector<int>& ins = agent_ins[plan_order[first] - 1];
     size_t last = first + 1;
     while (last < plan_order.size() && agent_ins[plan_order[last] - 1] == ins) ++last;
+    if (L == simd::kInferLanesWide && last - first > simd::kInferLanesWide / 2)
+      last = first + simd::kInferLanesWide / 2;  // 2 lanes each for 8 nets, not 1 for 11 (WIDE_SPLIT)
     const int n_in = static_cast<int>(ins.size()), stride = (n_in + 3) * L;
     simd::InferGroup g{};
     g.n_in = n_in;

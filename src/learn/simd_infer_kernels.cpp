@@ -235,7 +235,7 @@ FS_AVX2 void run_plan_avx2(const InferGroup* groups, int n_groups, const InferNe
 #define FS_AVX512 __attribute__((target("avx2,fma,avx512f,avx512dq,avx512vl")))
 constexpr int kW = kInferLanesWide;
 
-// The tanh constants in registers (32 zmm registers hold them and the pipeline's values without spilling).
+// The tanh constants in registers (32 zmm registers hold them and two blocks' values without spilling).
 struct Tanh16 {
   __m512 hi, one, a[7], b[4];
 };
@@ -251,9 +251,9 @@ FS_AVX512 inline Tanh16 tanh16_consts() {
 // tanh(x) = c P(y) / Q(y), c = x clamped to +-kClamp by one vrangeps (the operand of smaller magnitude, with
 // x's sign), y = c^2, P and Q by Horner's scheme (the stream is bound by the FP ports, not the chain: fewest
 // operations), and 1/Q as vrcp14ps (rel. error < 2^-14) refined by one Newton step, r = r0 + r0 (1 - Q r0)
-// (positive, so tanh = (c P) r keeps the sign of -0). vdivps zmm (~10 cycles per vector on the one divider,
-// 3 uops) would take the ports' time of the ~20 other operations per block. In three stages for the kernel's
-// software pipeline: tanh16_start (c, y), tanh16_ratio (c P, Q), tanh16_finish.
+// (positive, so tanh = (c P) r keeps the sign of -0). vdivps zmm is 3 uops and ~10 cycles per vector on the one
+// divider (llvm-mca, skylake-avx512), about a whole block's port time. In three stages, so that the kernel can
+// interleave two blocks stage by stage: tanh16_start (c, y), tanh16_ratio (c P, Q), tanh16_finish.
 struct Tanh16Clamped {
   __m512 c, y;
 };
@@ -380,10 +380,9 @@ FS_AVX2 void tanh_avx2_impl(const float* in, float* out, int n) {
 }
 #endif
 
-template <int L>
 void run_plan_portable(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets,
                        const float* weights, const int* in_slots, float* slots) {
-  using Block = Eigen::Array<float, L, 1>;
+  using Block = Eigen::Array<float, kInferLanes, 1>;
   for (int k = 0; k < n_groups && groups[k].net0 < n_nets; ++k) {
     const InferGroup& g = groups[k];
     float x[kMaxInferInputs];
@@ -391,12 +390,12 @@ void run_plan_portable(const InferGroup* groups, int n_groups, const InferNet* n
     Block o0 = Block::Zero(), o1 = Block::Zero();
     const float* w = weights + g.w_off;
     int net = g.net0;
-    for (int j = 0; j < g.n_blocks; ++j, w += (g.n_in + 3) * L) {
-      Block z = Eigen::Map<const Block>(w + g.n_in * L);
-      for (int i = 0; i < g.n_in; ++i) z += Eigen::Map<const Block>(w + i * L) * x[i];
+    for (int j = 0; j < g.n_blocks; ++j, w += (g.n_in + 3) * kInferLanes) {
+      Block z = Eigen::Map<const Block>(w + g.n_in * kInferLanes);
+      for (int i = 0; i < g.n_in; ++i) z += Eigen::Map<const Block>(w + i * kInferLanes) * x[i];
       z = z.tanh();
-      const Block v0 = Eigen::Map<const Block>(w + (g.n_in + 1) * L) * z;
-      const Block v1 = Eigen::Map<const Block>(w + (g.n_in + 2) * L) * z;
+      const Block v0 = Eigen::Map<const Block>(w + (g.n_in + 1) * kInferLanes) * z;
+      const Block v1 = Eigen::Map<const Block>(w + (g.n_in + 2) * kInferLanes) * z;
       if (j != nets[net].end_block) {
         o0 += v0;
         o1 += v1;
@@ -410,8 +409,8 @@ void run_plan_portable(const InferGroup* groups, int n_groups, const InferNet* n
       if (++net == n_nets) return;
       o0 = Block::Zero();
       o1 = Block::Zero();
-      o0.tail(L - split) = v0.tail(L - split);
-      o1.tail(L - split) = v1.tail(L - split);
+      o0.tail(kInferLanes - split) = v0.tail(kInferLanes - split);
+      o1.tail(kInferLanes - split) = v1.tail(kInferLanes - split);
     }
   }
 }
@@ -476,7 +475,7 @@ void run_plan(const InferPlan& plan, int n_nets, float* slots) {
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS
   if (use_avx2()) return run_plan_avx2(groups, n_groups, nets, n_nets, weights, in_slots, slots);
 #endif
-  run_plan_portable<kInferLanes>(groups, n_groups, nets, n_nets, weights, in_slots, slots);
+  run_plan_portable(groups, n_groups, nets, n_nets, weights, in_slots, slots);
 }
 
 bool tanh_avx2(const float* in, float* out, int n) {
