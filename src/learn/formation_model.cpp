@@ -51,7 +51,7 @@ int units_of(const AgentWeights& aw) {
 // The plan of `weights`: agents in plan_order, agent u reading agent_ins[u - 1] and writing out_slot[u - 1]
 // (shapes checked by the caller); consecutive agents with the same inputs share a group. L = kInferLanes: each
 // group's units packed without padding between nets; L = kInferLanesWide: the group's nets side by side across
-// the lanes, wide_slices(n) lanes each (simd_infer.h), in groups of a power of two nets.
+// the lanes, wide_slices(n) lanes each (simd_infer.h), at most 8 nets per group.
 simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<int>& plan_order,
                              const std::array<std::vector<int>, kNumAgents>& agent_ins,
                              const std::array<int, kNumAgents>& out_slot, int L) {
@@ -61,8 +61,10 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
     const std::vector<int>& ins = agent_ins[plan_order[first] - 1];
     size_t last = first + 1;
     while (last < plan_order.size() && agent_ins[plan_order[last] - 1] == ins) ++last;
+    // Wide: more than 8 nets would get 1 lane each with lanes left idle (the ball scheme's 11 nets: 36 blocks);
+    // 8 nets x 2 lanes and the rest in the next group take 18 + 9 blocks (measured: docs/modules/learn.md).
     if (L == simd::kInferLanesWide && last - first > simd::kInferLanesWide / 2)
-      last = first + simd::kInferLanesWide / 2;  // 2 lanes each for 8 nets, not 1 for 11 (WIDE_SPLIT)
+      last = first + simd::kInferLanesWide / 2;
     const int n_in = static_cast<int>(ins.size()), stride = (n_in + 3) * L;
     simd::InferGroup g{};
     g.n_in = n_in;

@@ -278,7 +278,9 @@ FS_AVX512 inline __m512 tanh16_finish(Tanh16Ratio s, const Tanh16& k) {
   const __m512 r = _mm512_fmadd_ps(r0, _mm512_fnmadd_ps(s.q, r0, k.one), r0);
   return _mm512_mul_ps(s.cp, r);
 }
-FS_AVX512 inline __m512 tanh16(__m512 x, const Tanh16& k) { return tanh16_finish(tanh16_ratio(tanh16_start(x, k), k), k); }
+FS_AVX512 inline __m512 tanh16(__m512 x, const Tanh16& k) {
+  return tanh16_finish(tanh16_ratio(tanh16_start(x, k), k), k);
+}
 
 // Stage 1 of a block: pre-activation, clamped x and y.
 template <int NI>

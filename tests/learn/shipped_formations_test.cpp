@@ -15,6 +15,8 @@
 #include <sstream>
 
 #include "fs/learn/formation_model.h"
+#include "fs/learn/simd_infer.h"
+#include "fs/learn/simd_train_kernels.h"
 #include "test_util.h"
 
 namespace fs::learn {
@@ -76,6 +78,36 @@ TEST(ShippedFormations, EveryContextHasDataWeightsAndReport) {
     // the nets reproduce the expert within a few placement errors
     EXPECT_LT(rep["test"]["mean_error_m"].get<double>(), 2.0);
   }
+}
+
+// Every shipped context's compiled inference on each kernel the CPU has (AVX-512 on 16-lane plans, AVX2, portable)
+// against its double-precision nets over the pitch: the SIMD kernels within 1e-4 m (worst: corner_theirs 8.7e-5
+// m), the portable one (Eigen's tanh) within 1.5e-4 m (corner_ours 1.14e-4 m, as before session 7).
+TEST(ShippedFormations, WeightsGiveTheDoubleNetsTargetsOnEveryKernel) {
+  const auto cj = contexts_json();
+  int checked = 0;
+  for (const auto& c : cj["contexts"]) {
+    auto m = FormationModel::load((source_dir() / "formations" / c["weights"].get<std::string>()).string());
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    if (!m->extra_features().empty()) continue;
+    for (const int path : {0, 1, 2}) {  // AVX-512, AVX2, portable
+      simd::force_portable(path == 2);
+      simd::set_avx512(path == 0 ? simd::Avx512::kOn : simd::Avx512::kOff);
+      if (path == 0 && simd::infer_lanes() != simd::kInferLanesWide) continue;
+      if (path == 1 && !simd::use_avx2()) continue;
+      double worst = 0.0;
+      for (double bx = -52; bx <= 52; bx += 8.0)
+        for (double by = -34; by <= 34; by += 5.0) {
+          const Targets want = test::reference_targets(m->weights(), {bx, by}), got = m->targets({Vector2D{bx, by}});
+          for (int i = 0; i < kNumAgents; ++i) worst = std::max(worst, (got[i] - want[i]).length());
+        }
+      EXPECT_LT(worst, path == 2 ? 1.5e-4 : 1e-4) << m->context() << ", kernel " << path;
+      ++checked;
+    }
+  }
+  simd::force_portable(false);
+  simd::set_avx512(simd::Avx512::kDefault);
+  EXPECT_GE(checked, 14);
 }
 
 TEST(ShippedFormations, DataPipelineReproducesTheCommittedData) {

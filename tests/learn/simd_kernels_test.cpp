@@ -263,7 +263,8 @@ TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnEveryPath) {
       }
     for (int k = 0; k < 4; ++k) {
       if (!ran[k]) {
-        std::printf("%s %zu member(s): %s not run (CPU without it)\n", c.scheme, c.hidden.size(), name(kInferPaths[k]));
+        std::printf("%s %zu member(s): %s not run (CPU without it)\n", c.scheme, c.hidden.size(),
+                    name(kInferPaths[k]));
         continue;
       }
       EXPECT_LT(worst[k], 1e-4) << c.scheme << " " << name(kInferPaths[k]);

@@ -34,9 +34,9 @@ struct InferNet {
 /// zeros in padding units), each lane those of the net its unit belongs to. 8-lane plans: the units packed
 /// without padding between nets (the ball scheme's 11 nets of 36 units: 50 blocks, not 11 x 5). 16-lane plans:
 /// the nets side by side across the lanes, S = wide_slices(n_nets) lanes each (net n: lanes [n S, n S + S)),
-/// its unit h in block h / S, lane n S + h % S, and a power of two nets per group (FormationModel splits runs of
-/// nets with the same inputs: ball scheme 8 + 2 + 1 nets of 36 units in 18 + 5 + 3 blocks; modular 4 | 2 + 1 |
-/// 2 | 2 in 9 | 5 + 3 | 5 | 5): a net's lanes are summed only once, after its group's last block.
+/// its unit h in block h / S, lane n S + h % S; FormationModel splits runs of more than 8 nets with the same
+/// inputs (ball scheme: 8 nets x 2 lanes in 18 blocks + 3 nets x 4 lanes in 9; modular: 9 + 9 + 5 + 5 blocks).
+/// A net's lanes are summed only once, after its group's last block.
 /// Input/output scaling, logistic units and the 1/k ensemble mean are folded into these weights when the
 /// plan is built. Grouping only consecutive nets keeps the plan order (leaders before followers): a net never
 /// reads its own output, so nets with the same inputs never read each other.
