@@ -263,7 +263,7 @@ TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnEveryPath) {
       }
     for (int k = 0; k < 4; ++k) {
       if (!ran[k]) {
-        std::printf("%s %zu member(s): %s not run (CPU without it)\n", c.scheme, c.hidden.size(),
+        std::printf("%s %zu member(s): %s not run (not on this CPU or switched off)\n", c.scheme, c.hidden.size(),
                     name(kInferPaths[k]));
         continue;
       }
