@@ -4,8 +4,9 @@
 /// tools. Agents are evaluated leaders first (by depth in the scheme's DAG), so followers read the leaders'
 /// *estimated* positions (paper §4.2). Weights are compiled at load time into one fused affine-tanh-affine
 /// float net per agent (its ensemble members' hidden units side by side; input/output scaling, logistic units
-/// and the ensemble mean folded into the weights); agents with the same inputs share one packed block stream,
-/// and the whole plan is run by a single kernel call (simd_infer.h); `targets()` uses fixed-size stack
+/// and the ensemble mean folded into the weights); agents with the same inputs share one block stream (8-lane
+/// plan: their units packed; 16-lane plan for the AVX-512 kernel: the nets side by side across the lanes), and
+/// the whole plan is run by a single kernel call (simd_infer.h); `targets()` uses fixed-size stack
 /// buffers: no allocation, thread-safe (bench/learn times it). Features: the ball, plus `extra_features()` in order.
 ///
 /// FormationSet loads one weight file per context and picks the model by context name.
@@ -53,11 +54,10 @@ class FormationModel final : public FormationFunction {
   std::vector<int> order_;
   std::vector<std::string> extra_;
   // The compiled plan: one net per agent (its ensemble's units back to back) in learning order, leaders
-  // first, in groups of consecutive nets with the same inputs; weights back to back.
-  std::vector<float> plan_weights_;
-  std::vector<int> plan_inputs_;
-  std::vector<simd::InferGroup> plan_groups_;
-  std::vector<simd::InferNet> plan_;
+  // first, in groups of consecutive nets with the same inputs; weights back to back. Built for both block
+  // widths (8 lanes: AVX2 and portable kernels; 16: AVX-512), run() takes the one simd::infer_lanes() names.
+  simd::InferPlan plan_;
+  simd::InferPlan plan_wide_;
   std::array<int, kNumAgents> steps_through_{};  // plan nets up to and including agent u's
 };
 
