@@ -3,7 +3,7 @@
 # and then fuzz for SECONDS seconds from a scratch copy of that corpus (the committed corpus is not changed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=${1:-build-fuzz}
+build=${1:-build-asan}
 secs=${2:-20}
 found=0
 for bin in "$build"/bin/fuzz_*; do

@@ -1,24 +1,29 @@
 # libFuzzer targets (FS_BUILD_FUZZ=ON, clang only). tools/fuzz.sh runs every bin/fuzz_NAME over tests/fuzz/NAME/.
+# tools/test.sh builds them in its sanitizer tree (build-asan: Debug, FS_SANITIZE=ON); they also build in a tree of
+# their own (FS_BUILD_TESTS=OFF).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(WARNING "FS_BUILD_FUZZ needs clang (CXX=clang++): fuzz targets skipped")
   return()
 endif()
 
 set(FS_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+# The fuzz-only code is optimised even in a Debug tree: executions per second are what a short fuzz run is worth
+# (at -O0 fuzz_messages ran ~4x fewer inputs in 20 s).
+set(FS_FUZZ_OPT -O1)
 
 # An instrumented copy of the library under test (coverage + sanitizers); fs_rcss itself stays plain so the
-# other programs of the build-fuzz tree still link.
+# other programs of the tree still link.
 get_target_property(fs_rcss_sources fs_rcss SOURCES)
 get_target_property(fs_rcss_dir fs_rcss SOURCE_DIR)
 list(TRANSFORM fs_rcss_sources PREPEND ${fs_rcss_dir}/)
 add_library(fs_rcss_fuzz STATIC ${fs_rcss_sources})
 target_link_libraries(fs_rcss_fuzz PUBLIC fs_common PRIVATE ZLIB::ZLIB)  # as fs_rcss: the .rcg.gz reader
-target_compile_options(fs_rcss_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+target_compile_options(fs_rcss_fuzz PRIVATE ${FS_FUZZ_OPT} -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
 
 function(fs_fuzz name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE fs_rcss_fuzz)
-  target_compile_options(${name} PRIVATE ${FS_FUZZ_FLAGS})
+  target_compile_options(${name} PRIVATE ${FS_FUZZ_OPT} ${FS_FUZZ_FLAGS})
   target_link_options(${name} PRIVATE ${FS_FUZZ_FLAGS})
 endfunction()
 
@@ -36,7 +41,7 @@ if(TARGET fs_server_lib AND TARGET fs_sim)
 endif()
 
 # Libraries instrumented above are also linked into the project's ordinary programs in this tree: give every
-# executable the sanitizer runtimes so they still link (the build-fuzz tree is for fuzzing only).
+# executable the sanitizer runtimes so they still link.
 function(fs_fuzz_link_runtimes dir)
   get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
   foreach(t IN LISTS targets)
@@ -52,7 +57,7 @@ function(fs_fuzz_link_runtimes dir)
 endfunction()
 fs_fuzz_link_runtimes(${PROJECT_SOURCE_DIR})
 
-# `cmake --build build-fuzz --target fuzz_all` builds only what tools/fuzz.sh runs.
+# `cmake --build build-asan --target fuzz_all` builds only what tools/fuzz.sh runs.
 add_custom_target(fuzz_all)
 add_dependencies(fuzz_all fuzz_sexp fuzz_messages)
 if(TARGET fuzz_server)

@@ -247,8 +247,10 @@ TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnEveryPath) {
     ASSERT_TRUE(m.ok()) << m.error().message;
     double worst[4] = {0.0, 0.0, 0.0, 0.0};
     bool ran[4] = {false, false, false, false};
-    for (double bx = -52; bx <= 52; bx += 2.6)
-      for (double by = -34; by <= 34; by += 1.7) {
+    // 21 x 21 ball positions over the field. A 41 x 41 grid took ~45 s under the sanitizers and found worst errors
+    // up to 1.4x larger, all under 6.3e-5 m: far from the limit either way.
+    for (double bx = -52; bx <= 52; bx += 5.2)
+      for (double by = -34; by <= 34; by += 3.4) {
         const Targets want = test::reference_targets(w, {bx, by});
         for (int k = 0; k < 4; ++k) {
           if (!use_path(kInferPaths[k])) continue;
