@@ -14,6 +14,11 @@ function(fs_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE fs_common ${ARG_DEPS} GTest::gtest GTest::gtest_main Threads::Threads)
+  # Test code only drives the libraries (which keep -O3); at -O3 gtest's and rapidcheck's inline code made the
+  # test files ~half of a Release tree's compile time, and -O1 compiles them in ~55-60% of that time.
+  if(CMAKE_BUILD_TYPE MATCHES "Release|RelWithDebInfo")
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
