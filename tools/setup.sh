@@ -10,7 +10,7 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-highgui-dev
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
-  clang libclang-rt-14-dev            # libFuzzer targets
+  clang libclang-rt-14-dev            # the sanitizer tree of tools/test.sh (ASan/UBSan runtimes) and libFuzzer
   zlib1g-dev                          # gzip'd .rcg logs
   python3                             # small test drivers
   time                                # /usr/bin/time: wall and CPU seconds of tools/experiments.sh
