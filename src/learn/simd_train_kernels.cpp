@@ -312,14 +312,20 @@ __attribute__((target("avx512f,fma"))) void hidden_columns_avx512(Eigen::MatrixX
 }
 
 // The AVX-512 form of gram_lower's packed kernel (simd_kernels.cpp): rows in blocks of kGram16Kc, packed into
-// panels of 16 columns (P16[t][k][0..15] = A(k0 + k, 16t..16t+15), 64-byte aligned, zeros beyond A's columns); a
-// 32 x 12 tile of G keeps 24 zmm accumulators (2 vectors along G's rows x 12 columns), per k 2 aligned loads and
-// 12 broadcasts (from 1 or 2 panels) for 24 FMAs. Tiles accumulate in an aligned column-major buffer whose lower
-// triangle is copied to g. Fixed summation order: deterministic.
-constexpr int kGram16Mr = 32, kGram16Nr = 12, kGram16Kc = 256;
+// panels of 16 columns (P16[t][k][0..15] = A(k0 + k, 16t..16t+15), 64-byte aligned, zeros beyond A's columns).
+// G's lower triangle in two parts, each entry in exactly one of them:
+//  - columns 0 .. main - 1 (main = whole 12-column tiles), rows below R0 (main rounded down to 16): per tile
+//    column, tiles of 32 x 12 (24 zmm accumulators, per k 2 aligned loads and 12 broadcasts for 24 FMAs) from the
+//    16-row panel that holds the diagonal down, so the staircase above the diagonal costs at most 16 rows;
+//  - rows R0 .. cols - 1 (the last few columns' rows: for 2-36-2 nets the ones and error columns) against every
+//    column, 4 rows x 6 panels per tile.
+// Every entry is one FMA chain over each row block in row order, added to the buffer per block, whichever tile
+// computes it: the result is fixed (deterministic) and does not depend on the tiling. Tiles accumulate in an
+// aligned column-major buffer whose lower triangle is copied to g.
+constexpr int kGram16Mr = 32, kGram16Nr = 12, kGram16Kc = 256, kGramRowTileRows = 4, kGramRowTilePanels = 6;
 
 float* thread_buffer16(int slot, size_t floats) {
-  thread_local std::vector<float> buf[2];
+  thread_local std::vector<float> buf[3];
   std::vector<float>& b = buf[slot];
   if (b.size() < floats + 16) b.resize(floats + 16);
   const auto p = reinterpret_cast<std::uintptr_t>(b.data());
@@ -342,59 +348,113 @@ __attribute__((target("avx2,fma"))) void pack_panels16(const float* a, Eigen::In
   }
 }
 
-// C(i0..i0+31, j0..j0+11) += A'B over kc packed rows (pa0/pa1: panels of rows i0, i0 + 16; pb1: the first column
-// inside its panel, pb2: the next panel, from the S-th column on).
-template <int S>
+// C(i0..i0+16 V-1, j0..j0+11) += A'B over kc packed rows for V = 1 or 2 row vectors (pa0/pa1: panels of rows i0,
+// i0 + 16; pb1: the first column inside its panel, pb2: the next panel, from the S-th column on).
+template <int S, int V>
 __attribute__((target("avx512f,fma"))) inline void gram_tile16(const float* pa0, const float* pa1, const float* pb1,
                                                                const float* pb2, int kc, float* ct, int ldc) {
-  __m512 acc[kGram16Nr][2];
+  __m512 acc[kGram16Nr][V];
 #pragma GCC unroll 12
-  for (int j = 0; j < kGram16Nr; ++j) acc[j][0] = acc[j][1] = _mm512_setzero_ps();
+  for (int j = 0; j < kGram16Nr; ++j)
+    for (int v = 0; v < V; ++v) acc[j][v] = _mm512_setzero_ps();
   for (int k = 0; k < kc; ++k) {
-    const __m512 a0 = _mm512_load_ps(pa0 + 16 * k), a1 = _mm512_load_ps(pa1 + 16 * k);
+    const __m512 a0 = _mm512_load_ps(pa0 + 16 * k), a1 = V > 1 ? _mm512_load_ps(pa1 + 16 * k) : a0;
 #pragma GCC unroll 12
     for (int j = 0; j < kGram16Nr; ++j) {
       const __m512 b = _mm512_set1_ps(j < S ? pb1[16 * k + j] : pb2[16 * k + (j - S)]);
       acc[j][0] = _mm512_fmadd_ps(a0, b, acc[j][0]);
-      acc[j][1] = _mm512_fmadd_ps(a1, b, acc[j][1]);
+      if constexpr (V > 1) acc[j][1] = _mm512_fmadd_ps(a1, b, acc[j][1]);
     }
   }
 #pragma GCC unroll 12
   for (int j = 0; j < kGram16Nr; ++j) {
     float* cj = ct + j * ldc;
-    _mm512_store_ps(cj, _mm512_add_ps(_mm512_load_ps(cj), acc[j][0]));
-    _mm512_store_ps(cj + 16, _mm512_add_ps(_mm512_load_ps(cj + 16), acc[j][1]));
+    for (int v = 0; v < V; ++v) _mm512_store_ps(cj + 16 * v, _mm512_add_ps(_mm512_load_ps(cj + 16 * v), acc[j][v]));
   }
+}
+
+template <int V>
+__attribute__((target("avx512f,fma"))) inline void gram_tile16_at(int shift, const float* pa0, const float* pb1,
+                                                                  const float* pb2, Eigen::Index ps, int kc, float* ct,
+                                                                  int ldc) {
+  switch (shift) {
+    case 8: gram_tile16<8, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
+    case 12: gram_tile16<4, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
+    default: gram_tile16<12, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
+  }
+}
+
+// G(r0 + q, 16 (t0 + t) .. + 15) for q < kGramRowTileRows, t < T over kc packed rows, added to rows 0.. of the
+// row-major rbuf (leading dimension ldr): A's columns r0.. broadcast from their panels against T whole panels;
+// rows past A's columns read the zero padding.
+template <int T>
+__attribute__((target("avx512f,fma"))) inline void gram_row_tile16(const float* p, Eigen::Index ps, int r0, int t0,
+                                                                   int kc, float* rbuf, int ldr) {
+  constexpr int R = kGramRowTileRows;
+  __m512 acc[R][T];
+  for (int q = 0; q < R; ++q)
+    for (int t = 0; t < T; ++t) acc[q][t] = _mm512_setzero_ps();
+  const float* pr[R];
+  for (int q = 0; q < R; ++q) pr[q] = p + ((r0 + q) / 16) * ps + (r0 + q) % 16;
+  for (int k = 0; k < kc; ++k) {
+    __m512 a[T];
+    for (int t = 0; t < T; ++t) a[t] = _mm512_load_ps(p + (t0 + t) * ps + 16 * k);
+    for (int q = 0; q < R; ++q) {
+      const __m512 b = _mm512_set1_ps(pr[q][16 * k]);
+      for (int t = 0; t < T; ++t) acc[q][t] = _mm512_fmadd_ps(a[t], b, acc[q][t]);
+    }
+  }
+  // acc[q][t] lane l is G(16 (t0 + t) + l, r0 + q) = G(r0 + q, 16 (t0 + t) + l): row r0 + q of the row buffer.
+  for (int q = 0; q < R; ++q)
+    for (int t = 0; t < T; ++t) {
+      float* rq = rbuf + static_cast<Eigen::Index>(q) * ldr + 16 * (t0 + t);
+      _mm512_store_ps(rq, _mm512_add_ps(_mm512_load_ps(rq), acc[q][t]));
+    }
 }
 
 __attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
   const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols());
-  const int wi = static_cast<int>(padded(cols, kGram16Mr)), wj = static_cast<int>(padded(cols, kGram16Nr));
-  const int npanels = (std::max(wi, wj) + 15) / 16 + 1;  // + 1: the second panel of the last tile column
-  const int ldc = wi;
+  const int main = cols / kGram16Nr * kGram16Nr, r0_rows = main / 16 * 16;
+  const int wi = static_cast<int>(padded(cols, 16)), ntiles = wi / 16;
+  const int npanels = ntiles + 1;  // + 1: the second panel of the last tile column
+  const int ldc = r0_rows, ldr = wi;
+  const int nrow = static_cast<int>(padded(cols - r0_rows, kGramRowTileRows));
   float* p = thread_buffer16(0, static_cast<size_t>(std::min(kGram16Kc, rows)) * 16 * npanels);
-  float* c = thread_buffer16(1, static_cast<size_t>(ldc) * wj);
-  std::fill(c, c + static_cast<size_t>(ldc) * wj, 0.0f);
+  float* c = thread_buffer16(1, static_cast<size_t>(ldc) * main);
+  float* rbuf = thread_buffer16(2, static_cast<size_t>(ldr) * nrow);
+  std::fill(c, c + static_cast<size_t>(ldc) * main, 0.0f);
+  std::fill(rbuf, rbuf + static_cast<size_t>(ldr) * nrow, 0.0f);
   for (int k0 = 0; k0 < rows; k0 += kGram16Kc) {
     const int kc = std::min(kGram16Kc, rows - k0);
     const Eigen::Index ps = static_cast<Eigen::Index>(kc) * 16;
     pack_panels16(a.data(), a.rows(), cols, k0, kc, p, npanels);
-    for (int j0 = 0; j0 < wj; j0 += kGram16Nr) {
+    for (int j0 = 0; j0 < main; j0 += kGram16Nr) {
       const float* pb1 = p + (j0 / 16) * ps + j0 % 16;
       const float* pb2 = p + (j0 / 16 + 1) * ps;
-      for (int i0 = j0 / kGram16Mr * kGram16Mr; i0 < wi; i0 += kGram16Mr) {
-        const float* pa0 = p + (i0 / 16) * ps;
-        float* ct = c + j0 * ldc + i0;
-        switch (j0 % 16) {
-          case 8: gram_tile16<8>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
-          case 12: gram_tile16<4>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
-          default: gram_tile16<12>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
-        }
+      int i0 = j0 / 16 * 16;
+      for (; i0 + kGram16Mr <= r0_rows; i0 += kGram16Mr)
+        gram_tile16_at<2>(j0 % 16, p + (i0 / 16) * ps, pb1, pb2, ps, kc, c + j0 * ldc + i0, ldc);
+      if (i0 < r0_rows) gram_tile16_at<1>(j0 % 16, p + (i0 / 16) * ps, pb1, pb2, ps, kc, c + j0 * ldc + i0, ldc);
+    }
+    for (int q0 = 0; q0 < nrow; q0 += kGramRowTileRows) {
+      float* rq = rbuf + static_cast<Eigen::Index>(q0) * ldr;
+      int t0 = 0;
+      for (; t0 + kGramRowTilePanels <= ntiles; t0 += kGramRowTilePanels)
+        gram_row_tile16<kGramRowTilePanels>(p, ps, r0_rows + q0, t0, kc, rq, ldr);
+      switch (ntiles - t0) {
+        case 1: gram_row_tile16<1>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
+        case 2: gram_row_tile16<2>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
+        case 3: gram_row_tile16<3>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
+        case 4: gram_row_tile16<4>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
+        case 5: gram_row_tile16<5>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
+        default: break;
       }
     }
   }
   const Eigen::Index ldg = g.rows();
-  for (int j = 0; j < cols; ++j) std::copy(c + j * ldc + j, c + j * ldc + cols, g.data() + j * ldg + j);
+  for (int j = 0; j < r0_rows; ++j) std::copy(c + j * ldc + j, c + j * ldc + r0_rows, g.data() + j * ldg + j);
+  for (int i = r0_rows; i < cols; ++i)
+    for (int j = 0; j <= i; ++j) g(i, j) = rbuf[static_cast<Eigen::Index>(i - r0_rows) * ldr + j];
 }
 
 // Lower Cholesky (A = L L', L in the lower triangle of column-major storage, so L's columns are contiguous),

@@ -194,7 +194,7 @@ TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {
   std::mt19937 rng(6);
   std::uniform_real_distribution<float> u(-1, 1);
   for (int rows : {8, 40, 264, 672})
-    for (int cols : {12, 36, 60, 156}) {
+    for (int cols : {5, 12, 36, 60, 147, 156, 219}) {
       Eigen::MatrixXf a = Eigen::MatrixXf::Zero(rows, cols);
       for (int c = 0; c < cols - 5; ++c)
         for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
@@ -202,6 +202,36 @@ TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {
       simd::gram_lower_train(a, g);
       ASSERT_EQ(g.rows(), cols);
       EXPECT_LT(test::gram_lower_error(a, g), 2e-6 * rows) << rows << " x " << cols;
+    }
+}
+
+// The AVX-512 Gram's contract (LmTrainer's trajectory, and so the shipped weights, rest on it): whichever tile
+// computes an entry, it is one float FMA chain over each block of 256 rows in row order, the blocks' sums added in
+// turn. Shapes: M of 2-36-2 and 4-36-2 nets (147 and 219 columns: rows below and above the 12-column tiles'
+// staircase), a few columns only, and row counts across the 256-row blocks.
+TEST_P(TrainKernelPaths, GramLowerAvx512SumsEachEntryInBlockOrder) {
+  if (GetParam() != Path::kAvx512) GTEST_SKIP() << "the AVX-512 kernel's summation order";
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (int rows : {8, 264, 672})
+    for (int cols : {5, 147, 219}) {
+      Eigen::MatrixXf a = Eigen::MatrixXf::Zero(rows, cols);
+      for (int c = 0; c < cols; ++c)
+        for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
+      Eigen::MatrixXf g;
+      simd::gram_lower_train(a, g);
+      int wrong = 0;
+      for (int j = 0; j < cols; ++j)
+        for (int i = j; i < cols; ++i) {
+          float sum = 0.0f;
+          for (int k0 = 0; k0 < rows; k0 += 256) {
+            float acc = 0.0f;
+            for (int k = k0; k < std::min(rows, k0 + 256); ++k) acc = std::fmaf(a(k, i), a(k, j), acc);
+            sum += acc;
+          }
+          wrong += g(i, j) != sum;
+        }
+      EXPECT_EQ(wrong, 0) << rows << " x " << cols;
     }
 }
 
