@@ -133,25 +133,25 @@ void LmTrainer::load_float() {
 }
 
 double LmTrainer::sse_float(const Eigen::VectorXd& w, const Eigen::MatrixXf& xt, const Eigen::MatrixXf& tt,
-                            Eigen::Index n, float* a, float* e) {
+                            Eigen::Index n, float* a, float* e, double stop) {
   if (n == 0) return 0.0;
   wf_ = w.cast<float>();
   const simd::TrainNetF net{wf_.data(),        wf_.data() + nh_ * ni_, wf_.data() + nh_ * (ni_ + 1),
                             wf_.data() + nh_ * (ni_ + 1) + no_ * nh_, ni_, nh_, no_, act_ == Activation::kLogistic};
-  return simd::forward_float(net, xt.data(), tt.data(), static_cast<int>(n), static_cast<int>(xt.rows()), a, e);
+  return simd::forward_float(net, xt.data(), tt.data(), static_cast<int>(n), static_cast<int>(xt.rows()), a, e, stop);
 }
 
 // The training SSE at w; the activations and errors land where normal_equations reads them (z_/e_, or the A
 // and E columns of the float M).
-double LmTrainer::sse_train(const Eigen::VectorXd& w) {
+double LmTrainer::sse_train(const Eigen::VectorXd& w, double stop) {
   if (!float_path_) return sse(w, xt_, tt_, n_, z_, e_);
   const Eigen::Index ld = mf_.rows(), nhid = nh_ * (ni_ + 1);
-  return sse_float(w, xtf_, ttf_, n_, mf_.data() + nhid * ld, mf_.data() + (nhid + nh_ + 1) * ld);
+  return sse_float(w, xtf_, ttf_, n_, mf_.data() + nhid * ld, mf_.data() + (nhid + nh_ + 1) * ld, stop);
 }
 
 double LmTrainer::sse_val(const Eigen::VectorXd& w) {
   if (!float_path_) return sse(w, xvt_, tvt_, nval_, zv_, ev_);
-  return sse_float(w, xvtf_, tvtf_, nval_, avf_.data(), evf_.data());
+  return sse_float(w, xvtf_, tvtf_, nval_, avf_.data(), evf_.data(), std::numeric_limits<double>::infinity());
 }
 
 void LmTrainer::fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x) {
@@ -425,7 +425,9 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
     while (mu <= op.mu_max) {
       if (solve_step(mu + lambda)) {
         wtry_ = w_ + dw_;
-        ed_try = sse_train(wtry_);
+        // A trial SSE >= f fails whatever the decay term adds, so its forward pass may stop there (the float
+        // path's partial sums never exceed the full one: the same decisions, the same trajectory).
+        ed_try = sse_train(wtry_, f);
         f_try = ed_try + lambda * wtry_.squaredNorm();
         if (f_try < f) {
           accepted = true;

@@ -90,16 +90,26 @@ __attribute__((target("avx2,fma"))) inline __m256 tanh8f(__m256 x) {
 }
 
 constexpr int kMaxRegInputs = 8;
+// forward_float compares its partial SSE with `stop` once per this many samples.
+constexpr int kStopCheckRows = 64;
 
 // 8 samples per vector; the inputs of the 8 samples stay in registers (n_in <= kMaxRegInputs), the outputs
 // accumulate over the hidden units (n_out <= 4).
+// (v0 + v1) + (v2 + v3): the SSE's final sum, also of its partial sums (for `stop`).
+__attribute__((target("avx2,fma"))) inline double sum4(__m256d sse) {
+  alignas(32) double v[4];
+  _mm256_store_pd(v, sse);
+  return (v[0] + v[1]) + (v[2] + v[3]);
+}
+
 __attribute__((target("avx2,fma"))) double forward_float_avx2(const TrainNetF& net, const float* xt, const float* t,
-                                                               int n, int ld, float* a, float* e) {
+                                                               int n, int ld, float* a, float* e, double stop) {
   const int H = net.n_hidden, I = net.n_in, O = net.n_out;
   const __m256 half = _mm256_set1_ps(0.5f);
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   __m256d sse = _mm256_setzero_pd();
   for (int s = 0; s < ld; s += 8) {
+    if (s % kStopCheckRows == 0 && s > 0 && sum4(sse) >= stop) return sum4(sse);
     const __m256 valid = _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(n - s), iota));
     __m256 x[kMaxRegInputs], y[4];
     for (int i = 0; i < I; ++i) x[i] = _mm256_loadu_ps(xt + i * ld + s);
@@ -120,9 +130,7 @@ __attribute__((target("avx2,fma"))) double forward_float_avx2(const TrainNetF& n
       sse = _mm256_fmadd_pd(lo, lo, _mm256_fmadd_pd(hi, hi, sse));
     }
   }
-  alignas(32) double v[4];
-  _mm256_store_pd(v, sse);
-  return (v[0] + v[1]) + (v[2] + v[3]);
+  return sum4(sse);
 }
 
 // tanh8f in 16 lanes with the same operations in the same order, so every lane's result is bit for bit
@@ -155,12 +163,14 @@ __attribute__((target("avx512f,fma"))) inline __m512 tanh16f(__m512 x) {
 // errors and SSE: the lanes compute the same operations, and the SSE takes each 8-sample half's squares in
 // forward_float_avx2's order (first half's outputs, then the second half's) into the same 4 double lanes.
 __attribute__((target("avx512f,fma"))) double forward_float_avx512(const TrainNetF& net, const float* xt,
-                                                                   const float* t, int n, int ld, float* a, float* e) {
+                                                                   const float* t, int n, int ld, float* a, float* e,
+                                                                   double stop) {
   const int H = net.n_hidden, I = net.n_in, O = net.n_out;
   const __m512 half = _mm512_set1_ps(0.5f);
   const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   __m256d sse = _mm256_setzero_pd();
   for (int s = 0; s < ld; s += 16) {
+    if (s % kStopCheckRows == 0 && s > 0 && sum4(sse) >= stop) return sum4(sse);
     const int halves = ld - s >= 16 ? 2 : 1;
     const __mmask16 rows = halves == 2 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>(0x00FF);
     const __mmask16 valid = _mm512_cmpgt_epi32_mask(_mm512_set1_epi32(n - s), iota);
@@ -188,9 +198,7 @@ __attribute__((target("avx512f,fma"))) double forward_float_avx512(const TrainNe
         sse = _mm256_fmadd_pd(lo, lo, _mm256_fmadd_pd(hi, hi, sse));
       }
   }
-  alignas(32) double v[4];
-  _mm256_store_pd(v, sse);
-  return (v[0] + v[1]) + (v[2] + v[3]);
+  return sum4(sse);
 }
 
 // The first `left` of 8 lanes (all for left >= 8, none for left <= 0).
@@ -528,10 +536,12 @@ bool use_avx512() { return use_avx2() && cpu_avx512() && avx512_wanted(); }
 
 void set_avx512(Avx512 mode) { g_avx512_mode.store(static_cast<int>(mode), std::memory_order_relaxed); }
 
-double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e) {
+double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e,
+                     double stop) {
 #ifdef FS_LEARN_HAVE_AVX512_KERNELS
   if (use_avx2() && net.n_in <= kMaxRegInputs && net.n_out <= 4 && ld % 8 == 0)
-    return use_avx512() ? forward_float_avx512(net, xt, t, n, ld, a, e) : forward_float_avx2(net, xt, t, n, ld, a, e);
+    return use_avx512() ? forward_float_avx512(net, xt, t, n, ld, a, e, stop)
+                        : forward_float_avx2(net, xt, t, n, ld, a, e, stop);
 #endif
   return forward_float_portable(net, xt, t, n, ld, a, e);
 }

@@ -205,6 +205,39 @@ TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {
     }
 }
 
+// A stop below the SSE: the SIMD paths return a partial SSE >= stop after fewer samples, and the full SSE is >= it;
+// a stop above the SSE changes nothing (LmTrainer rejects a trial step on either result alike).
+TEST_P(TrainKernelPaths, FloatForwardPassStopsOnceTheSseReachesStop) {
+  const int n = 300, ld = 304, ni = 2, nh = 12, no = 2;
+  Mlp net(ni, nh, no, Activation::kTanh);
+  std::mt19937_64 rng(9);
+  net.init_nguyen_widrow(rng);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  std::vector<float> xt(ni * ld, 0.0f), t(no * ld, 0.0f), a(nh * ld), e(no * ld);
+  for (int s = 0; s < n; ++s) {
+    for (int i = 0; i < ni; ++i) xt[i * ld + s] = static_cast<float>(u(rng));
+    for (int o = 0; o < no; ++o) t[o * ld + s] = static_cast<float>(u(rng));
+  }
+  const Eigen::VectorXf w = net.params().cast<float>();
+  const simd::TrainNetF tn{w.data(), w.data() + nh * ni, w.data() + nh * (ni + 1), w.data() + nh * (ni + 1) + no * nh,
+                           ni, nh, no, false};
+  const double full = simd::forward_float(tn, xt.data(), t.data(), n, ld, a.data(), e.data());
+  const std::vector<float> a_full = a, e_full = e;
+  EXPECT_EQ(simd::forward_float(tn, xt.data(), t.data(), n, ld, a.data(), e.data(), full * 1.0001), full);
+  EXPECT_EQ(a, a_full);
+  EXPECT_EQ(e, e_full);
+  EXPECT_EQ(simd::forward_float(tn, xt.data(), t.data(), n, ld, a.data(), e.data(), full), full);
+  const double stop = 0.2 * full;
+  std::fill(e.begin(), e.end(), 9.0f);
+  const double part = simd::forward_float(tn, xt.data(), t.data(), n, ld, a.data(), e.data(), stop);
+  EXPECT_GE(part, stop);
+  EXPECT_LE(part, full);
+  if (GetParam() != Path::kPortable) {
+    EXPECT_LT(part, full);
+    EXPECT_EQ(e[(no - 1) * ld + n - 1], 9.0f) << "the last sample's error was computed: no early stop";
+  }
+}
+
 // The AVX-512 Gram's contract (LmTrainer's trajectory, and so the shipped weights, rest on it): whichever tile
 // computes an entry, it is one float FMA chain over each block of 256 rows in row order, the blocks' sums added in
 // turn. Shapes: M of 2-36-2 and 4-36-2 nets (147 and 219 columns: rows below and above the 12-column tiles'

@@ -10,6 +10,7 @@
 /// outputs x samples. The objective is F(w) = SSE(w) + lambda * |w|^2 (lambda = 0 without regularisation).
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -82,8 +83,9 @@ class LmTrainer {
   double sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& xt, const Eigen::MatrixXd& tt, Eigen::Index n,
              Eigen::MatrixXd& z, Eigen::MatrixXd& e);
   double sse_float(const Eigen::VectorXd& w, const Eigen::MatrixXf& xt, const Eigen::MatrixXf& tt, Eigen::Index n,
-                   float* a, float* e);
-  double sse_train(const Eigen::VectorXd& w);
+                   float* a, float* e, double stop);
+  // With a finite stop the float path may return a partial SSE >= stop (simd::forward_float).
+  double sse_train(const Eigen::VectorXd& w, double stop = std::numeric_limits<double>::infinity());
   double sse_val(const Eigen::VectorXd& w);
   void load_float();
   bool solve_step(double damping);

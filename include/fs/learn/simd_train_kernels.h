@@ -7,6 +7,7 @@
 /// simd_kernels.h (its use_avx2() / force_portable() apply); internal to fs_learn (public only for its tests).
 
 #include <Eigen/Core>
+#include <limits>
 
 #include "fs/learn/simd_kernels.h"
 
@@ -37,7 +38,11 @@ struct TrainNetF {
 /// returns the SSE accumulated in double. AVX2 path: 8 samples per vector, float tanh from exp(2|x|) - 1
 /// (max abs error ~1e-7, tested); AVX-512 (use_avx512()): 16 per vector, bit for bit the AVX2 results (tested);
 /// portable: std::tanh.
-double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e);
+/// With a finite `stop`, the SIMD paths may return early, with a partial SSE >= stop, once the SSE reaches stop
+/// (every partial sum is <= the full one, so the full SSE is >= stop as well); a and e are then written only in
+/// part. LmTrainer passes the objective a trial step must beat: a step that fails does not pay for the rest.
+double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e,
+                     double stop = std::numeric_limits<double>::infinity());
 
 /// `gram_lower` (same contract) by a 16-lane AVX-512 kernel where use_avx512() (rows % 8 == 0, any column count):
 /// 16-column sample-major panels and a 32 x 12 outer-product microkernel; else `gram_lower`.
