@@ -340,7 +340,8 @@ float* thread_buffer16(int slot, size_t floats) {
   return reinterpret_cast<float*>((p + 63) & ~std::uintptr_t{63});
 }
 
-// Panels of P16 for rows k0..k0+kc-1 of a (kc % 8 == 0) by 8 x 8 transposes; a ragged last group element-wise.
+// Panels of P16 for rows k0..k0+kc-1 of a (kc % 8 == 0) by 8 x 8 transposes; the last panel's columns past a group of
+// 8 element-wise, its columns past A's zeroed by vector stores.
 __attribute__((target("avx2,fma"))) void pack_panels16(const float* a, Eigen::Index lda, int cols, int k0, int kc,
                                                        float* p, int npanels) {
   const Eigen::Index ps = static_cast<Eigen::Index>(kc) * 16;
@@ -350,10 +351,14 @@ __attribute__((target("avx2,fma"))) void pack_panels16(const float* a, Eigen::In
     float* out = p + (c / 16) * ps + c % 16;
     for (int k = 0; k < kc; k += 8, out += 128) transpose8x8_avx2(src + k, lda, out, 16);
   }
-  for (; c < 16 * npanels; ++c) {
-    float* out = p + (c / 16) * ps + c % 16;
-    for (int k = 0; k < kc; ++k) out[k * 16] = c < cols ? a[c * lda + k0 + k] : 0.0f;
+  if (c == 16 * npanels) return;
+  float* last = p + (c / 16) * ps;
+  if (c % 16 == 0) {
+    for (int k = 0; k < kc; ++k) _mm256_store_ps(last + 16 * k, _mm256_setzero_ps());
   }
+  for (int k = 0; k < kc; ++k) _mm256_store_ps(last + 16 * k + 8, _mm256_setzero_ps());
+  for (; c < cols; ++c)
+    for (int k = 0; k < kc; ++k) last[k * 16 + c % 16] = a[c * lda + k0 + k];
 }
 
 // C(i0..i0+16 V-1, j0..j0+11) += A'B over kc packed rows for V = 1 or 2 row vectors (pa0/pa1: panels of rows i0,
@@ -424,10 +429,12 @@ __attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::Matri
   const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols());
   const int main = cols / kGram16Nr * kGram16Nr, r0_rows = main / 16 * 16;
   const int wi = static_cast<int>(padded(cols, 16)), ntiles = wi / 16;
-  const int npanels = ntiles + 1;  // + 1: the second panel of the last tile column
+  // A tile column's second panel is read only for columns < main, so it is one of the ntiles panels; the buffer
+  // has one panel more for the pointer to it when it is not read.
+  const int npanels = ntiles;
   const int ldc = r0_rows, ldr = wi;
   const int nrow = static_cast<int>(padded(cols - r0_rows, kGramRowTileRows));
-  float* p = thread_buffer16(0, static_cast<size_t>(std::min(kGram16Kc, rows)) * 16 * npanels);
+  float* p = thread_buffer16(0, static_cast<size_t>(std::min(kGram16Kc, rows)) * 16 * (npanels + 1));
   float* c = thread_buffer16(1, static_cast<size_t>(ldc) * main);
   float* rbuf = thread_buffer16(2, static_cast<size_t>(ldr) * nrow);
   std::fill(c, c + static_cast<size_t>(ldc) * main, 0.0f);
