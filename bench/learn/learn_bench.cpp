@@ -62,7 +62,7 @@ void BM_Train11Nets955(benchmark::State& state) {
 BENCHMARK(BM_Train11Nets955)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 // The Gram kernel (gram_lower_train: AVX-512 unless FS_LEARN_NO_AVX512 is set) on M's shape for 668 samples and a
-// 2-36-2 net: 672 x (36 * 4 + 1 + 2) floats, columns padded to 12.
+// 2-36-2 net: 672 x (36 * 4 + 1 + 2) floats, columns padded to 12 (the padding skipped, as LmTrainer calls it).
 void BM_GramLower672x147(benchmark::State& state) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<float> u(-1, 1);
@@ -72,7 +72,7 @@ void BM_GramLower672x147(benchmark::State& state) {
     for (int r = 0; r < 668; ++r) m(r, c) = u(rng);
   Eigen::MatrixXf g(cols, cols);
   for (auto _ : state) {
-    fs::learn::simd::gram_lower_train(m, g);
+    fs::learn::simd::gram_lower_train(m, g, 147);
     benchmark::DoNotOptimize(g.data());
   }
   state.counters["GFLOP/s"] = benchmark::Counter(668.0 * 147 * 148, benchmark::Counter::kIsIterationInvariantRate);

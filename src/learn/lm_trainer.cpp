@@ -245,7 +245,7 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
   if (float_path_) {
     // The forward pass at w wrote A and E; E's columns make the gradient a by-product of the Gram matrix.
     simd::hidden_columns(mf_, {xtf_.data(), xtf_.rows(), static_cast<int>(n_), ni_, nh_, act_ == Activation::kLogistic});
-    simd::gram_lower_train(mf_, gf_);
+    simd::gram_lower_train(mf_, gf_, nh_ * (ni_ + 2) + 1 + no_);
     gradient_from_gram(w);
     schur_blocks(w);
     return;

@@ -247,13 +247,18 @@ TEST_P(TrainKernelPaths, GramLowerAvx512SumsEachEntryInBlockOrder) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-1, 1);
   for (int rows : {8, 264, 672})
-    for (int cols : {5, 147, 219}) {
+    for (int cols : {5, 36, 145, 146, 147, 148, 156, 219}) {
       Eigen::MatrixXf a = Eigen::MatrixXf::Zero(rows, cols);
       for (int c = 0; c < cols; ++c)
         for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
-      Eigen::MatrixXf g;
+      // As LmTrainer calls it: zero columns padded to 12 and skipped.
+      const int pad = static_cast<int>(simd::padded(cols, simd::kColPad));
+      Eigen::MatrixXf a_pad = Eigen::MatrixXf::Zero(rows, pad);
+      a_pad.leftCols(cols) = a;
+      Eigen::MatrixXf g, g_pad;
       simd::gram_lower_train(a, g);
-      int wrong = 0;
+      simd::gram_lower_train(a_pad, g_pad, cols);
+      int wrong = 0, wrong_pad = 0;
       for (int j = 0; j < cols; ++j)
         for (int i = j; i < cols; ++i) {
           float sum = 0.0f;
@@ -263,8 +268,13 @@ TEST_P(TrainKernelPaths, GramLowerAvx512SumsEachEntryInBlockOrder) {
             sum += acc;
           }
           wrong += g(i, j) != sum;
+          wrong_pad += g_pad(i, j) != sum;
         }
       EXPECT_EQ(wrong, 0) << rows << " x " << cols;
+      EXPECT_EQ(wrong_pad, 0) << rows << " x " << cols << " in " << pad;
+      ASSERT_EQ(g_pad.rows(), pad);
+      for (int j = 0; j < pad; ++j)
+        for (int i = std::max(j, cols); i < pad; ++i) ASSERT_EQ(g_pad(i, j), 0.0f) << i << " " << j;
     }
 }
 

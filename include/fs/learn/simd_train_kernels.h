@@ -45,8 +45,10 @@ double forward_float(const TrainNetF& net, const float* xt, const float* t, int 
                      double stop = std::numeric_limits<double>::infinity());
 
 /// `gram_lower` (same contract) by a 16-lane AVX-512 kernel where use_avx512() (rows % 8 == 0, any column count):
-/// 16-column sample-major panels and a 32 x 12 outer-product microkernel; else `gram_lower`.
-void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
+/// 16-column sample-major panels and a 32 x 12 outer-product microkernel; else `gram_lower`. A's columns from
+/// nonzero_cols on (when >= 0) must be zero, as the padding that `gram_lower` needs: the AVX-512 kernel skips them
+/// and writes zeros there (LmTrainer's M of a 2-36-2 net: 147 columns used of 156).
+void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g, Eigen::Index nonzero_cols = -1);
 
 /// The hidden-layer columns of LmTrainer's M = [B A 1 E] for a net with H = n_hidden units and I = n_in inputs:
 /// B(s, h + H i) = f'(a_sh) x_si for i < I and f'(a_sh) for i = I, f' from the activation a = M(s, H (I + 1) + h)
