@@ -285,7 +285,7 @@ void LmTrainer::schur_blocks(const Eigen::VectorXd& w) {
   const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
   const int nhid = nh_ * (ni_ + 1);
   ww_.noalias() = w2.transpose() * w2;
-  for (int q = 0; q < nhid; ++q) wwx_.row(q) = ww_.row(q % nh_);
+  for (int q0 = 0; q0 < nhid; q0 += nh_) wwx_.middleRows(q0, nh_) = ww_;
   for (int c = 0; c < nhid; ++c) {
     for (int r = 0; r <= c; ++r) bb_(r, c) = gf_(c, r);  // upper triangle of B'B from G's lower one
     ba_.row(c).transpose() = gf_.col(c).segment(nhid, nh_ + 1).cast<double>();
@@ -316,11 +316,13 @@ bool LmTrainer::solve_step_schur(double damping) {
     z = ro_.col(o);
     cholesky_solve(ku_, z);
     tmp_.noalias() = ba_.topRows(nhid) * z;
-    for (int q = 0; q < nhid; ++q) rh_[q] -= w2(o, q % nh_) * tmp_[q];
+    for (int q0 = 0; q0 < nhid; q0 += nh_)  // parameter q = h + H i
+      for (int h = 0; h < nh_; ++h) rh_[q0 + h] -= w2(o, h) * tmp_[q0 + h];
   }
   cholesky_solve(sc_, rh_);
   for (int o = 0; o < no_; ++o) {
-    for (int q = 0; q < nhid; ++q) tmp_[q] = w2(o, q % nh_) * rh_[q];
+    for (int q0 = 0; q0 < nhid; q0 += nh_)
+      for (int h = 0; h < nh_; ++h) tmp_[q0 + h] = w2(o, h) * rh_[q0 + h];
     ro_.col(o).noalias() -= ba_.topRows(nhid).transpose() * tmp_;
   }
   cholesky_solve(ku_, ro_);
