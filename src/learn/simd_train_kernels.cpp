@@ -162,10 +162,13 @@ __attribute__((target("avx512f,fma"))) inline __m512 tanh16f(__m512 x) {
 // forward_float_avx2 with 16 samples per vector (a last block of 8 masked). Bit for bit the same activations,
 // errors and SSE: the lanes compute the same operations, and the SSE takes each 8-sample half's squares in
 // forward_float_avx2's order (first half's outputs, then the second half's) into the same 4 double lanes.
+// NI, NO > 0: the input and output counts as constants, so that x and y stay in registers (with runtime counts
+// GCC keeps y in memory, and every hidden unit's FMA into it waits on a store-to-load forward); 0: net's counts.
+template <int NI, int NO>
 __attribute__((target("avx512f,fma"))) double forward_float_avx512(const TrainNetF& net, const float* xt,
                                                                    const float* t, int n, int ld, float* a, float* e,
                                                                    double stop) {
-  const int H = net.n_hidden, I = net.n_in, O = net.n_out;
+  const int H = net.n_hidden, I = NI > 0 ? NI : net.n_in, O = NO > 0 ? NO : net.n_out;
   const __m512 half = _mm512_set1_ps(0.5f);
   const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   __m256d sse = _mm256_setzero_pd();
@@ -627,9 +630,12 @@ void set_avx512(Avx512 mode) { g_avx512_mode.store(static_cast<int>(mode), std::
 double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e,
                      double stop) {
 #ifdef FS_LEARN_HAVE_AVX512_KERNELS
-  if (use_avx2() && net.n_in <= kMaxRegInputs && net.n_out <= 4 && ld % 8 == 0)
-    return use_avx512() ? forward_float_avx512(net, xt, t, n, ld, a, e, stop)
-                        : forward_float_avx2(net, xt, t, n, ld, a, e, stop);
+  if (use_avx2() && net.n_in <= kMaxRegInputs && net.n_out <= 4 && ld % 8 == 0) {
+    if (!use_avx512()) return forward_float_avx2(net, xt, t, n, ld, a, e, stop);
+    if (net.n_out == 2 && net.n_in == 2) return forward_float_avx512<2, 2>(net, xt, t, n, ld, a, e, stop);
+    if (net.n_out == 2 && net.n_in == 4) return forward_float_avx512<4, 2>(net, xt, t, n, ld, a, e, stop);
+    return forward_float_avx512<0, 0>(net, xt, t, n, ld, a, e, stop);
+  }
 #endif
   return forward_float_portable(net, xt, t, n, ld, a, e);
 }

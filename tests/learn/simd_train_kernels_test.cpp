@@ -81,9 +81,11 @@ TEST(FloatForwardPass, Avx512IsBitwiseTheAvx2Pass) {
   const bool have512 = simd::use_avx512();
   simd::set_avx512(simd::Avx512::kDefault);
   if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  // 2 and 4 inputs with 2 outputs: the kernels with constant counts; 3 inputs, 1 output: the general one.
+  for (const auto& [ni, no] : {std::pair{2, 2}, std::pair{4, 2}, std::pair{3, 1}})
   for (const Activation act : {Activation::kTanh, Activation::kLogistic})
     for (const auto& [n, ld] : {std::pair{29, 32}, std::pair{37, 40}, std::pair{668, 672}, std::pair{96, 96}}) {
-      const int ni = 2, nh = 36, no = 2;
+      const int nh = 36;
       Mlp net(ni, nh, no, act);
       std::mt19937_64 rng(static_cast<std::uint64_t>(n));
       net.init_nguyen_widrow(rng);
@@ -102,9 +104,9 @@ TEST(FloatForwardPass, Avx512IsBitwiseTheAvx2Pass) {
       simd::set_avx512(simd::Avx512::kOn);
       const double sse5 = simd::forward_float(tn, xt.data(), t.data(), n, ld, a5.data(), e5.data());
       simd::set_avx512(simd::Avx512::kDefault);
-      EXPECT_EQ(sse5, sse2) << n;
-      EXPECT_EQ(a5, a2) << n;
-      EXPECT_EQ(e5, e2) << n;
+      EXPECT_EQ(sse5, sse2) << n << " " << ni << " " << no;
+      EXPECT_EQ(a5, a2) << n << " " << ni << " " << no;
+      EXPECT_EQ(e5, e2) << n << " " << ni << " " << no;
     }
 }
 
