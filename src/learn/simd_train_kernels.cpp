@@ -329,8 +329,8 @@ __attribute__((target("avx512f,fma"))) void hidden_columns_avx512(Eigen::MatrixX
 //    column, tiles of 32 x 12 (24 zmm accumulators, per k 2 aligned loads and 12 broadcasts for 24 FMAs) from the
 //    16-row panel that holds the diagonal down, so the staircase above the diagonal costs at most 16 rows;
 //  - rows R0 .. cols - 1 (the last few columns' rows: for 2-36-2 nets the ones and error columns) against every
-//    column: up to 4 rows summed in the packing pass (pack_panels16<E>), while the block passes through the
-//    registers; more rows by row tiles of 4 rows x 6 panels (which stream all panels again for a few rows).
+//    column, 4 rows x 6 panels per tile. (Summing these rows inside the packing's transposes instead was slower:
+//    learn.md, Benchmarks, session 8.)
 // Every entry is one FMA chain over each row block in row order, added to the buffer per block, whichever tile
 // computes it: the result is fixed (deterministic) and does not depend on the tiling. Tiles accumulate in an
 // aligned column-major buffer whose lower triangle is copied to g.
@@ -344,73 +344,18 @@ float* thread_buffer16(int slot, size_t floats) {
   return reinterpret_cast<float*>((p + 63) & ~std::uintptr_t{63});
 }
 
-// The 8 x 8 block src[j * lda + s] (8 columns j of 8 rows s) as 8 rows of a panel at out + 16 s; with E > 0 also the
-// row tiles' FMA chains of rows E of G fused in: acc[e] += (block row s) * ex[e][s] for s in order, ex[e] being a
-// later column of A (one of G's last rows). Same transposes as transpose8x8_avx2.
-template <int E>
-__attribute__((target("avx512f,fma"))) inline void pack8x8(const float* src, Eigen::Index lda, float* out,
-                                                           const float* const* ex, __m256* acc) {
-  __m256 r[8];
-  for (int j = 0; j < 8; ++j) r[j] = _mm256_loadu_ps(src + j * lda);
-  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
-  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
-  const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
-  const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
-  const __m256 s0 = _mm256_shuffle_ps(t0, t2, 0x44), s1 = _mm256_shuffle_ps(t0, t2, 0xEE);
-  const __m256 s2 = _mm256_shuffle_ps(t1, t3, 0x44), s3 = _mm256_shuffle_ps(t1, t3, 0xEE);
-  const __m256 s4 = _mm256_shuffle_ps(t4, t6, 0x44), s5 = _mm256_shuffle_ps(t4, t6, 0xEE);
-  const __m256 s6 = _mm256_shuffle_ps(t5, t7, 0x44), s7 = _mm256_shuffle_ps(t5, t7, 0xEE);
-  const __m256 rows[8] = {_mm256_permute2f128_ps(s0, s4, 0x20), _mm256_permute2f128_ps(s1, s5, 0x20),
-                          _mm256_permute2f128_ps(s2, s6, 0x20), _mm256_permute2f128_ps(s3, s7, 0x20),
-                          _mm256_permute2f128_ps(s0, s4, 0x31), _mm256_permute2f128_ps(s1, s5, 0x31),
-                          _mm256_permute2f128_ps(s2, s6, 0x31), _mm256_permute2f128_ps(s3, s7, 0x31)};
-  for (int i = 0; i < 8; ++i) _mm256_store_ps(out + i * 16, rows[i]);
-  for (int i = 0; i < 8; ++i)
-    for (int e = 0; e < E; ++e) acc[e] = _mm256_fmadd_ps(rows[i], _mm256_broadcast_ss(ex[e] + i), acc[e]);
-}
-
-// Panels of P16 for rows k0..k0+kc-1 of a (kc % 8 == 0) by 8 x 8 transposes; the last panel's columns past a group
-// of 8 element-wise, its columns past A's zeroed by vector stores. With E > 0, G's rows r0 .. r0 + E - 1 against
-// every column of A over these rows (the row tiles' sums: the same FMA chain per entry) are added to rows 0 .. E - 1
-// of the row-major rbuf while the data passes through the registers.
-// G groups of 8 columns from column c on, side by side so that their FMA chains (8 per block) overlap.
-template <int E, int G>
-__attribute__((target("avx512f,fma"))) inline void pack_groups(const float* a, Eigen::Index lda, int c, int k0, int kc,
-                                                               float* p, Eigen::Index ps, const float* const* ex,
-                                                               float* rbuf, int ldr) {
-  __m256 acc[G][E > 0 ? E : 1];
-  for (int g = 0; g < G; ++g)
-    for (int e = 0; e < E; ++e) acc[g][e] = _mm256_setzero_ps();
-  for (int k = 0; k < kc; k += 8) {
-    const float* exk[E > 0 ? E : 1];
-    for (int e = 0; e < E; ++e) exk[e] = ex[e] + k;
-    for (int g = 0; g < G; ++g) {
-      const int cg = c + 8 * g;
-      pack8x8<E>(a + cg * lda + k0 + k, lda, p + (cg / 16) * ps + cg % 16 + 16 * k, exk, acc[g]);
-    }
-  }
-  for (int g = 0; g < G; ++g)
-    for (int e = 0; e < E; ++e) {
-      float* re = rbuf + static_cast<Eigen::Index>(e) * ldr + c + 8 * g;
-      _mm256_store_ps(re, _mm256_add_ps(_mm256_load_ps(re), acc[g][e]));
-    }
-}
-
-// Panels of P16 for rows k0..k0+kc-1 of a (kc % 8 == 0) by 8 x 8 transposes; the last panel's columns past a group
-// of 8 element-wise, its columns past A's zeroed by vector stores. With E > 0, G's rows r0 .. r0 + E - 1 against
-// every column of A over these rows (the row tiles' sums: the same FMA chain per entry) are added to rows 0 .. E - 1
-// of the row-major rbuf while the data passes through the registers.
-template <int E>
-__attribute__((target("avx512f,fma"))) void pack_panels16(const float* a, Eigen::Index lda, int cols, int k0, int kc,
-                                                          float* p, int npanels, int r0, float* rbuf, int ldr) {
+// Panels of P16 for rows k0..k0+kc-1 of a (kc % 8 == 0) by 8 x 8 transposes; the last panel's columns past a group of
+// 8 element-wise, its columns past A's zeroed by vector stores.
+__attribute__((target("avx2,fma"))) void pack_panels16(const float* a, Eigen::Index lda, int cols, int k0, int kc,
+                                                       float* p, int npanels) {
   const Eigen::Index ps = static_cast<Eigen::Index>(kc) * 16;
-  const float* ex[E > 0 ? E : 1];
-  for (int e = 0; e < E; ++e) ex[e] = a + (r0 + e) * lda + k0;
   int c = 0;
-  for (; c + 32 <= cols; c += 32) pack_groups<E, 4>(a, lda, c, k0, kc, p, ps, ex, rbuf, ldr);
-  for (; c + 8 <= cols; c += 8) pack_groups<E, 1>(a, lda, c, k0, kc, p, ps, ex, rbuf, ldr);
+  for (; c + 8 <= cols; c += 8) {
+    const float* src = a + c * lda + k0;
+    float* out = p + (c / 16) * ps + c % 16;
+    for (int k = 0; k < kc; k += 8, out += 128) transpose8x8_avx2(src + k, lda, out, 16);
+  }
   if (c == 16 * npanels) return;
-  const int c_last = c;
   float* last = p + (c / 16) * ps;
   if (c % 16 == 0) {
     for (int k = 0; k < kc; ++k) _mm256_store_ps(last + 16 * k, _mm256_setzero_ps());
@@ -418,21 +363,6 @@ __attribute__((target("avx512f,fma"))) void pack_panels16(const float* a, Eigen:
   for (int k = 0; k < kc; ++k) _mm256_store_ps(last + 16 * k + 8, _mm256_setzero_ps());
   for (; c < cols; ++c)
     for (int k = 0; k < kc; ++k) last[k * 16 + c % 16] = a[c * lda + k0 + k];
-  if constexpr (E > 0) {
-    // The columns past the last group of 8, from the packed last panel (its lanes below c_last % 16 are done).
-    if (c_last == cols) return;
-    __m512 acc[E];
-    for (int e = 0; e < E; ++e) acc[e] = _mm512_setzero_ps();
-    for (int k = 0; k < kc; ++k) {
-      const __m512 row = _mm512_load_ps(last + 16 * k);
-      for (int e = 0; e < E; ++e) acc[e] = _mm512_fmadd_ps(row, _mm512_set1_ps(ex[e][k]), acc[e]);
-    }
-    const __mmask16 lanes = static_cast<__mmask16>(0xFFFFu << (c_last % 16));
-    for (int e = 0; e < E; ++e) {
-      float* re = rbuf + static_cast<Eigen::Index>(e) * ldr + c_last / 16 * 16;
-      _mm512_mask_store_ps(re, lanes, _mm512_add_ps(_mm512_load_ps(re), acc[e]));
-    }
-  }
 }
 
 // C(i0..i0+16 V-1, j0..j0+11) += A'B over kc packed rows for V = 1 or 2 row vectors (pa0/pa1: panels of rows i0,
@@ -508,8 +438,6 @@ __attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::Matri
   const int npanels = ntiles;
   const int ldc = r0_rows, ldr = wi;
   const int nrow = static_cast<int>(padded(cols - r0_rows, kGramRowTileRows));
-  // Up to 4 last rows (3 for a 2-36-2 net's M) are summed while packing; more by the row tiles.
-  const int fused = cols - r0_rows <= kGramRowTileRows ? cols - r0_rows : 0;
   float* p = thread_buffer16(0, static_cast<size_t>(std::min(kGram16Kc, rows)) * 16 * (npanels + 1));
   float* c = thread_buffer16(1, static_cast<size_t>(ldc) * main);
   float* rbuf = thread_buffer16(2, static_cast<size_t>(ldr) * nrow);
@@ -518,13 +446,7 @@ __attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::Matri
   for (int k0 = 0; k0 < rows; k0 += kGram16Kc) {
     const int kc = std::min(kGram16Kc, rows - k0);
     const Eigen::Index ps = static_cast<Eigen::Index>(kc) * 16;
-    switch (fused) {
-      case 1: pack_panels16<1>(a.data(), a.rows(), cols, k0, kc, p, npanels, r0_rows, rbuf, ldr); break;
-      case 2: pack_panels16<2>(a.data(), a.rows(), cols, k0, kc, p, npanels, r0_rows, rbuf, ldr); break;
-      case 3: pack_panels16<3>(a.data(), a.rows(), cols, k0, kc, p, npanels, r0_rows, rbuf, ldr); break;
-      case 4: pack_panels16<4>(a.data(), a.rows(), cols, k0, kc, p, npanels, r0_rows, rbuf, ldr); break;
-      default: pack_panels16<0>(a.data(), a.rows(), cols, k0, kc, p, npanels, r0_rows, rbuf, ldr); break;
-    }
+    pack_panels16(a.data(), a.rows(), cols, k0, kc, p, npanels);
     for (int j0 = 0; j0 < main; j0 += kGram16Nr) {
       const float* pb1 = p + (j0 / 16) * ps + j0 % 16;
       const float* pb2 = p + (j0 / 16 + 1) * ps;
@@ -533,7 +455,7 @@ __attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::Matri
         gram_tile16_at<2>(j0 % 16, p + (i0 / 16) * ps, pb1, pb2, ps, kc, c + j0 * ldc + i0, ldc);
       if (i0 < r0_rows) gram_tile16_at<1>(j0 % 16, p + (i0 / 16) * ps, pb1, pb2, ps, kc, c + j0 * ldc + i0, ldc);
     }
-    for (int q0 = 0; fused == 0 && q0 < nrow; q0 += kGramRowTileRows) {
+    for (int q0 = 0; q0 < nrow; q0 += kGramRowTileRows) {
       float* rq = rbuf + static_cast<Eigen::Index>(q0) * ldr;
       int t0 = 0;
       for (; t0 + kGramRowTilePanels <= ntiles; t0 += kGramRowTilePanels)
