@@ -284,7 +284,15 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
 void LmTrainer::schur_blocks(const Eigen::VectorXd& w) {
   const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
   const int nhid = nh_ * (ni_ + 1);
-  ww_.noalias() = w2.transpose() * w2;
+  // W2'W2 by loops: Eigen's GEMM packs its operands first, which for 36 x 2 x 36 cost more than the product
+  // (the same sums: each entry from 0 over the outputs in order, without FMA).
+  ww_.resize(nh_, nh_);
+  for (int c = 0; c < nh_; ++c)
+    for (int r = 0; r < nh_; ++r) {
+      double v = 0.0;
+      for (int o = 0; o < no_; ++o) v += w2(o, r) * w2(o, c);
+      ww_(r, c) = v;
+    }
   for (int q0 = 0; q0 < nhid; q0 += nh_) wwx_.middleRows(q0, nh_) = ww_;
   for (int c = 0; c < nhid; ++c) {
     for (int r = 0; r <= c; ++r) bb_(r, c) = gf_(c, r);  // upper triangle of B'B from G's lower one
