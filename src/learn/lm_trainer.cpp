@@ -133,25 +133,25 @@ void LmTrainer::load_float() {
 }
 
 double LmTrainer::sse_float(const Eigen::VectorXd& w, const Eigen::MatrixXf& xt, const Eigen::MatrixXf& tt,
-                            Eigen::Index n, float* a, float* e) {
+                            Eigen::Index n, float* a, float* e, double stop) {
   if (n == 0) return 0.0;
   wf_ = w.cast<float>();
   const simd::TrainNetF net{wf_.data(),        wf_.data() + nh_ * ni_, wf_.data() + nh_ * (ni_ + 1),
                             wf_.data() + nh_ * (ni_ + 1) + no_ * nh_, ni_, nh_, no_, act_ == Activation::kLogistic};
-  return simd::forward_float(net, xt.data(), tt.data(), static_cast<int>(n), static_cast<int>(xt.rows()), a, e);
+  return simd::forward_float(net, xt.data(), tt.data(), static_cast<int>(n), static_cast<int>(xt.rows()), a, e, stop);
 }
 
 // The training SSE at w; the activations and errors land where normal_equations reads them (z_/e_, or the A
 // and E columns of the float M).
-double LmTrainer::sse_train(const Eigen::VectorXd& w) {
+double LmTrainer::sse_train(const Eigen::VectorXd& w, double stop) {
   if (!float_path_) return sse(w, xt_, tt_, n_, z_, e_);
   const Eigen::Index ld = mf_.rows(), nhid = nh_ * (ni_ + 1);
-  return sse_float(w, xtf_, ttf_, n_, mf_.data() + nhid * ld, mf_.data() + (nhid + nh_ + 1) * ld);
+  return sse_float(w, xtf_, ttf_, n_, mf_.data() + nhid * ld, mf_.data() + (nhid + nh_ + 1) * ld, stop);
 }
 
 double LmTrainer::sse_val(const Eigen::VectorXd& w) {
   if (!float_path_) return sse(w, xvt_, tvt_, nval_, zv_, ev_);
-  return sse_float(w, xvtf_, tvtf_, nval_, avf_.data(), evf_.data());
+  return sse_float(w, xvtf_, tvtf_, nval_, avf_.data(), evf_.data(), std::numeric_limits<double>::infinity());
 }
 
 void LmTrainer::fill_jacobian(const Eigen::VectorXd& w, const Eigen::MatrixXd& x) {
@@ -245,7 +245,7 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
   if (float_path_) {
     // The forward pass at w wrote A and E; E's columns make the gradient a by-product of the Gram matrix.
     simd::hidden_columns(mf_, {xtf_.data(), xtf_.rows(), static_cast<int>(n_), ni_, nh_, act_ == Activation::kLogistic});
-    simd::gram_lower_train(mf_, gf_);
+    simd::gram_lower_train(mf_, gf_, nh_ * (ni_ + 2) + 1 + no_);
     gradient_from_gram(w);
     schur_blocks(w);
     return;
@@ -284,8 +284,16 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
 void LmTrainer::schur_blocks(const Eigen::VectorXd& w) {
   const Eigen::Map<const Eigen::MatrixXd> w2(w.data() + nh_ * (ni_ + 1), no_, nh_);
   const int nhid = nh_ * (ni_ + 1);
-  ww_.noalias() = w2.transpose() * w2;
-  for (int q = 0; q < nhid; ++q) wwx_.row(q) = ww_.row(q % nh_);
+  // W2'W2 by loops: Eigen's GEMM packs its operands first, which for 36 x 2 x 36 cost more than the product
+  // (the same sums: each entry from 0 over the outputs in order, without FMA).
+  ww_.resize(nh_, nh_);
+  for (int c = 0; c < nh_; ++c)
+    for (int r = 0; r < nh_; ++r) {
+      double v = 0.0;
+      for (int o = 0; o < no_; ++o) v += w2(o, r) * w2(o, c);
+      ww_(r, c) = v;
+    }
+  for (int q0 = 0; q0 < nhid; q0 += nh_) wwx_.middleRows(q0, nh_) = ww_;
   for (int c = 0; c < nhid; ++c) {
     for (int r = 0; r <= c; ++r) bb_(r, c) = gf_(c, r);  // upper triangle of B'B from G's lower one
     ba_.row(c).transpose() = gf_.col(c).segment(nhid, nh_ + 1).cast<double>();
@@ -316,11 +324,13 @@ bool LmTrainer::solve_step_schur(double damping) {
     z = ro_.col(o);
     cholesky_solve(ku_, z);
     tmp_.noalias() = ba_.topRows(nhid) * z;
-    for (int q = 0; q < nhid; ++q) rh_[q] -= w2(o, q % nh_) * tmp_[q];
+    for (int q0 = 0; q0 < nhid; q0 += nh_)  // parameter q = h + H i
+      for (int h = 0; h < nh_; ++h) rh_[q0 + h] -= w2(o, h) * tmp_[q0 + h];
   }
   cholesky_solve(sc_, rh_);
   for (int o = 0; o < no_; ++o) {
-    for (int q = 0; q < nhid; ++q) tmp_[q] = w2(o, q % nh_) * rh_[q];
+    for (int q0 = 0; q0 < nhid; q0 += nh_)
+      for (int h = 0; h < nh_; ++h) tmp_[q0 + h] = w2(o, h) * rh_[q0 + h];
     ro_.col(o).noalias() -= ba_.topRows(nhid).transpose() * tmp_;
   }
   cholesky_solve(ku_, ro_);
@@ -425,7 +435,9 @@ LmSummary LmTrainer::train(Mlp& net, const Eigen::MatrixXd& x, const Eigen::Matr
     while (mu <= op.mu_max) {
       if (solve_step(mu + lambda)) {
         wtry_ = w_ + dw_;
-        ed_try = sse_train(wtry_);
+        // A trial SSE >= f fails whatever the decay term adds, so its forward pass may stop there (the float
+        // path's partial sums never exceed the full one: the same decisions, the same trajectory).
+        ed_try = sse_train(wtry_, f);
         f_try = ed_try + lambda * wtry_.squaredNorm();
         if (f_try < f) {
           accepted = true;

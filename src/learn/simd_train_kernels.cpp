@@ -90,16 +90,26 @@ __attribute__((target("avx2,fma"))) inline __m256 tanh8f(__m256 x) {
 }
 
 constexpr int kMaxRegInputs = 8;
+// forward_float compares its partial SSE with `stop` once per this many samples.
+constexpr int kStopCheckRows = 64;
 
 // 8 samples per vector; the inputs of the 8 samples stay in registers (n_in <= kMaxRegInputs), the outputs
 // accumulate over the hidden units (n_out <= 4).
+// (v0 + v1) + (v2 + v3): the SSE's final sum, also of its partial sums (for `stop`).
+__attribute__((target("avx2,fma"))) inline double sum4(__m256d sse) {
+  alignas(32) double v[4];
+  _mm256_store_pd(v, sse);
+  return (v[0] + v[1]) + (v[2] + v[3]);
+}
+
 __attribute__((target("avx2,fma"))) double forward_float_avx2(const TrainNetF& net, const float* xt, const float* t,
-                                                               int n, int ld, float* a, float* e) {
+                                                               int n, int ld, float* a, float* e, double stop) {
   const int H = net.n_hidden, I = net.n_in, O = net.n_out;
   const __m256 half = _mm256_set1_ps(0.5f);
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   __m256d sse = _mm256_setzero_pd();
   for (int s = 0; s < ld; s += 8) {
+    if (s % kStopCheckRows == 0 && s > 0 && sum4(sse) >= stop) return sum4(sse);
     const __m256 valid = _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(n - s), iota));
     __m256 x[kMaxRegInputs], y[4];
     for (int i = 0; i < I; ++i) x[i] = _mm256_loadu_ps(xt + i * ld + s);
@@ -120,9 +130,7 @@ __attribute__((target("avx2,fma"))) double forward_float_avx2(const TrainNetF& n
       sse = _mm256_fmadd_pd(lo, lo, _mm256_fmadd_pd(hi, hi, sse));
     }
   }
-  alignas(32) double v[4];
-  _mm256_store_pd(v, sse);
-  return (v[0] + v[1]) + (v[2] + v[3]);
+  return sum4(sse);
 }
 
 // tanh8f in 16 lanes with the same operations in the same order, so every lane's result is bit for bit
@@ -154,13 +162,18 @@ __attribute__((target("avx512f,fma"))) inline __m512 tanh16f(__m512 x) {
 // forward_float_avx2 with 16 samples per vector (a last block of 8 masked). Bit for bit the same activations,
 // errors and SSE: the lanes compute the same operations, and the SSE takes each 8-sample half's squares in
 // forward_float_avx2's order (first half's outputs, then the second half's) into the same 4 double lanes.
+// NI, NO > 0: the input and output counts as constants, so that x and y stay in registers (with runtime counts
+// GCC keeps y in memory, and every hidden unit's FMA into it waits on a store-to-load forward); 0: net's counts.
+template <int NI, int NO>
 __attribute__((target("avx512f,fma"))) double forward_float_avx512(const TrainNetF& net, const float* xt,
-                                                                   const float* t, int n, int ld, float* a, float* e) {
-  const int H = net.n_hidden, I = net.n_in, O = net.n_out;
+                                                                   const float* t, int n, int ld, float* a, float* e,
+                                                                   double stop) {
+  const int H = net.n_hidden, I = NI > 0 ? NI : net.n_in, O = NO > 0 ? NO : net.n_out;
   const __m512 half = _mm512_set1_ps(0.5f);
   const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   __m256d sse = _mm256_setzero_pd();
   for (int s = 0; s < ld; s += 16) {
+    if (s % kStopCheckRows == 0 && s > 0 && sum4(sse) >= stop) return sum4(sse);
     const int halves = ld - s >= 16 ? 2 : 1;
     const __mmask16 rows = halves == 2 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>(0x00FF);
     const __mmask16 valid = _mm512_cmpgt_epi32_mask(_mm512_set1_epi32(n - s), iota);
@@ -188,9 +201,7 @@ __attribute__((target("avx512f,fma"))) double forward_float_avx512(const TrainNe
         sse = _mm256_fmadd_pd(lo, lo, _mm256_fmadd_pd(hi, hi, sse));
       }
   }
-  alignas(32) double v[4];
-  _mm256_store_pd(v, sse);
-  return (v[0] + v[1]) + (v[2] + v[3]);
+  return sum4(sse);
 }
 
 // The first `left` of 8 lanes (all for left >= 8, none for left <= 0).
@@ -312,21 +323,29 @@ __attribute__((target("avx512f,fma"))) void hidden_columns_avx512(Eigen::MatrixX
 }
 
 // The AVX-512 form of gram_lower's packed kernel (simd_kernels.cpp): rows in blocks of kGram16Kc, packed into
-// panels of 16 columns (P16[t][k][0..15] = A(k0 + k, 16t..16t+15), 64-byte aligned, zeros beyond A's columns); a
-// 32 x 12 tile of G keeps 24 zmm accumulators (2 vectors along G's rows x 12 columns), per k 2 aligned loads and
-// 12 broadcasts (from 1 or 2 panels) for 24 FMAs. Tiles accumulate in an aligned column-major buffer whose lower
-// triangle is copied to g. Fixed summation order: deterministic.
-constexpr int kGram16Mr = 32, kGram16Nr = 12, kGram16Kc = 256;
+// panels of 16 columns (P16[t][k][0..15] = A(k0 + k, 16t..16t+15), 64-byte aligned, zeros beyond A's columns).
+// G's lower triangle in two parts, each entry in exactly one of them:
+//  - columns 0 .. main - 1 (main = whole 12-column tiles), rows below R0 (main rounded down to 16): per tile
+//    column, tiles of 32 x 12 (24 zmm accumulators, per k 2 aligned loads and 12 broadcasts for 24 FMAs) from the
+//    16-row panel that holds the diagonal down, so the staircase above the diagonal costs at most 16 rows;
+//  - rows R0 .. cols - 1 (the last few columns' rows: for 2-36-2 nets the ones and error columns) against every
+//    column, 4 rows x 6 panels per tile. (Summing these rows inside the packing's transposes instead was slower:
+//    learn.md, Benchmarks, session 8.)
+// Every entry is one FMA chain over each row block in row order, added to the buffer per block, whichever tile
+// computes it: the result is fixed (deterministic) and does not depend on the tiling. Tiles accumulate in an
+// aligned column-major buffer whose lower triangle is copied to g.
+constexpr int kGram16Mr = 32, kGram16Nr = 12, kGram16Kc = 256, kGramRowTileRows = 4, kGramRowTilePanels = 6;
 
 float* thread_buffer16(int slot, size_t floats) {
-  thread_local std::vector<float> buf[2];
+  thread_local std::vector<float> buf[3];
   std::vector<float>& b = buf[slot];
   if (b.size() < floats + 16) b.resize(floats + 16);
   const auto p = reinterpret_cast<std::uintptr_t>(b.data());
   return reinterpret_cast<float*>((p + 63) & ~std::uintptr_t{63});
 }
 
-// Panels of P16 for rows k0..k0+kc-1 of a (kc % 8 == 0) by 8 x 8 transposes; a ragged last group element-wise.
+// Panels of P16 for rows k0..k0+kc-1 of a (kc % 8 == 0) by 8 x 8 transposes; the last panel's columns past a group of
+// 8 element-wise, its columns past A's zeroed by vector stores.
 __attribute__((target("avx2,fma"))) void pack_panels16(const float* a, Eigen::Index lda, int cols, int k0, int kc,
                                                        float* p, int npanels) {
   const Eigen::Index ps = static_cast<Eigen::Index>(kc) * 16;
@@ -336,65 +355,127 @@ __attribute__((target("avx2,fma"))) void pack_panels16(const float* a, Eigen::In
     float* out = p + (c / 16) * ps + c % 16;
     for (int k = 0; k < kc; k += 8, out += 128) transpose8x8_avx2(src + k, lda, out, 16);
   }
-  for (; c < 16 * npanels; ++c) {
-    float* out = p + (c / 16) * ps + c % 16;
-    for (int k = 0; k < kc; ++k) out[k * 16] = c < cols ? a[c * lda + k0 + k] : 0.0f;
+  if (c == 16 * npanels) return;
+  float* last = p + (c / 16) * ps;
+  if (c % 16 == 0) {
+    for (int k = 0; k < kc; ++k) _mm256_store_ps(last + 16 * k, _mm256_setzero_ps());
   }
+  for (int k = 0; k < kc; ++k) _mm256_store_ps(last + 16 * k + 8, _mm256_setzero_ps());
+  for (; c < cols; ++c)
+    for (int k = 0; k < kc; ++k) last[k * 16 + c % 16] = a[c * lda + k0 + k];
 }
 
-// C(i0..i0+31, j0..j0+11) += A'B over kc packed rows (pa0/pa1: panels of rows i0, i0 + 16; pb1: the first column
-// inside its panel, pb2: the next panel, from the S-th column on).
-template <int S>
+// C(i0..i0+16 V-1, j0..j0+11) += A'B over kc packed rows for V = 1 or 2 row vectors (pa0/pa1: panels of rows i0,
+// i0 + 16; pb1: the first column inside its panel, pb2: the next panel, from the S-th column on).
+template <int S, int V>
 __attribute__((target("avx512f,fma"))) inline void gram_tile16(const float* pa0, const float* pa1, const float* pb1,
                                                                const float* pb2, int kc, float* ct, int ldc) {
-  __m512 acc[kGram16Nr][2];
+  __m512 acc[kGram16Nr][V];
 #pragma GCC unroll 12
-  for (int j = 0; j < kGram16Nr; ++j) acc[j][0] = acc[j][1] = _mm512_setzero_ps();
+  for (int j = 0; j < kGram16Nr; ++j)
+    for (int v = 0; v < V; ++v) acc[j][v] = _mm512_setzero_ps();
   for (int k = 0; k < kc; ++k) {
-    const __m512 a0 = _mm512_load_ps(pa0 + 16 * k), a1 = _mm512_load_ps(pa1 + 16 * k);
+    const __m512 a0 = _mm512_load_ps(pa0 + 16 * k), a1 = V > 1 ? _mm512_load_ps(pa1 + 16 * k) : a0;
 #pragma GCC unroll 12
     for (int j = 0; j < kGram16Nr; ++j) {
       const __m512 b = _mm512_set1_ps(j < S ? pb1[16 * k + j] : pb2[16 * k + (j - S)]);
       acc[j][0] = _mm512_fmadd_ps(a0, b, acc[j][0]);
-      acc[j][1] = _mm512_fmadd_ps(a1, b, acc[j][1]);
+      if constexpr (V > 1) acc[j][1] = _mm512_fmadd_ps(a1, b, acc[j][1]);
     }
   }
 #pragma GCC unroll 12
   for (int j = 0; j < kGram16Nr; ++j) {
     float* cj = ct + j * ldc;
-    _mm512_store_ps(cj, _mm512_add_ps(_mm512_load_ps(cj), acc[j][0]));
-    _mm512_store_ps(cj + 16, _mm512_add_ps(_mm512_load_ps(cj + 16), acc[j][1]));
+    for (int v = 0; v < V; ++v) _mm512_store_ps(cj + 16 * v, _mm512_add_ps(_mm512_load_ps(cj + 16 * v), acc[j][v]));
   }
 }
 
-__attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
-  const int rows = static_cast<int>(a.rows()), cols = static_cast<int>(a.cols());
-  const int wi = static_cast<int>(padded(cols, kGram16Mr)), wj = static_cast<int>(padded(cols, kGram16Nr));
-  const int npanels = (std::max(wi, wj) + 15) / 16 + 1;  // + 1: the second panel of the last tile column
-  const int ldc = wi;
-  float* p = thread_buffer16(0, static_cast<size_t>(std::min(kGram16Kc, rows)) * 16 * npanels);
-  float* c = thread_buffer16(1, static_cast<size_t>(ldc) * wj);
-  std::fill(c, c + static_cast<size_t>(ldc) * wj, 0.0f);
+template <int V>
+__attribute__((target("avx512f,fma"))) inline void gram_tile16_at(int shift, const float* pa0, const float* pb1,
+                                                                  const float* pb2, Eigen::Index ps, int kc, float* ct,
+                                                                  int ldc) {
+  switch (shift) {
+    case 8: gram_tile16<8, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
+    case 12: gram_tile16<4, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
+    default: gram_tile16<12, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
+  }
+}
+
+// G(r0 + q, 16 (t0 + t) .. + 15) for q < kGramRowTileRows, t < T over kc packed rows, added to rows 0.. of the
+// row-major rbuf (leading dimension ldr): A's columns r0.. broadcast from their panels against T whole panels;
+// rows past A's columns read the zero padding.
+template <int T>
+__attribute__((target("avx512f,fma"))) inline void gram_row_tile16(const float* p, Eigen::Index ps, int r0, int t0,
+                                                                   int kc, float* rbuf, int ldr) {
+  constexpr int R = kGramRowTileRows;
+  __m512 acc[R][T];
+  for (int q = 0; q < R; ++q)
+    for (int t = 0; t < T; ++t) acc[q][t] = _mm512_setzero_ps();
+  const float* pr[R];
+  for (int q = 0; q < R; ++q) pr[q] = p + ((r0 + q) / 16) * ps + (r0 + q) % 16;
+  for (int k = 0; k < kc; ++k) {
+    __m512 a[T];
+    for (int t = 0; t < T; ++t) a[t] = _mm512_load_ps(p + (t0 + t) * ps + 16 * k);
+    for (int q = 0; q < R; ++q) {
+      const __m512 b = _mm512_set1_ps(pr[q][16 * k]);
+      for (int t = 0; t < T; ++t) acc[q][t] = _mm512_fmadd_ps(a[t], b, acc[q][t]);
+    }
+  }
+  // acc[q][t] lane l is G(16 (t0 + t) + l, r0 + q) = G(r0 + q, 16 (t0 + t) + l): row r0 + q of the row buffer.
+  for (int q = 0; q < R; ++q)
+    for (int t = 0; t < T; ++t) {
+      float* rq = rbuf + static_cast<Eigen::Index>(q) * ldr + 16 * (t0 + t);
+      _mm512_store_ps(rq, _mm512_add_ps(_mm512_load_ps(rq), acc[q][t]));
+    }
+}
+
+__attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::MatrixXf& a, int cols, Eigen::MatrixXf& g) {
+  const int rows = static_cast<int>(a.rows());
+  const int main = cols / kGram16Nr * kGram16Nr, r0_rows = main / 16 * 16;
+  const int wi = static_cast<int>(padded(cols, 16)), ntiles = wi / 16;
+  // A tile column's second panel is read only for columns < main, so it is one of the ntiles panels; the buffer
+  // has one panel more for the pointer to it when it is not read.
+  const int npanels = ntiles;
+  const int ldc = r0_rows, ldr = wi;
+  const int nrow = static_cast<int>(padded(cols - r0_rows, kGramRowTileRows));
+  float* p = thread_buffer16(0, static_cast<size_t>(std::min(kGram16Kc, rows)) * 16 * (npanels + 1));
+  float* c = thread_buffer16(1, static_cast<size_t>(ldc) * main);
+  float* rbuf = thread_buffer16(2, static_cast<size_t>(ldr) * nrow);
+  std::fill(c, c + static_cast<size_t>(ldc) * main, 0.0f);
+  std::fill(rbuf, rbuf + static_cast<size_t>(ldr) * nrow, 0.0f);
   for (int k0 = 0; k0 < rows; k0 += kGram16Kc) {
     const int kc = std::min(kGram16Kc, rows - k0);
     const Eigen::Index ps = static_cast<Eigen::Index>(kc) * 16;
     pack_panels16(a.data(), a.rows(), cols, k0, kc, p, npanels);
-    for (int j0 = 0; j0 < wj; j0 += kGram16Nr) {
+    for (int j0 = 0; j0 < main; j0 += kGram16Nr) {
       const float* pb1 = p + (j0 / 16) * ps + j0 % 16;
       const float* pb2 = p + (j0 / 16 + 1) * ps;
-      for (int i0 = j0 / kGram16Mr * kGram16Mr; i0 < wi; i0 += kGram16Mr) {
-        const float* pa0 = p + (i0 / 16) * ps;
-        float* ct = c + j0 * ldc + i0;
-        switch (j0 % 16) {
-          case 8: gram_tile16<8>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
-          case 12: gram_tile16<4>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
-          default: gram_tile16<12>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
-        }
+      int i0 = j0 / 16 * 16;
+      for (; i0 + kGram16Mr <= r0_rows; i0 += kGram16Mr)
+        gram_tile16_at<2>(j0 % 16, p + (i0 / 16) * ps, pb1, pb2, ps, kc, c + j0 * ldc + i0, ldc);
+      if (i0 < r0_rows) gram_tile16_at<1>(j0 % 16, p + (i0 / 16) * ps, pb1, pb2, ps, kc, c + j0 * ldc + i0, ldc);
+    }
+    for (int q0 = 0; q0 < nrow; q0 += kGramRowTileRows) {
+      float* rq = rbuf + static_cast<Eigen::Index>(q0) * ldr;
+      int t0 = 0;
+      for (; t0 + kGramRowTilePanels <= ntiles; t0 += kGramRowTilePanels)
+        gram_row_tile16<kGramRowTilePanels>(p, ps, r0_rows + q0, t0, kc, rq, ldr);
+      switch (ntiles - t0) {
+        case 1: gram_row_tile16<1>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
+        case 2: gram_row_tile16<2>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
+        case 3: gram_row_tile16<3>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
+        case 4: gram_row_tile16<4>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
+        case 5: gram_row_tile16<5>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
+        default: break;
       }
     }
   }
   const Eigen::Index ldg = g.rows();
-  for (int j = 0; j < cols; ++j) std::copy(c + j * ldc + j, c + j * ldc + cols, g.data() + j * ldg + j);
+  for (int j = 0; j < r0_rows; ++j) std::copy(c + j * ldc + j, c + j * ldc + r0_rows, g.data() + j * ldg + j);
+  for (int i = r0_rows; i < cols; ++i)
+    for (int j = 0; j <= i; ++j) g(i, j) = rbuf[static_cast<Eigen::Index>(i - r0_rows) * ldr + j];
+  for (Eigen::Index j = 0; j < g.cols(); ++j)
+    for (Eigen::Index i = std::max<Eigen::Index>(j, cols); i < g.rows(); ++i) g(i, j) = 0.0f;
 }
 
 // Lower Cholesky (A = L L', L in the lower triangle of column-major storage, so L's columns are contiguous),
@@ -468,19 +549,24 @@ bool use_avx512() { return use_avx2() && cpu_avx512() && avx512_wanted(); }
 
 void set_avx512(Avx512 mode) { g_avx512_mode.store(static_cast<int>(mode), std::memory_order_relaxed); }
 
-double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e) {
+double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e,
+                     double stop) {
 #ifdef FS_LEARN_HAVE_AVX512_KERNELS
-  if (use_avx2() && net.n_in <= kMaxRegInputs && net.n_out <= 4 && ld % 8 == 0)
-    return use_avx512() ? forward_float_avx512(net, xt, t, n, ld, a, e) : forward_float_avx2(net, xt, t, n, ld, a, e);
+  if (use_avx2() && net.n_in <= kMaxRegInputs && net.n_out <= 4 && ld % 8 == 0) {
+    if (!use_avx512()) return forward_float_avx2(net, xt, t, n, ld, a, e, stop);
+    if (net.n_out == 2 && net.n_in == 2) return forward_float_avx512<2, 2>(net, xt, t, n, ld, a, e, stop);
+    if (net.n_out == 2 && net.n_in == 4) return forward_float_avx512<4, 2>(net, xt, t, n, ld, a, e, stop);
+    return forward_float_avx512<0, 0>(net, xt, t, n, ld, a, e, stop);
+  }
 #endif
   return forward_float_portable(net, xt, t, n, ld, a, e);
 }
 
-void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
+void gram_lower_train(const Eigen::MatrixXf& a, Eigen::MatrixXf& g, Eigen::Index nonzero_cols) {
 #ifdef FS_LEARN_HAVE_AVX512_KERNELS
   if (use_avx512() && a.rows() % 8 == 0) {
     g.resize(a.cols(), a.cols());
-    gram_lower_avx512(a, g);
+    gram_lower_avx512(a, static_cast<int>(nonzero_cols < 0 ? a.cols() : std::min(nonzero_cols, a.cols())), g);
     return;
   }
 #endif

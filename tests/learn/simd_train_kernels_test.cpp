@@ -81,9 +81,11 @@ TEST(FloatForwardPass, Avx512IsBitwiseTheAvx2Pass) {
   const bool have512 = simd::use_avx512();
   simd::set_avx512(simd::Avx512::kDefault);
   if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  // 2 and 4 inputs with 2 outputs: the kernels with constant counts; 3 inputs, 1 output: the general one.
+  for (const auto& [ni, no] : {std::pair{2, 2}, std::pair{4, 2}, std::pair{3, 1}})
   for (const Activation act : {Activation::kTanh, Activation::kLogistic})
     for (const auto& [n, ld] : {std::pair{29, 32}, std::pair{37, 40}, std::pair{668, 672}, std::pair{96, 96}}) {
-      const int ni = 2, nh = 36, no = 2;
+      const int nh = 36;
       Mlp net(ni, nh, no, act);
       std::mt19937_64 rng(static_cast<std::uint64_t>(n));
       net.init_nguyen_widrow(rng);
@@ -102,9 +104,9 @@ TEST(FloatForwardPass, Avx512IsBitwiseTheAvx2Pass) {
       simd::set_avx512(simd::Avx512::kOn);
       const double sse5 = simd::forward_float(tn, xt.data(), t.data(), n, ld, a5.data(), e5.data());
       simd::set_avx512(simd::Avx512::kDefault);
-      EXPECT_EQ(sse5, sse2) << n;
-      EXPECT_EQ(a5, a2) << n;
-      EXPECT_EQ(e5, e2) << n;
+      EXPECT_EQ(sse5, sse2) << n << " " << ni << " " << no;
+      EXPECT_EQ(a5, a2) << n << " " << ni << " " << no;
+      EXPECT_EQ(e5, e2) << n << " " << ni << " " << no;
     }
 }
 
@@ -194,7 +196,7 @@ TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {
   std::mt19937 rng(6);
   std::uniform_real_distribution<float> u(-1, 1);
   for (int rows : {8, 40, 264, 672})
-    for (int cols : {12, 36, 60, 156}) {
+    for (int cols : {5, 12, 36, 60, 147, 156, 219}) {
       Eigen::MatrixXf a = Eigen::MatrixXf::Zero(rows, cols);
       for (int c = 0; c < cols - 5; ++c)
         for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
@@ -202,6 +204,79 @@ TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {
       simd::gram_lower_train(a, g);
       ASSERT_EQ(g.rows(), cols);
       EXPECT_LT(test::gram_lower_error(a, g), 2e-6 * rows) << rows << " x " << cols;
+    }
+}
+
+// A stop below the SSE: the SIMD paths return a partial SSE >= stop after fewer samples, and the full SSE is >= it;
+// a stop above the SSE changes nothing (LmTrainer rejects a trial step on either result alike).
+TEST_P(TrainKernelPaths, FloatForwardPassStopsOnceTheSseReachesStop) {
+  const int n = 300, ld = 304, ni = 2, nh = 12, no = 2;
+  Mlp net(ni, nh, no, Activation::kTanh);
+  std::mt19937_64 rng(9);
+  net.init_nguyen_widrow(rng);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  std::vector<float> xt(ni * ld, 0.0f), t(no * ld, 0.0f), a(nh * ld), e(no * ld);
+  for (int s = 0; s < n; ++s) {
+    for (int i = 0; i < ni; ++i) xt[i * ld + s] = static_cast<float>(u(rng));
+    for (int o = 0; o < no; ++o) t[o * ld + s] = static_cast<float>(u(rng));
+  }
+  const Eigen::VectorXf w = net.params().cast<float>();
+  const simd::TrainNetF tn{w.data(), w.data() + nh * ni, w.data() + nh * (ni + 1), w.data() + nh * (ni + 1) + no * nh,
+                           ni, nh, no, false};
+  const double full = simd::forward_float(tn, xt.data(), t.data(), n, ld, a.data(), e.data());
+  const std::vector<float> a_full = a, e_full = e;
+  EXPECT_EQ(simd::forward_float(tn, xt.data(), t.data(), n, ld, a.data(), e.data(), full * 1.0001), full);
+  EXPECT_EQ(a, a_full);
+  EXPECT_EQ(e, e_full);
+  EXPECT_EQ(simd::forward_float(tn, xt.data(), t.data(), n, ld, a.data(), e.data(), full), full);
+  const double stop = 0.2 * full;
+  std::fill(e.begin(), e.end(), 9.0f);
+  const double part = simd::forward_float(tn, xt.data(), t.data(), n, ld, a.data(), e.data(), stop);
+  EXPECT_GE(part, stop);
+  EXPECT_LE(part, full);
+  if (GetParam() != Path::kPortable) {
+    EXPECT_LT(part, full);
+    EXPECT_EQ(e[(no - 1) * ld + n - 1], 9.0f) << "the last sample's error was computed: no early stop";
+  }
+}
+
+// The AVX-512 Gram's contract (LmTrainer's trajectory, and so the shipped weights, rest on it): whichever tile
+// computes an entry, it is one float FMA chain over each block of 256 rows in row order, the blocks' sums added in
+// turn. Shapes: M of 2-36-2 and 4-36-2 nets (147 and 219 columns: rows below and above the 12-column tiles'
+// staircase), a few columns only, and row counts across the 256-row blocks.
+TEST_P(TrainKernelPaths, GramLowerAvx512SumsEachEntryInBlockOrder) {
+  if (GetParam() != Path::kAvx512) GTEST_SKIP() << "the AVX-512 kernel's summation order";
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (int rows : {8, 264, 672})
+    for (int cols : {5, 36, 145, 146, 147, 148, 156, 219}) {
+      Eigen::MatrixXf a = Eigen::MatrixXf::Zero(rows, cols);
+      for (int c = 0; c < cols; ++c)
+        for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
+      // As LmTrainer calls it: zero columns padded to 12 and skipped.
+      const int pad = static_cast<int>(simd::padded(cols, simd::kColPad));
+      Eigen::MatrixXf a_pad = Eigen::MatrixXf::Zero(rows, pad);
+      a_pad.leftCols(cols) = a;
+      Eigen::MatrixXf g, g_pad;
+      simd::gram_lower_train(a, g);
+      simd::gram_lower_train(a_pad, g_pad, cols);
+      int wrong = 0, wrong_pad = 0;
+      for (int j = 0; j < cols; ++j)
+        for (int i = j; i < cols; ++i) {
+          float sum = 0.0f;
+          for (int k0 = 0; k0 < rows; k0 += 256) {
+            float acc = 0.0f;
+            for (int k = k0; k < std::min(rows, k0 + 256); ++k) acc = std::fmaf(a(k, i), a(k, j), acc);
+            sum += acc;
+          }
+          wrong += g(i, j) != sum;
+          wrong_pad += g_pad(i, j) != sum;
+        }
+      EXPECT_EQ(wrong, 0) << rows << " x " << cols;
+      EXPECT_EQ(wrong_pad, 0) << rows << " x " << cols << " in " << pad;
+      ASSERT_EQ(g_pad.rows(), pad);
+      for (int j = 0; j < pad; ++j)
+        for (int i = std::max(j, cols); i < pad; ++i) ASSERT_EQ(g_pad(i, j), 0.0f) << i << " " << j;
     }
 }
 
