@@ -49,22 +49,31 @@ int units_of(const AgentWeights& aw) {
 }
 
 // The plan of `weights`: agents in plan_order, agent u reading agent_ins[u - 1] and writing out_slot[u - 1]
-// (shapes checked by the caller); consecutive agents with the same inputs share a group. L = kInferLanes: each
-// group's units packed without padding between nets; L = kInferLanesWide: the group's nets side by side across
-// the lanes, wide_slices(n) lanes each (simd_infer.h), at most 8 nets per group.
+// (shapes checked by the caller). L = kInferLanes: consecutive agents with the same inputs share a group, its
+// units packed without padding between nets. L = kInferLanesWide: consecutive agents of the same depth in the
+// DAG with the same input count share a group (at most 8; lane l reads its own net's inputs), the nets side by
+// side across the lanes, wide_slices(n) lanes each (simd_infer.h); their out slots must be consecutive pairs.
 simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<int>& plan_order,
                              const std::array<std::vector<int>, kNumAgents>& agent_ins,
-                             const std::array<int, kNumAgents>& out_slot, int L) {
+                             const std::array<int, kNumAgents>& out_slot, const std::array<int, kNumAgents>& depth,
+                             int L) {
   simd::InferPlan p;
   p.lanes = L;
+  const bool wide = L == simd::kInferLanesWide;
+  int prev_out = -1, prev_end = -1;  // wide: the slots the group before wrote
   for (size_t first = 0; first < plan_order.size();) {
-    const std::vector<int>& ins = agent_ins[plan_order[first] - 1];
+    const int u0 = plan_order[first];
+    const std::vector<int>& ins = agent_ins[u0 - 1];
     size_t last = first + 1;
-    while (last < plan_order.size() && agent_ins[plan_order[last] - 1] == ins) ++last;
-    // Wide: more than 8 nets would get 1 lane each with lanes left idle (the ball scheme's 11 nets: 36 blocks);
-    // 8 nets x 2 lanes and the rest in the next group take 18 + 9 blocks (measured: docs/modules/learn.md).
-    if (L == simd::kInferLanesWide && last - first > simd::kInferLanesWide / 2)
-      last = first + simd::kInferLanesWide / 2;
+    if (wide) {
+      // More than 8 nets would get 1 lane each with lanes left idle (the ball scheme's 11 nets: 36 blocks);
+      // 8 nets x 2 lanes and the rest in the next group take 18 + 9 blocks (measured: docs/modules/learn.md).
+      while (last < plan_order.size() && last - first < simd::kInferLanesWide / 2 &&
+             depth[plan_order[last] - 1] == depth[u0 - 1] && agent_ins[plan_order[last] - 1].size() == ins.size())
+        ++last;
+    } else {
+      while (last < plan_order.size() && agent_ins[plan_order[last] - 1] == ins) ++last;
+    }
     const int n_in = static_cast<int>(ins.size()), stride = (n_in + 3) * L;
     simd::InferGroup g{};
     g.n_in = n_in;
@@ -72,10 +81,27 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
     g.w_off = static_cast<int>(p.weights.size());
     g.net0 = static_cast<int>(p.nets.size());
     g.n_nets = static_cast<int>(last - first);
-    p.inputs.insert(p.inputs.end(), ins.begin(), ins.end());
     // Per net: its first unit's position (unit index in the group's stream; wide: block 0, its lane slice).
     std::vector<int> unit_first;
-    const int slices = L == simd::kInferLanesWide ? simd::wide_slices(g.n_nets) : 0;
+    const int slices = wide ? simd::wide_slices(g.n_nets) : 0;
+    if (wide) {
+      // lane l reads the inputs of the net it belongs to (padding lanes: the first net's; their weights are 0)
+      for (int i = 0; i < n_in; ++i) {
+        bool prev = true;
+        for (int l = 0; l < L; ++l) {
+          const size_t n = static_cast<size_t>(l / slices) < last - first ? l / slices : 0;
+          const int slot = agent_ins[plan_order[first + n] - 1][i];
+          if (slot != ins[i]) g.varying |= std::uint64_t{1} << i;
+          prev = prev && slot >= prev_out && slot < prev_end;
+          p.inputs.push_back(slot);
+        }
+        if (prev) g.from_prev |= std::uint64_t{1} << i;
+      }
+      prev_out = out_slot[u0 - 1];
+      prev_end = prev_out + 2 * g.n_nets;
+    } else {
+      p.inputs.insert(p.inputs.end(), ins.begin(), ins.end());
+    }
     int unit_end = 0;
     for (size_t k = first; k < last; ++k) {
       const int units = units_of(weights.agents[plan_order[k] - 1]);
@@ -90,7 +116,8 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
       unit_end += units;
       g.n_blocks = (unit_end + L - 1) / L;
     }
-    p.weights.resize(static_cast<size_t>(g.w_off) + static_cast<size_t>(g.n_blocks) * stride, 0.0f);
+    const size_t bias_off = static_cast<size_t>(g.w_off) + static_cast<size_t>(g.n_blocks) * stride;
+    p.weights.resize(bias_off + (wide ? simd::kInferLanesWide : 0), 0.0f);
     for (size_t k = first; k < last; ++k) {
       const int u = plan_order[k], n = static_cast<int>(k - first);
       const AgentWeights& aw = weights.agents[u - 1];
@@ -114,6 +141,11 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
       }
       net.b2[0] = b2[0];
       net.b2[1] = b2[1];
+      if (wide) {
+        FS_DEMAND(net.out_slot == out_slot[u0 - 1] + 2 * n);
+        p.weights[bias_off + 2 * n] = b2[0];
+        p.weights[bias_off + 2 * n + 1] = b2[1];
+      }
       p.nets.push_back(net);
     }
     p.groups.push_back(g);
@@ -146,10 +178,12 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
   };
   if (m.extra_.size() > static_cast<size_t>(kMaxInputs))
     return Error{"more than " + std::to_string(kMaxInputs) + " extra feature columns"};
-  // Input slots of each agent's net.
+  // Input slots of each agent's net (agent slots: agent_slot, i.e. by plan position; agents in unum order until
+  // the plan order is known).
   std::array<std::vector<int>, kNumAgents> agent_ins;
-  for (int u = 1; u <= kNumAgents; ++u) {
-    std::vector<int>& ins = agent_ins[u - 1];
+  for (int u = 1; u <= kNumAgents; ++u) m.plan_pos_[u - 1] = u - 1;
+  auto input_slots = [&](int u) {
+    std::vector<int> ins;
     for (const auto& s : weights.agents[u - 1].inputs) {
       if (s.is_agent()) {
         ins.push_back(m.agent_slot(s.agent));
@@ -164,7 +198,9 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
         ins.push_back(extra_slot(s.feature));
       }
     }
-  }
+    return ins;
+  };
+  for (int u = 1; u <= kNumAgents; ++u) agent_ins[u - 1] = input_slots(u);
   // Plan order: by depth in the DAG (0: reads features only; d: its deepest source has depth d - 1), so leaders
   // still come before their followers; within a depth, agents with the same inputs next to each other (in
   // learning order otherwise), so that they share a group: modular = {1, 4, 7, 10}, {5, 3, 2}, {6, 8}, {9, 11}.
@@ -186,10 +222,16 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
         return Error{"agent " + std::to_string(u) + ": net " + std::to_string(mlp.inputs()) + "-" +
                      std::to_string(mlp.hidden()) + "-2 exceeds the inference limits (" + std::to_string(kMaxInputs) +
                      " inputs, " + std::to_string(kMaxHidden) + " hidden)"};
+  // The agents' slots in plan order, so that the nets of a group write consecutive slots.
+  for (size_t k = 0; k < plan_order.size(); ++k) {
+    m.plan_pos_[plan_order[k] - 1] = static_cast<int>(k);
+    m.plan_agent_[k] = plan_order[k];
+  }
+  for (int u = 1; u <= kNumAgents; ++u) agent_ins[u - 1] = input_slots(u);
   std::array<int, kNumAgents> out_slot{};
   for (int u = 1; u <= kNumAgents; ++u) out_slot[u - 1] = m.agent_slot(u);
-  m.plan_ = compile_plan(weights, plan_order, agent_ins, out_slot, simd::kInferLanes);
-  m.plan_wide_ = compile_plan(weights, plan_order, agent_ins, out_slot, simd::kInferLanesWide);
+  m.plan_ = compile_plan(weights, plan_order, agent_ins, out_slot, depth, simd::kInferLanes);
+  m.plan_wide_ = compile_plan(weights, plan_order, agent_ins, out_slot, depth, simd::kInferLanesWide);
   for (size_t k = 0; k < plan_order.size(); ++k) m.steps_through_[plan_order[k] - 1] = static_cast<int>(k) + 1;
   return m;
 }
@@ -206,7 +248,7 @@ void FormationModel::run(const FormationFeatures& f, float* slots, int n_nets) c
   slots[0] = static_cast<float>(f.ball.x);
   slots[1] = static_cast<float>(f.ball.y);
   for (size_t i = 0; i < extra_.size(); ++i) slots[2 + i] = static_cast<float>(f.extra[i]);
-  simd::run_plan(simd::infer_lanes() == simd::kInferLanesWide ? plan_wide_ : plan_, n_nets, slots);
+  simd::run_plans(plan_, plan_wide_, n_nets, slots);
 }
 
 Targets FormationModel::targets(const FormationFeatures& f) const {
@@ -214,8 +256,8 @@ Targets FormationModel::targets(const FormationFeatures& f) const {
   float slots[2 + kMaxInputs + 2 * kNumAgents];
   run(f, slots, static_cast<int>(plan_.nets.size()));
   Targets t;
-  const float* est = slots + agent_slot(1);
-  for (int u = 0; u < kNumAgents; ++u) t[u] = {est[2 * u], est[2 * u + 1]};
+  const float* est = slots + agent_slot(plan_agent_[0]);  // the agents' slots in plan order
+  for (int k = 0; k < kNumAgents; ++k) t[plan_agent_[k] - 1] = {est[2 * k], est[2 * k + 1]};
   return t;
 }
 

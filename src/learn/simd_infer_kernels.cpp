@@ -282,38 +282,67 @@ FS_AVX512 inline __m512 tanh16(__m512 x, const Tanh16& k) {
   return tanh16_finish(tanh16_ratio(tanh16_start(x, k), k), k);
 }
 
-// Stage 1 of a block: pre-activation, clamped x and y.
+// Stage 1 of a block: pre-activation, clamped x and y (xb: the inputs per lane).
 template <int NI>
-FS_AVX512 inline Tanh16Clamped block16_start(const float* w, int ni, const __m512* xb, const float* x,
-                                             const Tanh16& k) {
+FS_AVX512 inline Tanh16Clamped block16_start(const float* w, int ni, const __m512* xb, const Tanh16& k) {
   __m512 z = _mm512_loadu_ps(w + ni * kW);
-  for (int i = 0; i < ni; ++i)
-    z = _mm512_fmadd_ps(_mm512_loadu_ps(w + i * kW), NI > 0 ? xb[i] : _mm512_set1_ps(x[i]), z);
+  for (int i = 0; i < ni; ++i) z = _mm512_fmadd_ps(_mm512_loadu_ps(w + i * kW), xb[i], z);
   return tanh16_start(z, k);
 }
 
-// v rotated down by D lanes: lane l = v[(l + D) % 16].
-template <int D>
-FS_AVX512 inline __m512 rotate_lanes(__m512 v) {
-  const __m512i i = _mm512_castps_si512(v);
-  return _mm512_castsi512_ps(_mm512_alignr_epi32(i, i, D));
+// Index vectors of the lane reduction (reduce_nets16).
+struct alignas(64) LaneIndex {
+  int v[kW];
+};
+constexpr LaneIndex pair_index(int second) {  // lane l: o0[l & ~1] (+ second) for even l, o1[..] for odd l
+  LaneIndex x{};
+  for (int l = 0; l < kW; ++l) x.v[l] = (l % 2 == 0 ? l : kW + l - 1) + second;
+  return x;
+}
+constexpr LaneIndex halve_index(int second) {  // lane L: v[2 L - (L & 1)] (+ 2 for the second)
+  LaneIndex x{};
+  for (int l = 0; l < kW; ++l) x.v[l] = (2 * l - (l & 1) + 2 * second) % kW;
+  return x;
+}
+constexpr LaneIndex kPairA = pair_index(0), kPairB = pair_index(1), kHalveA = halve_index(0),
+                    kHalveB = halve_index(1);
+#define FS_IDX(x) _mm512_load_si512(reinterpret_cast<const void*>((x).v))
+
+// The output sums of the nets of a group (net n: lanes [n S, n S + S) of o0 and o1) in output order: lane 2 n
+// = sum of o0 over net n's lanes, lane 2 n + 1 = that of o1. The first step adds lane pairs of o0 and of o1 into
+// one vector, interleaved (each net's S lanes: S / 2 pairs of o0 and o1 partial sums); each further step adds
+// neighbouring pairs and packs the result into the low half. The sums are those of log2(S) lane rotations (the
+// same pairs in the same order) without the scalar stores.
+FS_AVX512 inline __m512 reduce_nets16(__m512 o0, __m512 o1, int S) {
+  __m512 v = _mm512_add_ps(_mm512_permutex2var_ps(o0, FS_IDX(kPairA), o1),
+                           _mm512_permutex2var_ps(o0, FS_IDX(kPairB), o1));
+  for (int s = S; s > 2; s /= 2)
+    v = _mm512_add_ps(_mm512_permutexvar_ps(FS_IDX(kHalveA), v), _mm512_permutexvar_ps(FS_IDX(kHalveB), v));
+  return v;
 }
 
-// One group of a 16-lane plan (NI > 0: that many inputs, broadcast once; NI == 0: n_in inputs broadcast from
-// x per block): the group's nets side by side across the lanes, so the block stream has no net ends, masks or
-// branches; two blocks per step with their stages interleaved (two independent chains in program order, two
-// pairs of sums). Each net's lanes are added at the end by log2(S) rotations.
+// One group of a 16-lane plan (NI > 0: that many inputs, in registers; NI == 0: n_in inputs on the stack): the
+// group's nets side by side across the lanes, so the block stream has no net ends, masks or branches; two
+// blocks per step with their stages interleaved (two independent chains in program order, two pairs of sums).
+// The inputs that differ between lanes are gathered once; the nets' sums are reduced together (reduce_nets16),
+// the biases added and all written by one masked store.
+// prev: the outputs of the group before, written at slot prev_slot (the inputs marked from_prev are taken from
+// it by a permutation: no store-to-load round trip and gather on the leaders' hand-off); returns this group's.
 template <int NI>
-FS_AVX512 inline void group_avx512(const InferGroup& g, const InferNet* nets, const float* weights,
-                                   const int* in_slots, const Tanh16& k, float* slots) {
+FS_AVX512 inline __m512 group_avx512(const InferGroup& g, const InferNet* nets, const float* weights,
+                                     const int* in_slots, const Tanh16& k, __m512 prev, int prev_slot,
+                                     float* slots) {
   const int ni = NI > 0 ? NI : g.n_in;
   const int* in = in_slots + g.in_off;
-  __m512 xb[NI > 0 ? NI : 1];
-  float x[NI > 0 ? 1 : kMaxInferInputs];
-  if constexpr (NI > 0) {
-    for (int i = 0; i < NI; ++i) xb[i] = _mm512_set1_ps(slots[in[i]]);
-  } else {
-    for (int i = 0; i < ni; ++i) x[i] = slots[in[i]];
+  alignas(64) __m512 xb[NI > 0 ? NI : kMaxInferInputs];
+  for (int i = 0; i < ni; ++i) {
+    const __m512i idx = _mm512_loadu_si512(reinterpret_cast<const void*>(in + i * kW));
+    if ((g.from_prev >> i) & 1)
+      xb[i] = _mm512_permutexvar_ps(_mm512_sub_epi32(idx, _mm512_set1_epi32(prev_slot)), prev);
+    else if ((g.varying >> i) & 1)
+      xb[i] = _mm512_i32gather_ps(idx, slots, 4);
+    else
+      xb[i] = _mm512_set1_ps(slots[in[i * kW]]);
   }
   const int stride = (ni + 3) * kW, w2_row = (ni + 1) * kW, n = g.n_blocks;
   const float* w = weights + g.w_off;
@@ -321,7 +350,7 @@ FS_AVX512 inline void group_avx512(const InferGroup& g, const InferNet* nets, co
   int j = 0;
   for (; j + 1 < n; j += 2, w += 2 * stride) {
     const float* wb = w + stride;
-    const Tanh16Clamped ca = block16_start<NI>(w, ni, xb, x, k), cb = block16_start<NI>(wb, ni, xb, x, k);
+    const Tanh16Clamped ca = block16_start<NI>(w, ni, xb, k), cb = block16_start<NI>(wb, ni, xb, k);
     const Tanh16Ratio ra = tanh16_ratio(ca, k), rb = tanh16_ratio(cb, k);
     const __m512 ta = tanh16_finish(ra, k), tb = tanh16_finish(rb, k);
     o0a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row), ta, o0a);
@@ -330,36 +359,32 @@ FS_AVX512 inline void group_avx512(const InferGroup& g, const InferNet* nets, co
     o1b = _mm512_fmadd_ps(_mm512_loadu_ps(wb + w2_row + kW), tb, o1b);
   }
   if (j < n) {
-    const Tanh16Clamped ca = block16_start<NI>(w, ni, xb, x, k);
+    const Tanh16Clamped ca = block16_start<NI>(w, ni, xb, k);
     const __m512 ta = tanh16_finish(tanh16_ratio(ca, k), k);
     o0a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row), ta, o0a);
     o1a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row + kW), ta, o1a);
   }
-  __m512 o0 = _mm512_add_ps(o0a, o0b), o1 = _mm512_add_ps(o1a, o1b);
-  const int S = wide_slices(g.n_nets);
-  if (S >= 2) o0 = _mm512_add_ps(o0, rotate_lanes<1>(o0)), o1 = _mm512_add_ps(o1, rotate_lanes<1>(o1));
-  if (S >= 4) o0 = _mm512_add_ps(o0, rotate_lanes<2>(o0)), o1 = _mm512_add_ps(o1, rotate_lanes<2>(o1));
-  if (S >= 8) o0 = _mm512_add_ps(o0, rotate_lanes<4>(o0)), o1 = _mm512_add_ps(o1, rotate_lanes<4>(o1));
-  if (S >= 16) o0 = _mm512_add_ps(o0, rotate_lanes<8>(o0)), o1 = _mm512_add_ps(o1, rotate_lanes<8>(o1));
-  alignas(64) float s0[kW], s1[kW];
-  _mm512_store_ps(s0, o0);
-  _mm512_store_ps(s1, o1);
-  for (int i = 0; i < g.n_nets; ++i) {
-    const InferNet& net = nets[g.net0 + i];
-    slots[net.out_slot] = s0[i * S] + net.b2[0];
-    slots[net.out_slot + 1] = s1[i * S] + net.b2[1];
-  }
+  const __m512 sums = reduce_nets16(_mm512_add_ps(o0a, o0b), _mm512_add_ps(o1a, o1b), wide_slices(g.n_nets));
+  const __m512 bias = _mm512_loadu_ps(weights + g.w_off + static_cast<size_t>(n) * stride);
+  const __mmask16 out = static_cast<__mmask16>((1u << (2 * g.n_nets)) - 1);
+  const __m512 outs = _mm512_add_ps(sums, bias);
+  _mm512_mask_storeu_ps(slots + nets[g.net0].out_slot, out, outs);
+  return outs;
 }
 
 FS_AVX512 void run_plan_avx512(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets,
                                const float* weights, const int* in_slots, float* slots) {
   const Tanh16 k = tanh16_consts();
+  __m512 prev = _mm512_setzero_ps();
+  int prev_slot = 0;
   for (int j = 0; j < n_groups && groups[j].net0 < n_nets; ++j) {
-    switch (groups[j].n_in) {
-      case 2: group_avx512<2>(groups[j], nets, weights, in_slots, k, slots); break;
-      case 4: group_avx512<4>(groups[j], nets, weights, in_slots, k, slots); break;
-      default: group_avx512<0>(groups[j], nets, weights, in_slots, k, slots); break;
+    const InferGroup& g = groups[j];
+    switch (g.n_in) {
+      case 2: prev = group_avx512<2>(g, nets, weights, in_slots, k, prev, prev_slot, slots); break;
+      case 4: prev = group_avx512<4>(g, nets, weights, in_slots, k, prev, prev_slot, slots); break;
+      default: prev = group_avx512<0>(g, nets, weights, in_slots, k, prev, prev_slot, slots); break;
     }
+    prev_slot = nets[g.net0].out_slot;
   }
 }
 
@@ -424,8 +449,9 @@ void run_plan_portable_wide(const InferGroup* groups, int n_groups, const InferN
   using Block = Eigen::Array<float, L, 1>;
   for (int k = 0; k < n_groups && groups[k].net0 < n_nets; ++k) {
     const InferGroup& g = groups[k];
-    float x[kMaxInferInputs];
-    for (int i = 0; i < g.n_in; ++i) x[i] = slots[in_slots[g.in_off + i]];
+    Block x[kMaxInferInputs];
+    for (int i = 0; i < g.n_in; ++i)
+      for (int l = 0; l < L; ++l) x[i][l] = slots[in_slots[g.in_off + i * L + l]];
     Block o0 = Block::Zero(), o1 = Block::Zero();
     const float* w = weights + g.w_off;
     for (int j = 0; j < g.n_blocks; ++j, w += (g.n_in + 3) * L) {
@@ -478,6 +504,15 @@ void run_plan(const InferPlan& plan, int n_nets, float* slots) {
   if (use_avx2()) return run_plan_avx2(groups, n_groups, nets, n_nets, weights, in_slots, slots);
 #endif
   run_plan_portable(groups, n_groups, nets, n_nets, weights, in_slots, slots);
+}
+
+void run_plans(const InferPlan& narrow, const InferPlan& wide, int n_nets, float* slots) {
+#ifdef FS_LEARN_HAVE_AVX2_KERNELS
+  if (avx512_kernel())
+    return run_plan_avx512(wide.groups.data(), static_cast<int>(wide.groups.size()), wide.nets.data(), n_nets,
+                           wide.weights.data(), wide.inputs.data(), slots);
+#endif
+  run_plan(g_force_wide.load(std::memory_order_relaxed) ? wide : narrow, n_nets, slots);
 }
 
 bool tanh_avx2(const float* in, float* out, int n) {

@@ -44,9 +44,9 @@ class FormationModel final : public FormationFunction {
   const FormationWeights& weights() const { return weights_; }
 
  private:
-  // Slot layout: [0..1] ball, [2..2+n_extra) extra features, then 2 per agent (estimated positions).
-  int agent_slot(int unum) const { return 2 + static_cast<int>(extra_.size()) + 2 * (unum - 1); }
-  int n_slots() const { return agent_slot(kNumAgents + 1); }
+  // Slot layout: [0..1] ball, [2..2+n_extra) extra features, then 2 per agent (estimated positions) in plan
+  // order.
+  int agent_slot(int unum) const { return 2 + static_cast<int>(extra_.size()) + 2 * plan_pos_[unum - 1]; }
   void run(const FormationFeatures& f, float* slots, int n_nets) const;
 
   FormationWeights weights_;
@@ -55,10 +55,12 @@ class FormationModel final : public FormationFunction {
   std::vector<std::string> extra_;
   // The compiled plan: one net per agent (its ensemble's units back to back) in learning order, leaders
   // first, in groups of consecutive nets with the same inputs; weights back to back. Built for both block
-  // widths (8 lanes: AVX2 and portable kernels; 16: AVX-512), run() takes the one simd::infer_lanes() names.
+  // widths (8 lanes: AVX2 and portable kernels; 16: AVX-512); run() hands both to simd::run_plans.
   simd::InferPlan plan_;
   simd::InferPlan plan_wide_;
   std::array<int, kNumAgents> steps_through_{};  // plan nets up to and including agent u's
+  std::array<int, kNumAgents> plan_pos_{};       // agent u's position in the plan
+  std::array<int, kNumAgents> plan_agent_{};     // the agent at each position
 };
 
 /// One FormationModel per context, loaded from weight files.

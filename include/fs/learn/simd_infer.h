@@ -6,6 +6,9 @@
 /// AVX-512DQ/VL, else AVX2+FMA (8-lane blocks) where use_avx2(), else portable. Internal to fs_learn (public
 /// only for its tests).
 
+#include <cstddef>
+#include <cstdint>
+#include <new>
 #include <vector>
 
 namespace fs::learn::simd {
@@ -22,26 +25,37 @@ inline constexpr int kMaxInferInputs = 64;
 /// over its hidden units (its ensemble's units back to back), consecutive units of its group (InferGroup).
 /// 8-lane plans: its last unit is in the group's block `end_block`, in lanes [0, split) of it
 /// (1 <= split <= kInferLanes); a block holds the end of at most one net. 16-lane plans: end_block is the
-/// group's last block, split = 16 (every net of a group runs through all its blocks).
+/// group's last block, split = 16 (every net of a group runs through all its blocks), and the nets of a group
+/// write consecutive slot pairs (net k of the group: out_slot of its first net + 2 k).
 struct InferNet {
   int out_slot, end_block, split;
   float b2[2];
 };
 
-/// Consecutive nets of the plan that read the same inputs x_i = slots[in_slots[in_off + i]] (i < n_in),
-/// nets[net0 .. net0 + n_nets), their hidden units in `n_blocks` blocks of L lanes. Block j's weights are
-/// (n_in + 3) * L floats at weights + w_off + j * (n_in + 3) * L: w1_0 .. w1_{n_in-1}, b1, w2_0, w2_1 (L each;
-/// zeros in padding units), each lane those of the net its unit belongs to. 8-lane plans: the units packed
-/// without padding between nets (the ball scheme's 11 nets of 36 units: 50 blocks, not 11 x 5). 16-lane plans:
-/// the nets side by side across the lanes, S = wide_slices(n_nets) lanes each (net n: lanes [n S, n S + S)),
-/// its unit h in block h / S, lane n S + h % S; FormationModel splits runs of more than 8 nets with the same
-/// inputs (ball scheme: 8 nets x 2 lanes in 18 blocks + 3 nets x 4 lanes in 9; modular: 9 + 9 + 5 + 5 blocks).
-/// A net's lanes are summed only once, after its group's last block.
+/// Consecutive nets of the plan, nets[net0 .. net0 + n_nets), with n_in inputs each, their hidden units in
+/// `n_blocks` blocks of L lanes. Block j's weights are (n_in + 3) * L floats at weights + w_off + j * (n_in + 3)
+/// * L: w1_0 .. w1_{n_in-1}, b1, w2_0, w2_1 (L each; zeros in padding units), each lane those of the net its
+/// unit belongs to.
+/// 8-lane plans: the nets read the same inputs x_i = slots[in_slots[in_off + i]] (i < n_in); their units packed
+/// without padding between nets (the ball scheme's 11 nets of 36 units: 50 blocks, not 11 x 5).
+/// 16-lane plans: the nets side by side across the lanes, S = wide_slices(n_nets) lanes each (net n: lanes
+/// [n S, n S + S)), its unit h in block h / S, lane n S + h % S. Lane l's input i is
+/// slots[in_slots[in_off + 16 i + l]], so the nets of a group may read different slots (FormationModel groups
+/// the nets of one depth in the DAG with the same input count, at most 8: ball scheme 8 nets x 2 lanes in 18
+/// blocks + 3 nets x 4 lanes in 9; modular: the 4 leaders x 4 lanes in 9 blocks, then the 7 followers x 2 lanes
+/// in 18); bit i of `varying` is set where input i differs between lanes (else it is read once and broadcast),
+/// bit i of `from_prev` where every lane's input i is an output of the group just before (the AVX-512 kernel
+/// then takes it from that group's output vector in a register, not through memory).
+/// After the blocks, 16 floats at weights + w_off + n_blocks * (n_in + 3) * L: the output biases in output order
+/// (b2_0, b2_1 of the group's first net, of its second, ...; zeros after). A net's lanes are summed only once,
+/// after its group's last block.
 /// Input/output scaling, logistic units and the 1/k ensemble mean are folded into these weights when the
-/// plan is built. Grouping only consecutive nets keeps the plan order (leaders before followers): a net never
-/// reads its own output, so nets with the same inputs never read each other.
+/// plan is built. Grouping only consecutive nets keeps the plan order (leaders before followers); the nets of a
+/// group never read each other (8 lanes: a net never reads its own output, so nets with the same inputs never
+/// read each other; 16 lanes: a net is deeper in the DAG than every net it reads).
 struct InferGroup {
   int n_in, in_off, w_off, n_blocks, net0, n_nets;
+  std::uint64_t varying = 0, from_prev = 0;  // 16-lane plans only
 };
 
 /// Lanes per net in a group of n nets of a 16-lane plan: the largest power of two <= kInferLanesWide / n.
@@ -51,10 +65,25 @@ inline constexpr int wide_slices(int n_nets) {
   return s;
 }
 
+/// Allocator of cache-line-aligned storage: every block of a plan then starts on a 64-byte boundary (the
+/// weights of a 16-lane block are whole zmm vectors; std::vector's 16-byte alignment split every second to
+/// every fourth load across two cache lines, depending on where malloc put the vector).
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlign{64};
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlign)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlign); }
+  friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
+};
+
 /// A compiled plan: its nets in groups, the groups' weights back to back, their input slots (in_slots).
 struct InferPlan {
   int lanes = kInferLanes;  // L: kInferLanes or kInferLanesWide
-  std::vector<float> weights;
+  std::vector<float, CacheLineAllocator<float>> weights;
   std::vector<int> inputs;
   std::vector<InferGroup> groups;
   std::vector<InferNet> nets;
@@ -74,6 +103,9 @@ int infer_lanes();
 /// groups (writes the outputs of the group's nets after n_nets - 1 too). Portable (either width, when its
 /// kernel does not run): the same arithmetic with Eigen's tanh.
 void run_plan(const InferPlan& plan, int n_nets, float* slots);
+/// run_plan on `wide` (16 lanes) where infer_lanes() == kInferLanesWide, else on `narrow` (8 lanes), with the
+/// kernel chosen once (the switches are read once per call, not once for the width and again for the kernel).
+void run_plans(const InferPlan& narrow, const InferPlan& wide, int n_nets, float* slots);
 
 /// Tests: infer_lanes() returns kInferLanesWide even where the AVX-512 kernel does not run (then the portable
 /// kernel runs FormationModel's 16-lane plans); false restores the detection.
