@@ -1,6 +1,7 @@
 #include "fs/learn/formation_model.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "fs/learn/simd_infer.h"
 
@@ -223,10 +224,7 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
                      std::to_string(mlp.hidden()) + "-2 exceeds the inference limits (" + std::to_string(kMaxInputs) +
                      " inputs, " + std::to_string(kMaxHidden) + " hidden)"};
   // The agents' slots in plan order, so that the nets of a group write consecutive slots.
-  for (size_t k = 0; k < plan_order.size(); ++k) {
-    m.plan_pos_[plan_order[k] - 1] = static_cast<int>(k);
-    m.plan_agent_[k] = plan_order[k];
-  }
+  for (size_t k = 0; k < plan_order.size(); ++k) m.plan_pos_[plan_order[k] - 1] = static_cast<int>(k);
   for (int u = 1; u <= kNumAgents; ++u) agent_ins[u - 1] = input_slots(u);
   std::array<int, kNumAgents> out_slot{};
   for (int u = 1; u <= kNumAgents; ++u) out_slot[u - 1] = m.agent_slot(u);
@@ -255,10 +253,14 @@ Targets FormationModel::targets(const FormationFeatures& f) const {
   FS_DEMAND(f.extra.size() >= extra_.size());
   float slots[2 + kMaxInputs + 2 * kNumAgents];
   run(f, slots, static_cast<int>(plan_.nets.size()));
-  Targets t;
-  const float* est = slots + agent_slot(plan_agent_[0]);  // the agents' slots in plan order
-  for (int k = 0; k < kNumAgents; ++k) t[plan_agent_[k] - 1] = {est[2 * k], est[2 * k + 1]};
-  return t;
+  return targets_from(slots, std::make_index_sequence<kNumAgents>{});
+}
+
+// Each target constructed from its slots (a `Targets t;` filled afterwards was zeroed first, by a `rep stos`
+// that took ~30 of the ~115 ns of a call with 1-unit nets).
+template <size_t... U>
+Targets FormationModel::targets_from(const float* slots, std::index_sequence<U...>) const {
+  return Targets{Vector2D{slots[agent_slot(U + 1)], slots[agent_slot(U + 1) + 1]}...};
 }
 
 Vector2D FormationModel::target(int unum, const FormationFeatures& f) const {

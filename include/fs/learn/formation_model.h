@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fs/common/result.h"
@@ -48,6 +49,8 @@ class FormationModel final : public FormationFunction {
   // order.
   int agent_slot(int unum) const { return 2 + static_cast<int>(extra_.size()) + 2 * plan_pos_[unum - 1]; }
   void run(const FormationFeatures& f, float* slots, int n_nets) const;
+  template <size_t... U>
+  Targets targets_from(const float* slots, std::index_sequence<U...>) const;
 
   FormationWeights weights_;
   std::string context_;
@@ -60,7 +63,6 @@ class FormationModel final : public FormationFunction {
   simd::InferPlan plan_wide_;
   std::array<int, kNumAgents> steps_through_{};  // plan nets up to and including agent u's
   std::array<int, kNumAgents> plan_pos_{};       // agent u's position in the plan
-  std::array<int, kNumAgents> plan_agent_{};     // the agent at each position
 };
 
 /// One FormationModel per context, loaded from weight files.
