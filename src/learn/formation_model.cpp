@@ -256,8 +256,8 @@ Targets FormationModel::targets(const FormationFeatures& f) const {
   return targets_from(slots, std::make_index_sequence<kNumAgents>{});
 }
 
-// Each target constructed from its slots (a `Targets t;` filled afterwards was zeroed first, by a `rep stos`
-// that took ~30 of the ~115 ns of a call with 1-unit nets).
+// Each target constructed from its slots (a `Targets t;` filled afterwards was zeroed first, by a `rep stos`:
+// with it a call of 1-unit nets took ~115 ns, without it ~95).
 template <size_t... U>
 Targets FormationModel::targets_from(const float* slots, std::index_sequence<U...>) const {
   return Targets{Vector2D{slots[agent_slot(U + 1)], slots[agent_slot(U + 1) + 1]}...};

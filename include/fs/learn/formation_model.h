@@ -4,8 +4,9 @@
 /// tools. Agents are evaluated leaders first (by depth in the scheme's DAG), so followers read the leaders'
 /// *estimated* positions (paper §4.2). Weights are compiled at load time into one fused affine-tanh-affine
 /// float net per agent (its ensemble members' hidden units side by side; input/output scaling, logistic units
-/// and the ensemble mean folded into the weights); agents with the same inputs share one block stream (8-lane
-/// plan: their units packed; 16-lane plan for the AVX-512 kernel: the nets side by side across the lanes), and
+/// and the ensemble mean folded into the weights); agents share one block stream (8-lane plan: agents with the
+/// same inputs, their units packed; 16-lane plan for the AVX-512 kernel: agents of one depth with the same input
+/// count, the nets side by side across the lanes, each lane reading its own net's inputs), and
 /// the whole plan is run by a single kernel call (simd_infer.h); `targets()` uses fixed-size stack
 /// buffers: no allocation, thread-safe (bench/learn times it). Features: the ball, plus `extra_features()` in order.
 ///

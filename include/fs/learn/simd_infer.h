@@ -99,8 +99,9 @@ int infer_lanes();
 /// its lane with a mask and set aside, and the group's nets' sums are reduced together when the group ends.
 /// AVX-512 (16-lane plans, where infer_lanes() == 16): per group one branch-free stream of blocks in zmm
 /// registers (two blocks at a time), tanh with a reciprocal estimate and one Newton step instead of the
-/// division, the output sums per lane, and at the end each net's lanes added by rotations; it runs whole
-/// groups (writes the outputs of the group's nets after n_nets - 1 too). Portable (either width, when its
+/// division, the output sums per lane, and at the end all nets' lanes added together by permutes into output
+/// order and written by one masked store; it runs whole groups (writes the outputs of the group's nets after
+/// n_nets - 1 too). Portable (either width, when its
 /// kernel does not run): the same arithmetic with Eigen's tanh.
 void run_plan(const InferPlan& plan, int n_nets, float* slots);
 /// run_plan on `wide` (16 lanes) where infer_lanes() == kInferLanesWide, else on `narrow` (8 lanes), with the
