@@ -69,7 +69,7 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
     if (wide) {
       // More than 8 nets would get 1 lane each with lanes left idle (the ball scheme's 11 nets: 36 blocks);
       // 8 nets x 2 lanes and the rest in the next group take 18 + 9 blocks (measured: docs/modules/learn.md).
-      while (last < plan_order.size() && last - first < simd::kInferLanesWide / 2 &&
+      while (last < plan_order.size() && last - first < static_cast<size_t>(simd::kMaxWideNets) &&
              depth[plan_order[last] - 1] == depth[u0 - 1] && agent_ins[plan_order[last] - 1].size() == ins.size())
         ++last;
     } else {
@@ -84,14 +84,16 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
     g.n_nets = static_cast<int>(last - first);
     // Per net: its first unit's position (unit index in the group's stream; wide: block 0, its lane slice).
     std::vector<int> unit_first;
-    const int slices = wide ? simd::wide_slices(g.n_nets) : 0;
+    const int slices = wide ? simd::wide_slices(g.n_nets) + simd::wide_extra(g.n_nets) : 0;
     if (wide) {
       // lane l reads the inputs of the net it belongs to (padding lanes: the first net's; their weights are 0)
+      std::array<int, simd::kInferLanesWide> lane_net{};
+      for (int n = 0; n < g.n_nets; ++n)
+        for (int q = 0; q < slices; ++q) lane_net[simd::wide_lane(g.n_nets, n, q)] = n;
       for (int i = 0; i < n_in; ++i) {
         bool prev = true;
         for (int l = 0; l < L; ++l) {
-          const size_t n = static_cast<size_t>(l / slices) < last - first ? l / slices : 0;
-          const int slot = agent_ins[plan_order[first + n] - 1][i];
+          const int slot = agent_ins[plan_order[first + lane_net[l]] - 1][i];
           if (slot != ins[i]) g.varying |= std::uint64_t{1} << i;
           prev = prev && slot >= prev_out && slot < prev_end;
           p.inputs.push_back(slot);
@@ -125,11 +127,11 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
       simd::InferNet net{};
       net.out_slot = out_slot[u - 1];
       std::array<float, 2> b2;
-      if (slices > 0) {  // unit h: block h / slices, lane n * slices + h % slices
+      if (slices > 0) {  // unit h: block h / slices, lane wide_lane(n_nets, n, h % slices)
         net.end_block = g.n_blocks - 1;
         net.split = L;
         b2 = fold_agent(aw, n_in, [&](int row, int h) -> float& {
-          return p.weights[g.w_off + (h / slices) * stride + row * L + n * slices + h % slices];
+          return p.weights[g.w_off + (h / slices) * stride + row * L + simd::wide_lane(g.n_nets, n, h % slices)];
         });
       } else {
         const int end = unit_first[n] + units_of(aw);

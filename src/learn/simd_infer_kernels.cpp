@@ -306,6 +306,24 @@ constexpr LaneIndex halve_index(int second) {  // lane L: v[2 L - (L & 1)] (+ 2 
 }
 constexpr LaneIndex kPairA = pair_index(0), kPairB = pair_index(1), kHalveA = halve_index(0),
                     kHalveB = halve_index(1);
+// Groups of n nets with an extra lane each (wide_extra(n)): lane k S takes net k's extra lane n S + k.
+struct ExtraLanes {
+  LaneIndex from[kMaxWideNets + 1];
+  unsigned short to[kMaxWideNets + 1];  // the lanes k S
+};
+constexpr ExtraLanes make_extra_lanes() {
+  ExtraLanes e{};
+  for (int n = 1; n <= kMaxWideNets; ++n) {
+    for (int l = 0; l < kW; ++l) e.from[n].v[l] = l;
+    if (!wide_extra(n)) continue;
+    for (int k = 0; k < n; ++k) {
+      e.from[n].v[wide_lane(n, k, 0)] = wide_lane(n, k, wide_slices(n));
+      e.to[n] = static_cast<unsigned short>(e.to[n] | 1u << wide_lane(n, k, 0));
+    }
+  }
+  return e;
+}
+constexpr ExtraLanes kExtraLanes = make_extra_lanes();
 #define FS_IDX(x) _mm512_load_si512(reinterpret_cast<const void*>((x).v))
 
 // The output sums of the nets of a group (net n: lanes [n S, n S + S) of o0 and o1) in output order: lane 2 n
@@ -313,7 +331,14 @@ constexpr LaneIndex kPairA = pair_index(0), kPairB = pair_index(1), kHalveA = ha
 // one vector, interleaved (each net's S lanes: S / 2 pairs of o0 and o1 partial sums); each further step adds
 // neighbouring pairs and packs the result into the low half. The sums are those of log2(S) lane rotations (the
 // same pairs in the same order) without the scalar stores.
-FS_AVX512 inline __m512 reduce_nets16(__m512 o0, __m512 o1, int S) {
+FS_AVX512 inline __m512 reduce_nets16(__m512 o0, __m512 o1, int n_nets) {
+  const int S = wide_slices(n_nets);
+  if (wide_extra(n_nets)) {  // each net's extra lane added into its first
+    const __m512i from = FS_IDX(kExtraLanes.from[n_nets]);
+    const __mmask16 to = kExtraLanes.to[n_nets];
+    o0 = _mm512_mask_add_ps(o0, to, o0, _mm512_permutexvar_ps(from, o0));
+    o1 = _mm512_mask_add_ps(o1, to, o1, _mm512_permutexvar_ps(from, o1));
+  }
   __m512 v = _mm512_add_ps(_mm512_permutex2var_ps(o0, FS_IDX(kPairA), o1),
                            _mm512_permutex2var_ps(o0, FS_IDX(kPairB), o1));
   for (int s = S; s > 2; s /= 2)
@@ -364,7 +389,7 @@ FS_AVX512 inline __m512 group_avx512(const InferGroup& g, const InferNet* nets, 
     o0a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row), ta, o0a);
     o1a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row + kW), ta, o1a);
   }
-  const __m512 sums = reduce_nets16(_mm512_add_ps(o0a, o0b), _mm512_add_ps(o1a, o1b), wide_slices(g.n_nets));
+  const __m512 sums = reduce_nets16(_mm512_add_ps(o0a, o0b), _mm512_add_ps(o1a, o1b), g.n_nets);
   const __m512 bias = _mm512_loadu_ps(weights + g.w_off + static_cast<size_t>(n) * stride);
   const __mmask16 out = static_cast<__mmask16>((1u << (2 * g.n_nets)) - 1);
   const __m512 outs = _mm512_add_ps(sums, bias);
@@ -461,11 +486,12 @@ void run_plan_portable_wide(const InferGroup* groups, int n_groups, const InferN
       o0 += Eigen::Map<const Block>(w + (g.n_in + 1) * L) * z;
       o1 += Eigen::Map<const Block>(w + (g.n_in + 2) * L) * z;
     }
-    const int S = wide_slices(g.n_nets);
+    const int S = wide_slices(g.n_nets), extra = wide_extra(g.n_nets);
     for (int i = 0; i < g.n_nets; ++i) {
       const InferNet& net = nets[g.net0 + i];
-      slots[net.out_slot] = o0.segment(i * S, S).sum() + net.b2[0];
-      slots[net.out_slot + 1] = o1.segment(i * S, S).sum() + net.b2[1];
+      const int e = wide_lane(g.n_nets, i, S);  // its extra lane, if any
+      slots[net.out_slot] = o0.segment(i * S, S).sum() + (extra ? o0[e] : 0.0f) + net.b2[0];
+      slots[net.out_slot + 1] = o1.segment(i * S, S).sum() + (extra ? o1[e] : 0.0f) + net.b2[1];
     }
   }
 }

@@ -17,6 +17,8 @@ namespace fs::learn::simd {
 inline constexpr int kInferLanes = 8;
 /// Hidden units per block of the AVX-512 kernel: one zmm vector.
 inline constexpr int kInferLanesWide = 16;
+/// Most nets in one group of a 16-lane plan (more would get one lane each, with lanes left idle).
+inline constexpr int kMaxWideNets = kInferLanesWide / 2;
 /// Most inputs of one net.
 inline constexpr int kMaxInferInputs = 64;
 
@@ -38,8 +40,8 @@ struct InferNet {
 /// unit belongs to.
 /// 8-lane plans: the nets read the same inputs x_i = slots[in_slots[in_off + i]] (i < n_in); their units packed
 /// without padding between nets (the ball scheme's 11 nets of 36 units: 50 blocks, not 11 x 5).
-/// 16-lane plans: the nets side by side across the lanes, S = wide_slices(n_nets) lanes each (net n: lanes
-/// [n S, n S + S)), its unit h in block h / S, lane n S + h % S. Lane l's input i is
+/// 16-lane plans: the nets side by side across the lanes, S = wide_slices(n_nets) + wide_extra(n_nets) lanes
+/// each, its unit h in block h / S, lane wide_lane(n_nets, n, h % S). Lane l's input i is
 /// slots[in_slots[in_off + 16 i + l]], so the nets of a group may read different slots (FormationModel groups
 /// the nets of one depth in the DAG with the same input count, at most 8: ball scheme 8 nets x 2 lanes in 18
 /// blocks + 3 nets x 4 lanes in 9; modular: the 4 leaders x 4 lanes in 9 blocks, then the 7 followers x 2 lanes
@@ -63,6 +65,17 @@ inline constexpr int wide_slices(int n_nets) {
   int s = kInferLanesWide;
   while (s > 1 && s * n_nets > kInferLanesWide) s /= 2;
   return s;
+}
+/// 1 where the lanes left over by n nets x wide_slices(n) give every net one more (3 nets: 4 + 1 lanes each, 8
+/// blocks of 36 units instead of 9; 5 nets: 2 + 1), else 0.
+inline constexpr int wide_extra(int n_nets) {
+  return kInferLanesWide - n_nets * wide_slices(n_nets) >= n_nets ? 1 : 0;
+}
+/// Lane of slice q (q < wide_slices(n) + wide_extra(n)) of net k in a group of n nets: its power-of-two run
+/// [k S, k S + S), then its extra lane n S + k.
+inline constexpr int wide_lane(int n_nets, int k, int q) {
+  const int s = wide_slices(n_nets);
+  return q < s ? k * s + q : n_nets * s + k;
 }
 
 /// Allocator of cache-line-aligned storage: every block of a plan then starts on a 64-byte boundary (the
