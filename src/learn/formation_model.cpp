@@ -70,12 +70,15 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
       // More than 8 nets would get 1 lane each with lanes left idle (the ball scheme's 11 nets: 36 blocks);
       // 8 nets x 2 lanes and the rest in the next group take 18 + 9 blocks (measured: docs/modules/learn.md).
       while (last < plan_order.size() && last - first < static_cast<size_t>(simd::kMaxWideNets) &&
-             depth[plan_order[last] - 1] == depth[u0 - 1] && agent_ins[plan_order[last] - 1].size() == ins.size())
+             depth[plan_order[last] - 1] == depth[u0 - 1])
         ++last;
     } else {
       while (last < plan_order.size() && agent_ins[plan_order[last] - 1] == ins) ++last;
     }
-    const int n_in = static_cast<int>(ins.size()), stride = (n_in + 3) * L;
+    // wide: the group's largest input count (a net with fewer has zero weights for the rest)
+    size_t max_in = ins.size();
+    for (size_t k = first; k < last; ++k) max_in = std::max(max_in, agent_ins[plan_order[k] - 1].size());
+    const int n_in = static_cast<int>(max_in), stride = (n_in + 3) * L;
     simd::InferGroup g{};
     g.n_in = n_in;
     g.in_off = static_cast<int>(p.inputs.size());
@@ -91,10 +94,15 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
       for (int n = 0; n < g.n_nets; ++n)
         for (int q = 0; q < slices; ++q) lane_net[simd::wide_lane(g.n_nets, n, q)] = n;
       for (int i = 0; i < n_in; ++i) {
+        // a net without input i reads that of the first net that has it (any slot would do: zero weights)
+        int fill = -1;
+        for (size_t k = first; k < last && fill < 0; ++k)
+          if (agent_ins[plan_order[k] - 1].size() > static_cast<size_t>(i)) fill = agent_ins[plan_order[k] - 1][i];
         bool prev = true;
         for (int l = 0; l < L; ++l) {
-          const int slot = agent_ins[plan_order[first + lane_net[l]] - 1][i];
-          if (slot != ins[i]) g.varying |= std::uint64_t{1} << i;
+          const std::vector<int>& net_ins = agent_ins[plan_order[first + lane_net[l]] - 1];
+          const int slot = static_cast<size_t>(i) < net_ins.size() ? net_ins[i] : fill;
+          if (slot != fill) g.varying |= std::uint64_t{1} << i;
           prev = prev && slot >= prev_out && slot < prev_end;
           p.inputs.push_back(slot);
         }
@@ -130,8 +138,10 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
       if (slices > 0) {  // unit h: block h / slices, lane wide_lane(n_nets, n, h % slices)
         net.end_block = g.n_blocks - 1;
         net.split = L;
-        b2 = fold_agent(aw, n_in, [&](int row, int h) -> float& {
-          return p.weights[g.w_off + (h / slices) * stride + row * L + simd::wide_lane(g.n_nets, n, h % slices)];
+        const int net_in = static_cast<int>(agent_ins[u - 1].size());
+        b2 = fold_agent(aw, net_in, [&](int row, int h) -> float& {
+          const int r = row < net_in ? row : row - net_in + n_in;  // b1, w2_0, w2_1 after the group's inputs
+          return p.weights[g.w_off + (h / slices) * stride + r * L + simd::wide_lane(g.n_nets, n, h % slices)];
         });
       } else {
         const int end = unit_first[n] + units_of(aw);
@@ -211,13 +221,31 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
   for (const int u : m.order_)
     for (const auto& s : weights.agents[u - 1].inputs)
       if (s.is_agent()) depth[u - 1] = std::max(depth[u - 1], depth[s.agent - 1] + 1);
-  std::vector<int> plan_order;
-  for (int d = 0; d <= kNumAgents; ++d)
-    for (const int u : m.order_) {
-      if (depth[u - 1] != d || std::find(plan_order.begin(), plan_order.end(), u) != plan_order.end()) continue;
-      for (const int v : m.order_)
-        if (depth[v - 1] == d && agent_ins[v - 1] == agent_ins[u - 1]) plan_order.push_back(v);
-    }
+  auto order_by = [&](const std::array<int, kNumAgents>& level) {
+    std::vector<int> order;
+    for (int d = 0; d <= kNumAgents; ++d)
+      for (const int u : m.order_) {
+        if (level[u - 1] != d || std::find(order.begin(), order.end(), u) != order.end()) continue;
+        for (const int v : m.order_)
+          if (level[v - 1] == d && agent_ins[v - 1] == agent_ins[u - 1]) order.push_back(v);
+      }
+    return order;
+  };
+  const std::vector<int> plan_order = order_by(depth);
+  // The 16-lane plan groups by depth, with the agents no other agent reads as late as possible, where they fill
+  // lanes of a later group (modular: the goalie joins the 7 followers, 8 x 2 lanes, and the 3 leaders take 5 lanes
+  // each, 8 blocks instead of 9).
+  std::array<int, kNumAgents> wide_depth = depth;
+  {
+    std::array<bool, kNumAgents> read{};
+    for (const int u : m.order_)
+      for (const auto& s : weights.agents[u - 1].inputs)
+        if (s.is_agent()) read[s.agent - 1] = true;
+    const int deepest = *std::max_element(depth.begin(), depth.end());
+    for (int u = 1; u <= kNumAgents; ++u)
+      if (!read[u - 1]) wide_depth[u - 1] = deepest;
+  }
+  const std::vector<int> wide_order = order_by(wide_depth);
   for (const int u : plan_order)
     for (const Mlp& mlp : weights.agents[u - 1].nets)
       // (validate() checked that the net's inputs match its sources: mlp.inputs() == agent_ins[u - 1].size())
@@ -225,14 +253,15 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
         return Error{"agent " + std::to_string(u) + ": net " + std::to_string(mlp.inputs()) + "-" +
                      std::to_string(mlp.hidden()) + "-2 exceeds the inference limits (" + std::to_string(kMaxInputs) +
                      " inputs, " + std::to_string(kMaxHidden) + " hidden)"};
-  // The agents' slots in plan order, so that the nets of a group write consecutive slots.
-  for (size_t k = 0; k < plan_order.size(); ++k) m.plan_pos_[plan_order[k] - 1] = static_cast<int>(k);
+  // The agents' slots in the 16-lane plan's order, so that the nets of its groups write consecutive slots.
+  for (size_t k = 0; k < wide_order.size(); ++k) m.plan_pos_[wide_order[k] - 1] = static_cast<int>(k);
   for (int u = 1; u <= kNumAgents; ++u) agent_ins[u - 1] = input_slots(u);
   std::array<int, kNumAgents> out_slot{};
   for (int u = 1; u <= kNumAgents; ++u) out_slot[u - 1] = m.agent_slot(u);
   m.plan_ = compile_plan(weights, plan_order, agent_ins, out_slot, depth, simd::kInferLanes);
-  m.plan_wide_ = compile_plan(weights, plan_order, agent_ins, out_slot, depth, simd::kInferLanesWide);
+  m.plan_wide_ = compile_plan(weights, wide_order, agent_ins, out_slot, wide_depth, simd::kInferLanesWide);
   for (size_t k = 0; k < plan_order.size(); ++k) m.steps_through_[plan_order[k] - 1] = static_cast<int>(k) + 1;
+  for (size_t k = 0; k < wide_order.size(); ++k) m.steps_through_wide_[wide_order[k] - 1] = static_cast<int>(k) + 1;
   return m;
 }
 
@@ -244,17 +273,17 @@ Result<FormationModel> FormationModel::load(const std::string& path) {
   return m;
 }
 
-void FormationModel::run(const FormationFeatures& f, float* slots, int n_nets) const {
+void FormationModel::run(const FormationFeatures& f, float* slots, int n_nets, int n_wide) const {
   slots[0] = static_cast<float>(f.ball.x);
   slots[1] = static_cast<float>(f.ball.y);
   for (size_t i = 0; i < extra_.size(); ++i) slots[2 + i] = static_cast<float>(f.extra[i]);
-  simd::run_plans(plan_, plan_wide_, n_nets, slots);
+  simd::run_plans(plan_, n_nets, plan_wide_, n_wide, slots);
 }
 
 Targets FormationModel::targets(const FormationFeatures& f) const {
   FS_DEMAND(f.extra.size() >= extra_.size());
   float slots[2 + kMaxInputs + 2 * kNumAgents];
-  run(f, slots, static_cast<int>(plan_.nets.size()));
+  run(f, slots, static_cast<int>(plan_.nets.size()), static_cast<int>(plan_wide_.nets.size()));
   return targets_from(slots, std::make_index_sequence<kNumAgents>{});
 }
 
@@ -269,7 +298,7 @@ Vector2D FormationModel::target(int unum, const FormationFeatures& f) const {
   FS_DEMAND(unum >= 1 && unum <= kNumAgents);
   FS_DEMAND(f.extra.size() >= extra_.size());
   float slots[2 + kMaxInputs + 2 * kNumAgents];
-  run(f, slots, steps_through_[unum - 1]);
+  run(f, slots, steps_through_[unum - 1], steps_through_wide_[unum - 1]);
   return {slots[agent_slot(unum)], slots[agent_slot(unum) + 1]};
 }
 

@@ -532,13 +532,14 @@ void run_plan(const InferPlan& plan, int n_nets, float* slots) {
   run_plan_portable(groups, n_groups, nets, n_nets, weights, in_slots, slots);
 }
 
-void run_plans(const InferPlan& narrow, const InferPlan& wide, int n_nets, float* slots) {
+void run_plans(const InferPlan& narrow, int n_narrow, const InferPlan& wide, int n_wide, float* slots) {
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS
   if (avx512_kernel())
-    return run_plan_avx512(wide.groups.data(), static_cast<int>(wide.groups.size()), wide.nets.data(), n_nets,
+    return run_plan_avx512(wide.groups.data(), static_cast<int>(wide.groups.size()), wide.nets.data(), n_wide,
                            wide.weights.data(), wide.inputs.data(), slots);
 #endif
-  run_plan(g_force_wide.load(std::memory_order_relaxed) ? wide : narrow, n_nets, slots);
+  if (g_force_wide.load(std::memory_order_relaxed)) return run_plan(wide, n_wide, slots);
+  run_plan(narrow, n_narrow, slots);
 }
 
 bool tanh_avx2(const float* in, float* out, int n) {

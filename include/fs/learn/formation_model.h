@@ -46,10 +46,11 @@ class FormationModel final : public FormationFunction {
   const FormationWeights& weights() const { return weights_; }
 
  private:
-  // Slot layout: [0..1] ball, [2..2+n_extra) extra features, then 2 per agent (estimated positions) in plan
-  // order.
+  // Slot layout: [0..1] ball, [2..2+n_extra) extra features, then 2 per agent (estimated positions) in the
+  // 16-lane plan's order.
   int agent_slot(int unum) const { return 2 + static_cast<int>(extra_.size()) + 2 * plan_pos_[unum - 1]; }
-  void run(const FormationFeatures& f, float* slots, int n_nets) const;
+  // Runs the first n_nets nets of plan_ or the first n_wide of plan_wide_ (whichever the kernel takes).
+  void run(const FormationFeatures& f, float* slots, int n_nets, int n_wide) const;
   template <size_t... U>
   Targets targets_from(const float* slots, std::index_sequence<U...>) const;
 
@@ -57,13 +58,15 @@ class FormationModel final : public FormationFunction {
   std::string context_;
   std::vector<int> order_;
   std::vector<std::string> extra_;
-  // The compiled plan: one net per agent (its ensemble's units back to back) in learning order, leaders
-  // first, in groups of consecutive nets with the same inputs; weights back to back. Built for both block
-  // widths (8 lanes: AVX2 and portable kernels; 16: AVX-512); run() hands both to simd::run_plans.
+  // The compiled plan: one net per agent (its ensemble's units back to back), leaders first; weights back to
+  // back. Built for both block widths (8 lanes: AVX2 and portable kernels, groups of consecutive nets with the
+  // same inputs; 16: AVX-512, groups by depth, the agents no one reads as late as possible); run() hands both
+  // to simd::run_plans.
   simd::InferPlan plan_;
   simd::InferPlan plan_wide_;
-  std::array<int, kNumAgents> steps_through_{};  // plan nets up to and including agent u's
-  std::array<int, kNumAgents> plan_pos_{};       // agent u's position in the plan
+  std::array<int, kNumAgents> steps_through_{};       // plan_ nets up to and including agent u's
+  std::array<int, kNumAgents> steps_through_wide_{};  // the same in plan_wide_
+  std::array<int, kNumAgents> plan_pos_{};            // agent u's position in plan_wide_ (its slot pair)
 };
 
 /// One FormationModel per context, loaded from weight files.

@@ -117,9 +117,9 @@ int infer_lanes();
 /// n_nets - 1 too). Portable (either width, when its
 /// kernel does not run): the same arithmetic with Eigen's tanh.
 void run_plan(const InferPlan& plan, int n_nets, float* slots);
-/// run_plan on `wide` (16 lanes) where infer_lanes() == kInferLanesWide, else on `narrow` (8 lanes), with the
+/// run_plan(wide, n_wide) where infer_lanes() == kInferLanesWide, else run_plan(narrow, n_narrow), with the
 /// kernel chosen once (the switches are read once per call, not once for the width and again for the kernel).
-void run_plans(const InferPlan& narrow, const InferPlan& wide, int n_nets, float* slots);
+void run_plans(const InferPlan& narrow, int n_narrow, const InferPlan& wide, int n_wide, float* slots);
 
 /// Tests: infer_lanes() returns kInferLanesWide even where the AVX-512 kernel does not run (then the portable
 /// kernel runs FormationModel's 16-lane plans); false restores the detection.
