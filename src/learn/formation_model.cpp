@@ -51,9 +51,10 @@ int units_of(const AgentWeights& aw) {
 
 // The plan of `weights`: agents in plan_order, agent u reading agent_ins[u - 1] and writing out_slot[u - 1]
 // (shapes checked by the caller). L = kInferLanes: consecutive agents with the same inputs share a group, its
-// units packed without padding between nets. L = kInferLanesWide: consecutive agents of the same depth in the
-// DAG with the same input count share a group (at most 8; lane l reads its own net's inputs), the nets side by
-// side across the lanes, wide_slices(n) lanes each (simd_infer.h); their out slots must be consecutive pairs.
+// units packed without padding between nets. L = kInferLanesWide: consecutive agents of the same `depth` share a
+// group (at most 8; lane l reads its own net's inputs, zero weights for inputs a net lacks), the nets side by
+// side across the lanes, wide_slices(n) + wide_extra(n) lanes each (simd_infer.h); their out slots must be
+// consecutive pairs.
 simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<int>& plan_order,
                              const std::array<std::vector<int>, kNumAgents>& agent_ins,
                              const std::array<int, kNumAgents>& out_slot, const std::array<int, kNumAgents>& depth,
@@ -68,7 +69,7 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
     size_t last = first + 1;
     if (wide) {
       // More than 8 nets would get 1 lane each with lanes left idle (the ball scheme's 11 nets: 36 blocks);
-      // 8 nets x 2 lanes and the rest in the next group take 18 + 9 blocks (measured: docs/modules/learn.md).
+      // 8 nets x 2 lanes and the rest in the next group take 18 + 8 blocks (measured: docs/modules/learn.md).
       while (last < plan_order.size() && last - first < static_cast<size_t>(simd::kMaxWideNets) &&
              depth[plan_order[last] - 1] == depth[u0 - 1])
         ++last;

@@ -43,9 +43,10 @@ struct InferNet {
 /// 16-lane plans: the nets side by side across the lanes, S = wide_slices(n_nets) + wide_extra(n_nets) lanes
 /// each, its unit h in block h / S, lane wide_lane(n_nets, n, h % S). Lane l's input i is
 /// slots[in_slots[in_off + 16 i + l]], so the nets of a group may read different slots (FormationModel groups
-/// the nets of one depth in the DAG with the same input count, at most 8: ball scheme 8 nets x 2 lanes in 18
-/// blocks + 3 nets x 4 lanes in 9; modular: the 4 leaders x 4 lanes in 9 blocks, then the 7 followers x 2 lanes
-/// in 18); bit i of `varying` is set where input i differs between lanes (else it is read once and broadcast),
+/// up to 8 nets of one depth in the DAG, the nets no other reads counted as deepest, with zero weights for the
+/// inputs a net lacks: ball scheme 8 nets x 2 lanes in 18 blocks + 3 nets x 5 lanes in 8; modular: the 3 leaders
+/// x 5 lanes in 8 blocks, then the goalie and the 7 followers x 2 lanes in 18); bit i of `varying` is set where
+/// input i differs between lanes (else it is read once and broadcast),
 /// bit i of `from_prev` where every lane's input i is an output of the group just before (the AVX-512 kernel
 /// then takes it from that group's output vector in a register, not through memory).
 /// After the blocks, 16 floats at weights + w_off + n_blocks * (n_in + 3) * L: the output biases in output order
@@ -54,7 +55,8 @@ struct InferNet {
 /// Input/output scaling, logistic units and the 1/k ensemble mean are folded into these weights when the
 /// plan is built. Grouping only consecutive nets keeps the plan order (leaders before followers); the nets of a
 /// group never read each other (8 lanes: a net never reads its own output, so nets with the same inputs never
-/// read each other; 16 lanes: a net is deeper in the DAG than every net it reads).
+/// read each other; 16 lanes: a net is deeper in the DAG than every net it reads, and a net no other reads may
+/// run later than its depth).
 struct InferGroup {
   int n_in, in_off, w_off, n_blocks, net0, n_nets;
   std::uint64_t varying = 0, from_prev = 0;  // 16-lane plans only
