@@ -326,8 +326,9 @@ constexpr ExtraLanes make_extra_lanes() {
 constexpr ExtraLanes kExtraLanes = make_extra_lanes();
 #define FS_IDX(x) _mm512_load_si512(reinterpret_cast<const void*>((x).v))
 
-// The output sums of the nets of a group (net n: lanes [n S, n S + S) of o0 and o1) in output order: lane 2 n
-// = sum of o0 over net n's lanes, lane 2 n + 1 = that of o1. The first step adds lane pairs of o0 and of o1 into
+// The output sums of the nets of a group (net n: lanes [n S, n S + S) of o0 and o1, S = wide_slices(n_nets),
+// after its extra lane, if any, is added into its first) in output order: lane 2 n = sum of o0 over net n's
+// lanes, lane 2 n + 1 = that of o1. The first step adds lane pairs of o0 and of o1 into
 // one vector, interleaved (each net's S lanes: S / 2 pairs of o0 and o1 partial sums); each further step adds
 // neighbouring pairs and packs the result into the low half. The sums are those of log2(S) lane rotations (the
 // same pairs in the same order) without the scalar stores.
