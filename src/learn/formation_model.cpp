@@ -1,6 +1,7 @@
 #include "fs/learn/formation_model.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "fs/learn/simd_infer.h"
 
@@ -49,33 +50,70 @@ int units_of(const AgentWeights& aw) {
 }
 
 // The plan of `weights`: agents in plan_order, agent u reading agent_ins[u - 1] and writing out_slot[u - 1]
-// (shapes checked by the caller); consecutive agents with the same inputs share a group. L = kInferLanes: each
-// group's units packed without padding between nets; L = kInferLanesWide: the group's nets side by side across
-// the lanes, wide_slices(n) lanes each (simd_infer.h), at most 8 nets per group.
+// (shapes checked by the caller). L = kInferLanes: consecutive agents with the same inputs share a group, its
+// units packed without padding between nets. L = kInferLanesWide: consecutive agents of the same `depth` share a
+// group (at most 8; lane l reads its own net's inputs, zero weights for inputs a net lacks), the nets side by
+// side across the lanes, wide_slices(n) + wide_extra(n) lanes each (simd_infer.h); their out slots must be
+// consecutive pairs.
 simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<int>& plan_order,
                              const std::array<std::vector<int>, kNumAgents>& agent_ins,
-                             const std::array<int, kNumAgents>& out_slot, int L) {
+                             const std::array<int, kNumAgents>& out_slot, const std::array<int, kNumAgents>& depth,
+                             int L) {
   simd::InferPlan p;
   p.lanes = L;
+  const bool wide = L == simd::kInferLanesWide;
+  int prev_out = -1, prev_end = -1;  // wide: the slots the group before wrote
   for (size_t first = 0; first < plan_order.size();) {
-    const std::vector<int>& ins = agent_ins[plan_order[first] - 1];
+    const int u0 = plan_order[first];
+    const std::vector<int>& ins = agent_ins[u0 - 1];
     size_t last = first + 1;
-    while (last < plan_order.size() && agent_ins[plan_order[last] - 1] == ins) ++last;
-    // Wide: more than 8 nets would get 1 lane each with lanes left idle (the ball scheme's 11 nets: 36 blocks);
-    // 8 nets x 2 lanes and the rest in the next group take 18 + 9 blocks (measured: docs/modules/learn.md).
-    if (L == simd::kInferLanesWide && last - first > simd::kInferLanesWide / 2)
-      last = first + simd::kInferLanesWide / 2;
-    const int n_in = static_cast<int>(ins.size()), stride = (n_in + 3) * L;
+    if (wide) {
+      // More than 8 nets would get 1 lane each with lanes left idle (the ball scheme's 11 nets: 36 blocks);
+      // 8 nets x 2 lanes and the rest in the next group take 18 + 8 blocks (measured: docs/modules/learn.md).
+      while (last < plan_order.size() && last - first < static_cast<size_t>(simd::kMaxWideNets) &&
+             depth[plan_order[last] - 1] == depth[u0 - 1])
+        ++last;
+    } else {
+      while (last < plan_order.size() && agent_ins[plan_order[last] - 1] == ins) ++last;
+    }
+    // wide: the group's largest input count (a net with fewer has zero weights for the rest)
+    size_t max_in = ins.size();
+    for (size_t k = first; k < last; ++k) max_in = std::max(max_in, agent_ins[plan_order[k] - 1].size());
+    const int n_in = static_cast<int>(max_in), stride = (n_in + 3) * L;
     simd::InferGroup g{};
     g.n_in = n_in;
     g.in_off = static_cast<int>(p.inputs.size());
     g.w_off = static_cast<int>(p.weights.size());
     g.net0 = static_cast<int>(p.nets.size());
     g.n_nets = static_cast<int>(last - first);
-    p.inputs.insert(p.inputs.end(), ins.begin(), ins.end());
     // Per net: its first unit's position (unit index in the group's stream; wide: block 0, its lane slice).
     std::vector<int> unit_first;
-    const int slices = L == simd::kInferLanesWide ? simd::wide_slices(g.n_nets) : 0;
+    const int slices = wide ? simd::wide_slices(g.n_nets) + simd::wide_extra(g.n_nets) : 0;
+    if (wide) {
+      // lane l reads the inputs of the net it belongs to (padding lanes: the first net's; their weights are 0)
+      std::array<int, simd::kInferLanesWide> lane_net{};
+      for (int n = 0; n < g.n_nets; ++n)
+        for (int q = 0; q < slices; ++q) lane_net[simd::wide_lane(g.n_nets, n, q)] = n;
+      for (int i = 0; i < n_in; ++i) {
+        // a net without input i reads that of the first net that has it (any slot would do: zero weights)
+        int fill = -1;
+        for (size_t k = first; k < last && fill < 0; ++k)
+          if (agent_ins[plan_order[k] - 1].size() > static_cast<size_t>(i)) fill = agent_ins[plan_order[k] - 1][i];
+        bool prev = true;
+        for (int l = 0; l < L; ++l) {
+          const std::vector<int>& net_ins = agent_ins[plan_order[first + lane_net[l]] - 1];
+          const int slot = static_cast<size_t>(i) < net_ins.size() ? net_ins[i] : fill;
+          if (slot != fill) g.varying |= std::uint64_t{1} << i;
+          prev = prev && slot >= prev_out && slot < prev_end;
+          p.inputs.push_back(slot);
+        }
+        if (prev) g.from_prev |= std::uint64_t{1} << i;
+      }
+      prev_out = out_slot[u0 - 1];
+      prev_end = prev_out + 2 * g.n_nets;
+    } else {
+      p.inputs.insert(p.inputs.end(), ins.begin(), ins.end());
+    }
     int unit_end = 0;
     for (size_t k = first; k < last; ++k) {
       const int units = units_of(weights.agents[plan_order[k] - 1]);
@@ -90,18 +128,21 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
       unit_end += units;
       g.n_blocks = (unit_end + L - 1) / L;
     }
-    p.weights.resize(static_cast<size_t>(g.w_off) + static_cast<size_t>(g.n_blocks) * stride, 0.0f);
+    const size_t bias_off = static_cast<size_t>(g.w_off) + static_cast<size_t>(g.n_blocks) * stride;
+    p.weights.resize(bias_off + (wide ? simd::kInferLanesWide : 0), 0.0f);
     for (size_t k = first; k < last; ++k) {
       const int u = plan_order[k], n = static_cast<int>(k - first);
       const AgentWeights& aw = weights.agents[u - 1];
       simd::InferNet net{};
       net.out_slot = out_slot[u - 1];
       std::array<float, 2> b2;
-      if (slices > 0) {  // unit h: block h / slices, lane n * slices + h % slices
+      if (slices > 0) {  // unit h: block h / slices, lane wide_lane(n_nets, n, h % slices)
         net.end_block = g.n_blocks - 1;
         net.split = L;
-        b2 = fold_agent(aw, n_in, [&](int row, int h) -> float& {
-          return p.weights[g.w_off + (h / slices) * stride + row * L + n * slices + h % slices];
+        const int net_in = static_cast<int>(agent_ins[u - 1].size());
+        b2 = fold_agent(aw, net_in, [&](int row, int h) -> float& {
+          const int r = row < net_in ? row : row - net_in + n_in;  // b1, w2_0, w2_1 after the group's inputs
+          return p.weights[g.w_off + (h / slices) * stride + r * L + simd::wide_lane(g.n_nets, n, h % slices)];
         });
       } else {
         const int end = unit_first[n] + units_of(aw);
@@ -114,6 +155,11 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
       }
       net.b2[0] = b2[0];
       net.b2[1] = b2[1];
+      if (wide) {
+        FS_DEMAND(net.out_slot == out_slot[u0 - 1] + 2 * n);
+        p.weights[bias_off + 2 * n] = b2[0];
+        p.weights[bias_off + 2 * n + 1] = b2[1];
+      }
       p.nets.push_back(net);
     }
     p.groups.push_back(g);
@@ -146,10 +192,12 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
   };
   if (m.extra_.size() > static_cast<size_t>(kMaxInputs))
     return Error{"more than " + std::to_string(kMaxInputs) + " extra feature columns"};
-  // Input slots of each agent's net.
+  // Input slots of each agent's net (agent slots: agent_slot, i.e. by plan position; agents in unum order until
+  // the plan order is known).
   std::array<std::vector<int>, kNumAgents> agent_ins;
-  for (int u = 1; u <= kNumAgents; ++u) {
-    std::vector<int>& ins = agent_ins[u - 1];
+  for (int u = 1; u <= kNumAgents; ++u) m.plan_pos_[u - 1] = u - 1;
+  auto input_slots = [&](int u) {
+    std::vector<int> ins;
     for (const auto& s : weights.agents[u - 1].inputs) {
       if (s.is_agent()) {
         ins.push_back(m.agent_slot(s.agent));
@@ -164,7 +212,9 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
         ins.push_back(extra_slot(s.feature));
       }
     }
-  }
+    return ins;
+  };
+  for (int u = 1; u <= kNumAgents; ++u) agent_ins[u - 1] = input_slots(u);
   // Plan order: by depth in the DAG (0: reads features only; d: its deepest source has depth d - 1), so leaders
   // still come before their followers; within a depth, agents with the same inputs next to each other (in
   // learning order otherwise), so that they share a group: modular = {1, 4, 7, 10}, {5, 3, 2}, {6, 8}, {9, 11}.
@@ -172,13 +222,31 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
   for (const int u : m.order_)
     for (const auto& s : weights.agents[u - 1].inputs)
       if (s.is_agent()) depth[u - 1] = std::max(depth[u - 1], depth[s.agent - 1] + 1);
-  std::vector<int> plan_order;
-  for (int d = 0; d <= kNumAgents; ++d)
-    for (const int u : m.order_) {
-      if (depth[u - 1] != d || std::find(plan_order.begin(), plan_order.end(), u) != plan_order.end()) continue;
-      for (const int v : m.order_)
-        if (depth[v - 1] == d && agent_ins[v - 1] == agent_ins[u - 1]) plan_order.push_back(v);
-    }
+  auto order_by = [&](const std::array<int, kNumAgents>& level) {
+    std::vector<int> order;
+    for (int d = 0; d <= kNumAgents; ++d)
+      for (const int u : m.order_) {
+        if (level[u - 1] != d || std::find(order.begin(), order.end(), u) != order.end()) continue;
+        for (const int v : m.order_)
+          if (level[v - 1] == d && agent_ins[v - 1] == agent_ins[u - 1]) order.push_back(v);
+      }
+    return order;
+  };
+  const std::vector<int> plan_order = order_by(depth);
+  // The 16-lane plan groups by depth, with the agents no other agent reads as late as possible, where they fill
+  // lanes of a later group (modular: the goalie joins the 7 followers, 8 x 2 lanes, and the 3 leaders take 5 lanes
+  // each, 8 blocks instead of 9).
+  std::array<int, kNumAgents> wide_depth = depth;
+  {
+    std::array<bool, kNumAgents> read{};
+    for (const int u : m.order_)
+      for (const auto& s : weights.agents[u - 1].inputs)
+        if (s.is_agent()) read[s.agent - 1] = true;
+    const int deepest = *std::max_element(depth.begin(), depth.end());
+    for (int u = 1; u <= kNumAgents; ++u)
+      if (!read[u - 1]) wide_depth[u - 1] = deepest;
+  }
+  const std::vector<int> wide_order = order_by(wide_depth);
   for (const int u : plan_order)
     for (const Mlp& mlp : weights.agents[u - 1].nets)
       // (validate() checked that the net's inputs match its sources: mlp.inputs() == agent_ins[u - 1].size())
@@ -186,11 +254,15 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
         return Error{"agent " + std::to_string(u) + ": net " + std::to_string(mlp.inputs()) + "-" +
                      std::to_string(mlp.hidden()) + "-2 exceeds the inference limits (" + std::to_string(kMaxInputs) +
                      " inputs, " + std::to_string(kMaxHidden) + " hidden)"};
+  // The agents' slots in the 16-lane plan's order, so that the nets of its groups write consecutive slots.
+  for (size_t k = 0; k < wide_order.size(); ++k) m.plan_pos_[wide_order[k] - 1] = static_cast<int>(k);
+  for (int u = 1; u <= kNumAgents; ++u) agent_ins[u - 1] = input_slots(u);
   std::array<int, kNumAgents> out_slot{};
   for (int u = 1; u <= kNumAgents; ++u) out_slot[u - 1] = m.agent_slot(u);
-  m.plan_ = compile_plan(weights, plan_order, agent_ins, out_slot, simd::kInferLanes);
-  m.plan_wide_ = compile_plan(weights, plan_order, agent_ins, out_slot, simd::kInferLanesWide);
+  m.plan_ = compile_plan(weights, plan_order, agent_ins, out_slot, depth, simd::kInferLanes);
+  m.plan_wide_ = compile_plan(weights, wide_order, agent_ins, out_slot, wide_depth, simd::kInferLanesWide);
   for (size_t k = 0; k < plan_order.size(); ++k) m.steps_through_[plan_order[k] - 1] = static_cast<int>(k) + 1;
+  for (size_t k = 0; k < wide_order.size(); ++k) m.steps_through_wide_[wide_order[k] - 1] = static_cast<int>(k) + 1;
   return m;
 }
 
@@ -202,28 +274,32 @@ Result<FormationModel> FormationModel::load(const std::string& path) {
   return m;
 }
 
-void FormationModel::run(const FormationFeatures& f, float* slots, int n_nets) const {
+void FormationModel::run(const FormationFeatures& f, float* slots, int n_nets, int n_wide) const {
   slots[0] = static_cast<float>(f.ball.x);
   slots[1] = static_cast<float>(f.ball.y);
   for (size_t i = 0; i < extra_.size(); ++i) slots[2 + i] = static_cast<float>(f.extra[i]);
-  simd::run_plan(simd::infer_lanes() == simd::kInferLanesWide ? plan_wide_ : plan_, n_nets, slots);
+  simd::run_plans(plan_, n_nets, plan_wide_, n_wide, slots);
 }
 
 Targets FormationModel::targets(const FormationFeatures& f) const {
   FS_DEMAND(f.extra.size() >= extra_.size());
   float slots[2 + kMaxInputs + 2 * kNumAgents];
-  run(f, slots, static_cast<int>(plan_.nets.size()));
-  Targets t;
-  const float* est = slots + agent_slot(1);
-  for (int u = 0; u < kNumAgents; ++u) t[u] = {est[2 * u], est[2 * u + 1]};
-  return t;
+  run(f, slots, static_cast<int>(plan_.nets.size()), static_cast<int>(plan_wide_.nets.size()));
+  return targets_from(slots, std::make_index_sequence<kNumAgents>{});
+}
+
+// Each target constructed from its slots (a `Targets t;` filled afterwards was zeroed first, by a `rep stos`:
+// with it a call of 1-unit nets took ~115 ns, without it ~95).
+template <size_t... U>
+Targets FormationModel::targets_from(const float* slots, std::index_sequence<U...>) const {
+  return Targets{Vector2D{slots[agent_slot(U + 1)], slots[agent_slot(U + 1) + 1]}...};
 }
 
 Vector2D FormationModel::target(int unum, const FormationFeatures& f) const {
   FS_DEMAND(unum >= 1 && unum <= kNumAgents);
   FS_DEMAND(f.extra.size() >= extra_.size());
   float slots[2 + kMaxInputs + 2 * kNumAgents];
-  run(f, slots, steps_through_[unum - 1]);
+  run(f, slots, steps_through_[unum - 1], steps_through_wide_[unum - 1]);
   return {slots[agent_slot(unum)], slots[agent_slot(unum) + 1]};
 }
 
