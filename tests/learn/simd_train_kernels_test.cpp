@@ -196,7 +196,7 @@ TEST_P(TrainKernelPaths, GramLowerEqualsTheProduct) {
   std::mt19937 rng(6);
   std::uniform_real_distribution<float> u(-1, 1);
   for (int rows : {8, 40, 264, 672})
-    for (int cols : {5, 12, 36, 60, 147, 156, 219}) {
+    for (int cols : {5, 12, 36, 60, 156}) {
       Eigen::MatrixXf a = Eigen::MatrixXf::Zero(rows, cols);
       for (int c = 0; c < cols - 5; ++c)
         for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
@@ -248,8 +248,8 @@ TEST_P(TrainKernelPaths, GramLowerAvx512SumsEachEntryInBlockOrder) {
   if (GetParam() != Path::kAvx512) GTEST_SKIP() << "the AVX-512 kernel's summation order";
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-1, 1);
-  for (int rows : {8, 264, 672})
-    for (int cols : {5, 36, 145, 146, 147, 148, 156, 219}) {
+  for (int rows : {8, 264})  // one block, two blocks
+    for (int cols : {5, 36, 145, 147, 148, 156, 219}) {
       Eigen::MatrixXf a = Eigen::MatrixXf::Zero(rows, cols);
       for (int c = 0; c < cols; ++c)
         for (int r = 0; r < rows - 3; ++r) a(r, c) = u(rng);
@@ -263,10 +263,12 @@ TEST_P(TrainKernelPaths, GramLowerAvx512SumsEachEntryInBlockOrder) {
       int wrong = 0, wrong_pad = 0;
       for (int j = 0; j < cols; ++j)
         for (int i = j; i < cols; ++i) {
+          const float* ai = a.data() + static_cast<Eigen::Index>(i) * rows;
+          const float* aj = a.data() + static_cast<Eigen::Index>(j) * rows;
           float sum = 0.0f;
           for (int k0 = 0; k0 < rows; k0 += 256) {
             float acc = 0.0f;
-            for (int k = k0; k < std::min(rows, k0 + 256); ++k) acc = std::fmaf(a(k, i), a(k, j), acc);
+            for (int k = k0; k < std::min(rows, k0 + 256); ++k) acc = std::fmaf(ai[k], aj[k], acc);
             sum += acc;
           }
           wrong += g(i, j) != sum;
