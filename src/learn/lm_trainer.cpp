@@ -71,7 +71,7 @@ void LmTrainer::setup(const Mlp& net, Eigen::Index n, Eigen::Index nval) {
   d_.setZero(ld);
   u_.setZero(ld);
   // M = [B A] (see normal_equations), plain in double, or [B A 1 E] zero-padded for the float Gram kernel.
-  const int ncols = nh_ * (ni_ + 2) + 1;
+  const int ncols = m_cols();
   float_path_ = n >= kFloatProductsMinSamples && !options_.bayesian;
   if (float_path_) {
     mf_.setZero(ld, simd::padded(ncols + no_, simd::kColPad));
@@ -245,12 +245,12 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
   if (float_path_) {
     // The forward pass at w wrote A and E; E's columns make the gradient a by-product of the Gram matrix.
     simd::hidden_columns(mf_, {xtf_.data(), xtf_.rows(), static_cast<int>(n_), ni_, nh_, act_ == Activation::kLogistic});
-    simd::gram_lower_train(mf_, gf_, nh_ * (ni_ + 2) + 1 + no_);
+    simd::gram_lower_train(mf_, gf_, m_cols() + no_);  // M's padding columns skipped
     gradient_from_gram(w);
     schur_blocks(w);
     return;
   }
-  if (md_.rows() != n_) md_.setZero(n_, nh_ * (ni_ + 2) + 1);
+  if (md_.rows() != n_) md_.setZero(n_, m_cols());
   build_m(md_);
   gd_.setZero(md_.cols(), md_.cols());
   gd_.selfadjointView<Eigen::Lower>().rankUpdate(md_.transpose());

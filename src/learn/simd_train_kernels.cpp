@@ -93,8 +93,6 @@ constexpr int kMaxRegInputs = 8;
 // forward_float compares its partial SSE with `stop` once per this many samples.
 constexpr int kStopCheckRows = 64;
 
-// 8 samples per vector; the inputs of the 8 samples stay in registers (n_in <= kMaxRegInputs), the outputs
-// accumulate over the hidden units (n_out <= 4).
 // (v0 + v1) + (v2 + v3): the SSE's final sum, also of its partial sums (for `stop`).
 __attribute__((target("avx2,fma"))) inline double sum4(__m256d sse) {
   alignas(32) double v[4];
@@ -102,6 +100,8 @@ __attribute__((target("avx2,fma"))) inline double sum4(__m256d sse) {
   return (v[0] + v[1]) + (v[2] + v[3]);
 }
 
+// 8 samples per vector; the inputs of the 8 samples stay in registers (n_in <= kMaxRegInputs), the outputs
+// accumulate over the hidden units (n_out <= 4).
 __attribute__((target("avx2,fma"))) double forward_float_avx2(const TrainNetF& net, const float* xt, const float* t,
                                                                int n, int ld, float* a, float* e, double stop) {
   const int H = net.n_hidden, I = net.n_in, O = net.n_out;

@@ -79,6 +79,8 @@ class LmTrainer {
 
  private:
   void setup(const Mlp& net, Eigen::Index n, Eigen::Index nval);
+  // Columns of M = [B A 1] (normal_equations); the float M has the error columns E after them.
+  int m_cols() const { return nh_ * (ni_ + 2) + 1; }
   static void load(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t, Eigen::MatrixXd& xt, Eigen::MatrixXd& tt);
   double sse(const Eigen::VectorXd& w, const Eigen::MatrixXd& xt, const Eigen::MatrixXd& tt, Eigen::Index n,
              Eigen::MatrixXd& z, Eigen::MatrixXd& e);
