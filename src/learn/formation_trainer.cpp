@@ -316,13 +316,23 @@ Result<TrainResult> train_formation(const Scheme& scheme, const SnapshotTable& t
         rep.nets.push_back(best->sum);
       }
     }
-    // Data-set update: replace the trained agents' columns with their estimates (rows with all inputs).
+    // Data-set update: replace the trained agents' columns with their estimates (rows with all inputs). The
+    // agents of a level are updated in parallel, unless one of them reads another's target columns (as a feature
+    // column): then in order, as the estimates it reads depend on it. After the last level the validation table
+    // is not read again.
     if (o.update) {
-      for (int u : group) {
+      bool independent = true;
+      for (int a : group)
+        for (int b : group)
+          for (int c : data[b - 1].in_cols) independent = independent && (a == b || (c != data[a - 1].tx && c != data[a - 1].ty));
+      const bool last = g + 1 == groups.size();
+      parallel_for(static_cast<int>(group.size()), independent ? o.threads : 1, [&](int a, int) {
+        const int u = group[static_cast<size_t>(a)];
         const AgentWeights& aw = w.agents[u - 1];
         const AgentData& d = data[u - 1];
+        std::vector<double> x(d.in_cols.size());
         for (SnapshotTable* tab : {&work, &work_val}) {
-          std::vector<double> x(d.in_cols.size());
+          if (last && tab == &work_val) continue;
           for (int r = 0; r < tab->rows(); ++r) {
             bool ok = true;
             for (size_t i = 0; i < d.in_cols.size(); ++i) {
@@ -341,7 +351,7 @@ Result<TrainResult> train_formation(const Scheme& scheme, const SnapshotTable& t
             tab->at(r, d.ty) = sy / static_cast<double>(aw.nets.size());
           }
         }
-      }
+      });
     }
     say("level " + std::to_string(g) + " done (" + std::to_string(group.size()) + " agents, " +
         std::to_string(since(t0)) + " s)");
