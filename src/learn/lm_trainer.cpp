@@ -294,12 +294,11 @@ void LmTrainer::schur_blocks(const Eigen::VectorXd& w) {
       ww_(r, c) = v;
     }
   for (int q0 = 0; q0 < nhid; q0 += nh_) wwx_.middleRows(q0, nh_) = ww_;
-  for (int c = 0; c < nhid; ++c) {
-    for (int r = 0; r <= c; ++r) bb_(r, c) = gf_(c, r);  // upper triangle of B'B from G's lower one
-    ba_.row(c).transpose() = gf_.col(c).segment(nhid, nh_ + 1).cast<double>();
-  }
-  for (int c = 0; c <= nh_; ++c)
-    for (int r = 0; r <= c; ++r) kaa_(r, c) = gf_(nhid + c, nhid + r);
+  // from G's lower triangle: the upper triangles of B'B and A'A, and B'A
+  const Eigen::Index ldg = gf_.rows();
+  simd::transposed_to_double(gf_.data(), ldg, nhid, nhid, true, bb_.data(), bb_.rows());
+  simd::transposed_to_double(gf_.data() + nhid, ldg, nhid, nh_ + 1, false, ba_.data(), ba_.rows());
+  simd::transposed_to_double(gf_.data() + nhid + nhid * ldg, ldg, nh_ + 1, nh_ + 1, true, kaa_.data(), kaa_.rows());
 }
 
 bool LmTrainer::solve_step_schur(double damping) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -154,6 +155,46 @@ TEST(SchurKernels, Avx512IsBitwiseTheAvx2Kernels) {
   }
 }
 
+// The AVX-512 upper Cholesky (cholesky_upper from 64 rows on) must give the AVX2 kernel's U bit for bit (the
+// trainer factors S with it), for sizes with 0-3 last rows after the blocks of 4 and a last partial vector of 8
+// columns, leave the strict lower triangle alone and reject a matrix that is not positive definite wherever the
+// failing pivot is.
+TEST(UpperCholesky, Avx512IsBitwiseTheAvx2Kernel) {
+  if (!simd::use_avx2()) GTEST_SKIP() << "CPU without AVX2";
+  simd::set_avx512(simd::Avx512::kOn);
+  const bool have512 = simd::use_avx512();
+  simd::set_avx512(simd::Avx512::kDefault);
+  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  std::mt19937 rng(17);
+  std::normal_distribution<double> nd;
+  for (int n : {64, 65, 66, 67, 70, 77, 108, 182}) {
+    Eigen::MatrixXd b(n, n + 3);
+    for (Eigen::Index i = 0; i < b.size(); ++i) b.data()[i] = nd(rng);
+    Eigen::MatrixXd spd = b * b.transpose() + 1e-3 * Eigen::MatrixXd::Identity(n, n);
+    spd.triangularView<Eigen::StrictlyLower>().setConstant(7.0);
+    Eigen::MatrixXd u2 = spd, u5 = spd;
+    simd::set_avx512(simd::Avx512::kOff);
+    ASSERT_TRUE(simd::cholesky_upper(u2)) << n;
+    simd::set_avx512(simd::Avx512::kOn);
+    ASSERT_TRUE(simd::cholesky_upper(u5)) << n;
+    int differ = 0;
+    for (int c = 0; c < n; ++c)
+      for (int r = 0; r < n; ++r) differ += u5(r, c) != u2(r, c);
+    EXPECT_EQ(differ, 0) << n;
+    EXPECT_NE(u5(n - 1, n - 1), spd(n - 1, n - 1)) << n;
+    for (int c = 0; c < n; ++c)
+      for (int r = c + 1; r < n; ++r) ASSERT_EQ(u5(r, c), 7.0) << n;
+    for (int k : {0, n / 2, n - 1}) {
+      Eigen::MatrixXd bad = spd;
+      bad(k, k) = -1.0;
+      EXPECT_FALSE(simd::cholesky_upper(bad)) << n << " " << k;
+      bad(k, k) = std::numeric_limits<double>::quiet_NaN();
+      EXPECT_FALSE(simd::cholesky_upper(bad)) << n << " " << k;
+    }
+    simd::set_avx512(simd::Avx512::kDefault);
+  }
+}
+
 // B's columns of M from its A columns: the AVX-512 kernel must write the Eigen version's values bit for bit (the
 // trainer's trajectory must not change), f'(a) x_i and f'(a) for tanh and logistic, and leave the padding rows
 // alone (f'(0) = 1 there); row counts with and without a last partial vector.
@@ -280,6 +321,30 @@ TEST_P(TrainKernelPaths, GramLowerAvx512SumsEachEntryInBlockOrder) {
       for (int j = 0; j < pad; ++j)
         for (int i = std::max(j, cols); i < pad; ++i) ASSERT_EQ(g_pad(i, j), 0.0f) << i << " " << j;
     }
+}
+
+// The copies out of the float Gram matrix: every entry in range (the upper triangle only with `upper`) is the
+// transposed source entry, exactly; everything else in dst keeps its value. Sizes with partial 8 x 8 blocks and a
+// source offset, as LmTrainer calls it.
+TEST_P(TrainKernelPaths, TransposedToDoubleCopiesTheRangeAndNothingElse) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (const auto& [rows, cols] : {std::pair{108, 108}, std::pair{108, 37}, std::pair{37, 37}, std::pair{5, 13}, std::pair{1, 1}}) {
+    for (bool upper : {false, true}) {
+      Eigen::MatrixXf src(cols + 19, rows + 11);
+      for (Eigen::Index i = 0; i < src.size(); ++i) src.data()[i] = u(rng);
+      Eigen::MatrixXd dst = Eigen::MatrixXd::Constant(rows + 4, cols + 2, 7.0);
+      const int off = 3;  // source rows from 3 on
+      simd::transposed_to_double(src.data() + off, src.rows(), rows, cols, upper, dst.data(), dst.rows());
+      int wrong = 0;
+      for (int c = 0; c < dst.cols(); ++c)
+        for (int r = 0; r < dst.rows(); ++r) {
+          const bool in = r < rows && c < cols && (!upper || r <= c);
+          wrong += dst(r, c) != (in ? static_cast<double>(src(off + c, r)) : 7.0);
+        }
+      EXPECT_EQ(wrong, 0) << rows << " x " << cols << (upper ? " upper" : "");
+    }
+  }
 }
 
 TEST_P(TrainKernelPaths, LowerCholeskyMatchesEigenAndRejectsIndefinite) {

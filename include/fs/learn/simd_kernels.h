@@ -31,8 +31,15 @@ void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
 /// Cholesky factorisation in place: the upper triangle of the square `a` becomes U with U'U = A (read from
 /// the upper triangle); false when A is not positive definite (then `a` is garbage). The lower triangle is not
 /// touched. The AVX2 path is a left-looking dot-product (Crout) form whose inner loops run down contiguous
-/// columns.
+/// columns; from 64 rows on, where use_avx512(), an AVX-512 kernel gives the same U bit for bit (8 columns per
+/// vector, no horizontal sums; below 64 rows it is slower).
 bool cholesky_upper(Eigen::MatrixXd& a);
+
+/// dst(r, c) = src(c, r) converted to double for r < rows, c < cols (only r <= c with `upper`), both column-major
+/// with leading dimensions lds and ldd; the rest of dst is not touched: how LmTrainer copies its blocks out of the
+/// float Gram matrix. AVX-512 where use_avx512() (8 x 8 blocks), else element by element; exact either way.
+void transposed_to_double(const float* src, Eigen::Index lds, int rows, int cols, bool upper, double* dst,
+                          Eigen::Index ldd);
 
 /// Y := Y U^-1 for the upper-triangular U in the upper triangle of the square `u` (Y's columns = U's size): the
 /// triangular solve of LmTrainer's Schur complement step. AVX2 path (y.rows() % 8 == 0): 8 rows at a time down
