@@ -258,36 +258,47 @@ __attribute__((target("avx512f,fma"))) void schur_update_upper_avx512(const Eige
     for (int r0 = 0; r0 <= c0; r0 += 16) schur_tile16<1>(b, y, wcols, nh, r0, c0, s);
 }
 
-// Y := Y U^-1 as solve_right_upper's AVX2 kernel (simd_kernels.cpp) computes it, with 64 rows (8 zmm) per pass
-// instead of 8: the AVX2 kernel's two dependency chains per column (the sum over j < c) left the FMA units
-// waiting on their latency; 8 independent chains hide it. Each entry is the same sequence of FNMAs and the same
-// final product, so Y is bit for bit the AVX2 kernel's. Rows beyond y's are masked.
+// solve_right_upper_avx2's column recurrence on RV vectors of 8 rows at once (the same FMAs per entry, so Y is
+// bit for bit the same): y_c = (y0_c - sum_{j<c} U(j, c) y_j) / U(c, c) as a multiply by the inverse. Full vectors
+// load without masks (with a mask each, GCC ran out of mask registers and reloaded them from the stack in the
+// inner loop); `last` masks the rows of a last partial vector (RV = 1).
+template <int RV>
+__attribute__((target("avx512f,fma"))) inline void solve_right_rows(const double* ud, Eigen::Index ldu, double* yd,
+                                                                    Eigen::Index ldy, int k, int r, __mmask8 last) {
+  for (int c = 0; c < k; ++c) {
+    double* yc = yd + c * ldy + r;
+    __m512d acc[RV];
+    for (int v = 0; v < RV; ++v) acc[v] = _mm512_maskz_loadu_pd(last, yc + 8 * v);
+    for (int j = 0; j < c; ++j) {
+      const __m512d f = _mm512_set1_pd(ud[j + c * ldu]);
+      const double* yj = yd + j * ldy + r;
+      for (int v = 0; v < RV; ++v) acc[v] = _mm512_fnmadd_pd(f, _mm512_maskz_loadu_pd(last, yj + 8 * v), acc[v]);
+    }
+    const __m512d inv = _mm512_set1_pd(1.0 / ud[c + c * ldu]);
+    for (int v = 0; v < RV; ++v) _mm512_mask_storeu_pd(yc + 8 * v, last, _mm512_mul_pd(acc[v], inv));
+  }
+}
+
 __attribute__((target("avx512f,fma"))) void solve_right_upper_avx512(const Eigen::MatrixXd& u, Eigen::MatrixXd& y) {
-  constexpr int kRv = 8;
+  constexpr int kRv = 7;  // 7 accumulators of 4-cycle FMAs; 112 rows (a 2-36-2 net's) in two passes
   const int m = static_cast<int>(y.rows()), k = static_cast<int>(y.cols());
   const Eigen::Index ldy = y.rows(), ldu = u.rows();
   double* yd = y.data();
   const double* ud = u.data();
-  for (int r = 0; r < m; r += 8 * kRv) {
-    __mmask8 mk[kRv];
-#pragma GCC unroll 8
-    for (int v = 0; v < kRv; ++v) mk[v] = rows_mask(m - r - 8 * v);
-    for (int c = 0; c < k; ++c) {
-      double* yc = yd + c * ldy + r;
-      __m512d acc[kRv];
-#pragma GCC unroll 8
-      for (int v = 0; v < kRv; ++v) acc[v] = _mm512_maskz_loadu_pd(mk[v], yc + 8 * v);
-      for (int j = 0; j < c; ++j) {
-        const __m512d f = _mm512_set1_pd(ud[j + c * ldu]);
-        const double* yj = yd + j * ldy + r;
-#pragma GCC unroll 8
-        for (int v = 0; v < kRv; ++v) acc[v] = _mm512_fnmadd_pd(f, _mm512_maskz_loadu_pd(mk[v], yj + 8 * v), acc[v]);
-      }
-      const __m512d inv = _mm512_set1_pd(1.0 / ud[c + c * ldu]);
-#pragma GCC unroll 8
-      for (int v = 0; v < kRv; ++v) _mm512_mask_storeu_pd(yc + 8 * v, mk[v], _mm512_mul_pd(acc[v], inv));
-    }
+  const __mmask8 all = 0xFF;
+  int r = 0;
+  for (; r + 8 * kRv <= m; r += 8 * kRv) solve_right_rows<kRv>(ud, ldu, yd, ldy, k, r, all);
+  switch ((m - r) / 8) {
+    case 6: solve_right_rows<6>(ud, ldu, yd, ldy, k, r, all); break;
+    case 5: solve_right_rows<5>(ud, ldu, yd, ldy, k, r, all); break;
+    case 4: solve_right_rows<4>(ud, ldu, yd, ldy, k, r, all); break;
+    case 3: solve_right_rows<3>(ud, ldu, yd, ldy, k, r, all); break;
+    case 2: solve_right_rows<2>(ud, ldu, yd, ldy, k, r, all); break;
+    case 1: solve_right_rows<1>(ud, ldu, yd, ldy, k, r, all); break;
+    default: break;
   }
+  r += (m - r) / 8 * 8;
+  if (r < m) solve_right_rows<1>(ud, ldu, yd, ldy, k, r, rows_mask(m - r));
 }
 
 // hidden_columns in 16 lanes: d = 1 - a a (logistic: a (1 - a)), then d x_i, each product and difference rounded
