@@ -344,7 +344,8 @@ __attribute__((target("avx512f,fma"))) void hidden_columns_avx512(Eigen::MatrixX
 //    learn.md, Benchmarks, session 8.)
 // Every entry is one FMA chain over each row block in row order, added to the buffer per block, whichever tile
 // computes it: the result is fixed (deterministic) and does not depend on the tiling. Tiles accumulate in an
-// aligned column-major buffer whose lower triangle is copied to g.
+// aligned column-major buffer whose lower triangle is copied to g; the first block's tiles store their sums
+// instead of adding them to a zeroed buffer (the same bits: a sum that starts at +0 is never -0).
 constexpr int kGram16Mr = 32, kGram16Nr = 12, kGram16Kc = 256, kGramRowTileRows = 4, kGramRowTilePanels = 6;
 
 float* thread_buffer16(int slot, size_t floats) {
@@ -380,7 +381,7 @@ __attribute__((target("avx2,fma"))) void pack_panels16(const float* a, Eigen::In
 // i0 + 16; pb1: the first column inside its panel, pb2: the next panel, from the S-th column on).
 template <int S, int V>
 __attribute__((target("avx512f,fma"))) inline void gram_tile16(const float* pa0, const float* pa1, const float* pb1,
-                                                               const float* pb2, int kc, float* ct, int ldc) {
+                                                               const float* pb2, int kc, float* ct, int ldc, bool first) {
   __m512 acc[kGram16Nr][V];
 #pragma GCC unroll 12
   for (int j = 0; j < kGram16Nr; ++j)
@@ -397,18 +398,19 @@ __attribute__((target("avx512f,fma"))) inline void gram_tile16(const float* pa0,
 #pragma GCC unroll 12
   for (int j = 0; j < kGram16Nr; ++j) {
     float* cj = ct + j * ldc;
-    for (int v = 0; v < V; ++v) _mm512_store_ps(cj + 16 * v, _mm512_add_ps(_mm512_load_ps(cj + 16 * v), acc[j][v]));
+    for (int v = 0; v < V; ++v)
+      _mm512_store_ps(cj + 16 * v, first ? acc[j][v] : _mm512_add_ps(_mm512_load_ps(cj + 16 * v), acc[j][v]));
   }
 }
 
 template <int V>
 __attribute__((target("avx512f,fma"))) inline void gram_tile16_at(int shift, const float* pa0, const float* pb1,
                                                                   const float* pb2, Eigen::Index ps, int kc, float* ct,
-                                                                  int ldc) {
+                                                                  int ldc, bool first) {
   switch (shift) {
-    case 8: gram_tile16<8, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
-    case 12: gram_tile16<4, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
-    default: gram_tile16<12, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc); break;
+    case 8: gram_tile16<8, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc, first); break;
+    case 12: gram_tile16<4, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc, first); break;
+    default: gram_tile16<12, V>(pa0, pa0 + ps, pb1, pb2, kc, ct, ldc, first); break;
   }
 }
 
@@ -417,7 +419,7 @@ __attribute__((target("avx512f,fma"))) inline void gram_tile16_at(int shift, con
 // rows past A's columns read the zero padding.
 template <int T>
 __attribute__((target("avx512f,fma"))) inline void gram_row_tile16(const float* p, Eigen::Index ps, int r0, int t0,
-                                                                   int kc, float* rbuf, int ldr) {
+                                                                   int kc, float* rbuf, int ldr, bool first) {
   constexpr int R = kGramRowTileRows;
   __m512 acc[R][T];
   for (int q = 0; q < R; ++q)
@@ -436,7 +438,7 @@ __attribute__((target("avx512f,fma"))) inline void gram_row_tile16(const float* 
   for (int q = 0; q < R; ++q)
     for (int t = 0; t < T; ++t) {
       float* rq = rbuf + static_cast<Eigen::Index>(q) * ldr + 16 * (t0 + t);
-      _mm512_store_ps(rq, _mm512_add_ps(_mm512_load_ps(rq), acc[q][t]));
+      _mm512_store_ps(rq, first ? acc[q][t] : _mm512_add_ps(_mm512_load_ps(rq), acc[q][t]));
     }
 }
 
@@ -452,31 +454,30 @@ __attribute__((target("avx512f,fma"))) void gram_lower_avx512(const Eigen::Matri
   float* p = thread_buffer16(0, static_cast<size_t>(std::min(kGram16Kc, rows)) * 16 * (npanels + 1));
   float* c = thread_buffer16(1, static_cast<size_t>(ldc) * main);
   float* rbuf = thread_buffer16(2, static_cast<size_t>(ldr) * nrow);
-  std::fill(c, c + static_cast<size_t>(ldc) * main, 0.0f);
-  std::fill(rbuf, rbuf + static_cast<size_t>(ldr) * nrow, 0.0f);
   for (int k0 = 0; k0 < rows; k0 += kGram16Kc) {
     const int kc = std::min(kGram16Kc, rows - k0);
     const Eigen::Index ps = static_cast<Eigen::Index>(kc) * 16;
+    const bool first = k0 == 0;  // tiles store their sums: the buffers need no zeroing (0 + x is x, as no sum is -0)
     pack_panels16(a.data(), a.rows(), cols, k0, kc, p, npanels);
     for (int j0 = 0; j0 < main; j0 += kGram16Nr) {
       const float* pb1 = p + (j0 / 16) * ps + j0 % 16;
       const float* pb2 = p + (j0 / 16 + 1) * ps;
       int i0 = j0 / 16 * 16;
       for (; i0 + kGram16Mr <= r0_rows; i0 += kGram16Mr)
-        gram_tile16_at<2>(j0 % 16, p + (i0 / 16) * ps, pb1, pb2, ps, kc, c + j0 * ldc + i0, ldc);
-      if (i0 < r0_rows) gram_tile16_at<1>(j0 % 16, p + (i0 / 16) * ps, pb1, pb2, ps, kc, c + j0 * ldc + i0, ldc);
+        gram_tile16_at<2>(j0 % 16, p + (i0 / 16) * ps, pb1, pb2, ps, kc, c + j0 * ldc + i0, ldc, first);
+      if (i0 < r0_rows) gram_tile16_at<1>(j0 % 16, p + (i0 / 16) * ps, pb1, pb2, ps, kc, c + j0 * ldc + i0, ldc, first);
     }
     for (int q0 = 0; q0 < nrow; q0 += kGramRowTileRows) {
       float* rq = rbuf + static_cast<Eigen::Index>(q0) * ldr;
       int t0 = 0;
       for (; t0 + kGramRowTilePanels <= ntiles; t0 += kGramRowTilePanels)
-        gram_row_tile16<kGramRowTilePanels>(p, ps, r0_rows + q0, t0, kc, rq, ldr);
+        gram_row_tile16<kGramRowTilePanels>(p, ps, r0_rows + q0, t0, kc, rq, ldr, first);
       switch (ntiles - t0) {
-        case 1: gram_row_tile16<1>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
-        case 2: gram_row_tile16<2>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
-        case 3: gram_row_tile16<3>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
-        case 4: gram_row_tile16<4>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
-        case 5: gram_row_tile16<5>(p, ps, r0_rows + q0, t0, kc, rq, ldr); break;
+        case 1: gram_row_tile16<1>(p, ps, r0_rows + q0, t0, kc, rq, ldr, first); break;
+        case 2: gram_row_tile16<2>(p, ps, r0_rows + q0, t0, kc, rq, ldr, first); break;
+        case 3: gram_row_tile16<3>(p, ps, r0_rows + q0, t0, kc, rq, ldr, first); break;
+        case 4: gram_row_tile16<4>(p, ps, r0_rows + q0, t0, kc, rq, ldr, first); break;
+        case 5: gram_row_tile16<5>(p, ps, r0_rows + q0, t0, kc, rq, ldr, first); break;
         default: break;
       }
     }
