@@ -213,25 +213,27 @@ inline __mmask8 rows_mask(int left) {
 // 8 doubles and 12 broadcasts for 24 FMAs. Every entry is accumulated over q in the same order with the same
 // FMAs as in the AVX2 kernel, so S is bit for bit the same. Rows beyond y's (padded) rows are read as zeros,
 // rows >= m are not written.
-template <int NC>
+template <int NC, int V>
 __attribute__((target("avx512f,fma"))) inline void schur_tile16(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y,
                                                                 const Eigen::MatrixXd& wcols, int nh, int r0, int c0,
                                                                 Eigen::MatrixXd& s) {
   const int m = static_cast<int>(s.rows()), k = static_cast<int>(y.cols()), ly = static_cast<int>(y.rows());
   const Eigen::Index ldy = y.rows();
-  const double* yd = y.data();
   const __mmask8 l0 = rows_mask(ly - r0), l1 = rows_mask(ly - r0 - 8);
   __m512d acc[NC][2];
 #pragma GCC unroll 12
   for (int j = 0; j < NC; ++j) acc[j][0] = acc[j][1] = _mm512_setzero_pd();
-  for (int q = 0; q < k; ++q) {
-    const double* yq = yd + q * ldy;
-    const __m512d a0 = _mm512_maskz_loadu_pd(l0, yq + r0), a1 = _mm512_maskz_loadu_pd(l1, yq + r0 + 8);
+  // running pointers to Y(r0, q) and Y(c0, q): with yq[c0 + j] GCC kept a register per j and spilled
+  const double* ya = y.data() + r0;
+  const double* yb = y.data() + c0;
+  for (int q = 0; q < k; ++q, ya += ldy, yb += ldy) {
+    const __m512d a0 = _mm512_maskz_loadu_pd(l0, ya);
+    const __m512d a1 = V > 1 ? _mm512_maskz_loadu_pd(l1, ya + 8) : a0;
 #pragma GCC unroll 12
     for (int j = 0; j < NC; ++j) {
-      const __m512d f = _mm512_set1_pd(yq[c0 + j]);
+      const __m512d f = _mm512_set1_pd(yb[j]);
       acc[j][0] = _mm512_fmadd_pd(a0, f, acc[j][0]);
-      acc[j][1] = _mm512_fmadd_pd(a1, f, acc[j][1]);
+      if constexpr (V > 1) acc[j][1] = _mm512_fmadd_pd(a1, f, acc[j][1]);
     }
   }
   const __mmask8 m0 = rows_mask(m - r0), m1 = rows_mask(m - r0 - 8);
@@ -241,21 +243,32 @@ __attribute__((target("avx512f,fma"))) inline void schur_tile16(const Eigen::Mat
     const double* wc = wcols.data() + ((c0 + j) % nh) * wcols.rows() + r0;
     double* sc = s.data() + (c0 + j) * s.rows() + r0;
     const __m512d v0 = _mm512_mul_pd(_mm512_maskz_loadu_pd(m0, wc), _mm512_sub_pd(_mm512_maskz_loadu_pd(m0, bc), acc[j][0]));
-    const __m512d v1 = _mm512_mul_pd(_mm512_maskz_loadu_pd(m1, wc + 8), _mm512_sub_pd(_mm512_maskz_loadu_pd(m1, bc + 8), acc[j][1]));
     _mm512_mask_storeu_pd(sc, m0, v0);
-    _mm512_mask_storeu_pd(sc + 8, m1, v1);
+    if constexpr (V > 1) {
+      const __m512d v1 =
+          _mm512_mul_pd(_mm512_maskz_loadu_pd(m1, wc + 8), _mm512_sub_pd(_mm512_maskz_loadu_pd(m1, bc + 8), acc[j][1]));
+      _mm512_mask_storeu_pd(sc + 8, m1, v1);
+    }
   }
 }
 
+// Tiles of 16 rows, or 8 where the tile's lower 8 rows lie wholly below the diagonal (S's lower triangle is not
+// needed).
 __attribute__((target("avx512f,fma"))) void schur_update_upper_avx512(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y,
                                                                       const Eigen::MatrixXd& wcols, int nh,
                                                                       Eigen::MatrixXd& s) {
   const int m = static_cast<int>(s.rows());
   int c0 = 0;
   for (; c0 + 12 <= m; c0 += 12)
-    for (int r0 = 0; r0 < c0 + 12; r0 += 16) schur_tile16<12>(b, y, wcols, nh, r0, c0, s);
+    for (int r0 = 0; r0 < c0 + 12; r0 += 16) {
+      if (r0 + 8 <= c0 + 11) {
+        schur_tile16<12, 2>(b, y, wcols, nh, r0, c0, s);
+      } else {
+        schur_tile16<12, 1>(b, y, wcols, nh, r0, c0, s);
+      }
+    }
   for (; c0 < m; ++c0)
-    for (int r0 = 0; r0 <= c0; r0 += 16) schur_tile16<1>(b, y, wcols, nh, r0, c0, s);
+    for (int r0 = 0; r0 <= c0; r0 += 16) schur_tile16<1, 2>(b, y, wcols, nh, r0, c0, s);
 }
 
 // solve_right_upper_avx2's column recurrence on RV vectors of 8 rows at once (the same FMAs per entry, so Y is
