@@ -274,6 +274,41 @@ Result<TrainResult> train_formation(const Scheme& scheme, const SnapshotTable& t
       double score = 0;
       double seconds = 0;
     };
+    // Data-set update: replace the trained agents' columns with their estimates (rows with all inputs). The
+    // agents of a level are updated in parallel, unless one of them reads another's target columns (as a feature
+    // column): then in order, as the estimates it reads depend on it. With one net per agent each agent's update
+    // runs in its training task (the other agents of the level train on copies and read none of its columns).
+    // After the last level the validation table is not read again.
+    bool independent = true;
+    for (int a : group)
+      for (int b : group)
+        for (int c : data[b - 1].in_cols) independent = independent && (a == b || (c != data[a - 1].tx && c != data[a - 1].ty));
+    const bool last = g + 1 == groups.size();
+    const bool update_in_task = o.update && independent && per_agent == 1;
+    auto update_agent = [&](int u, const Mlp* nets, size_t count) {
+      const AgentData& d = data[u - 1];
+      std::vector<double> x(d.in_cols.size());
+      for (SnapshotTable* tab : {&work, &work_val}) {
+        if (last && tab == &work_val) continue;
+        for (int r = 0; r < tab->rows(); ++r) {
+          bool ok = true;
+          for (size_t i = 0; i < d.in_cols.size(); ++i) {
+            x[i] = tab->at(r, d.in_cols[i]);
+            ok = ok && !SnapshotTable::missing(x[i]);
+          }
+          if (!ok) continue;
+          double sx = 0, sy = 0;
+          for (size_t k = 0; k < count; ++k) {
+            double y[2];
+            nets[k].predict(x.data(), y);
+            sx += y[0];
+            sy += y[1];
+          }
+          tab->at(r, d.tx) = sx / static_cast<double>(count);
+          tab->at(r, d.ty) = sy / static_cast<double>(count);
+        }
+      }
+    };
     std::vector<Task> tasks(group.size() * static_cast<size_t>(per_agent));
     parallel_for(static_cast<int>(tasks.size()), o.threads, [&](int i, int worker) {
       const auto ts = Clock::now();
@@ -293,6 +328,7 @@ Result<TrainResult> train_formation(const Scheme& scheme, const SnapshotTable& t
           (o.restarts > 1 ? " try " + std::to_string(restart + 1) + "/" + std::to_string(o.restarts) : "") + ": " +
           std::to_string(task.sum.epochs) + " epochs, " + to_string(task.sum.status) + ", train mse " +
           std::to_string(task.sum.final_mse) + (task.sum.best_val_mse >= 0 ? ", val mse " + std::to_string(task.sum.best_val_mse) : ""));
+      if (update_in_task) update_agent(u, &task.net, 1);
     });
     for (size_t a = 0; a < group.size(); ++a) {
       const int u = group[a];
@@ -316,43 +352,11 @@ Result<TrainResult> train_formation(const Scheme& scheme, const SnapshotTable& t
         rep.nets.push_back(best->sum);
       }
     }
-    // Data-set update: replace the trained agents' columns with their estimates (rows with all inputs). The
-    // agents of a level are updated in parallel, unless one of them reads another's target columns (as a feature
-    // column): then in order, as the estimates it reads depend on it. After the last level the validation table
-    // is not read again.
-    if (o.update) {
-      bool independent = true;
-      for (int a : group)
-        for (int b : group)
-          for (int c : data[b - 1].in_cols) independent = independent && (a == b || (c != data[a - 1].tx && c != data[a - 1].ty));
-      const bool last = g + 1 == groups.size();
+    if (o.update && !update_in_task)
       parallel_for(static_cast<int>(group.size()), independent ? o.threads : 1, [&](int a, int) {
-        const int u = group[static_cast<size_t>(a)];
-        const AgentWeights& aw = w.agents[u - 1];
-        const AgentData& d = data[u - 1];
-        std::vector<double> x(d.in_cols.size());
-        for (SnapshotTable* tab : {&work, &work_val}) {
-          if (last && tab == &work_val) continue;
-          for (int r = 0; r < tab->rows(); ++r) {
-            bool ok = true;
-            for (size_t i = 0; i < d.in_cols.size(); ++i) {
-              x[i] = tab->at(r, d.in_cols[i]);
-              ok = ok && !SnapshotTable::missing(x[i]);
-            }
-            if (!ok) continue;
-            double sx = 0, sy = 0;
-            for (const Mlp& net : aw.nets) {
-              double y[2];
-              net.predict(x.data(), y);
-              sx += y[0];
-              sy += y[1];
-            }
-            tab->at(r, d.tx) = sx / static_cast<double>(aw.nets.size());
-            tab->at(r, d.ty) = sy / static_cast<double>(aw.nets.size());
-          }
-        }
+        const AgentWeights& aw = w.agents[group[static_cast<size_t>(a)] - 1];
+        update_agent(group[static_cast<size_t>(a)], aw.nets.data(), aw.nets.size());
       });
-    }
     say("level " + std::to_string(g) + " done (" + std::to_string(group.size()) + " agents, " +
         std::to_string(since(t0)) + " s)");
   }
