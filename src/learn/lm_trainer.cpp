@@ -298,6 +298,7 @@ void LmTrainer::schur_blocks(const Eigen::VectorXd& w) {
   const Eigen::Index ldg = gf_.rows();
   simd::transposed_to_double(gf_.data(), ldg, nhid, nhid, true, bb_.data(), bb_.rows());
   simd::transposed_to_double(gf_.data() + nhid, ldg, nhid, nh_ + 1, false, ba_.data(), ba_.rows());
+  bat_ = gf_.block(nhid, 0, nh_ + 1, nhid).cast<double>();  // B'A's transpose, for the step's C_o' x
   simd::transposed_to_double(gf_.data() + nhid + nhid * ldg, ldg, nh_ + 1, nh_ + 1, true, kaa_.data(), kaa_.rows());
 }
 
@@ -322,7 +323,7 @@ bool LmTrainer::solve_step_schur(double damping) {
     auto z = dw_.head(nh_ + 1);
     z = ro_.col(o);
     cholesky_solve(ku_, z);
-    tmp_.noalias() = ba_.topRows(nhid) * z;
+    simd::gemv_cols_train(ba_, nhid, z.data(), tmp_.data());
     for (int q0 = 0; q0 < nhid; q0 += nh_)  // parameter q = h + H i
       for (int h = 0; h < nh_; ++h) rh_[q0 + h] -= w2(o, h) * tmp_[q0 + h];
   }
@@ -330,7 +331,7 @@ bool LmTrainer::solve_step_schur(double damping) {
   for (int o = 0; o < no_; ++o) {
     for (int q0 = 0; q0 < nhid; q0 += nh_)
       for (int h = 0; h < nh_; ++h) tmp_[q0 + h] = w2(o, h) * rh_[q0 + h];
-    ro_.col(o).noalias() -= ba_.topRows(nhid).transpose() * tmp_;
+    simd::gemv_rows_sub_train(ba_, bat_, nhid, tmp_.data(), ro_.col(o).data());
   }
   cholesky_solve(ku_, ro_);
   dw_.head(nhid) = rh_;

@@ -566,6 +566,57 @@ __attribute__((target("avx512f,fma"))) bool cholesky_lower_avx512(Eigen::MatrixX
   }
   return true;
 }
+
+// p + c with the product p rounded first: the empty asm keeps GCC from contracting the two into an FMA.
+__attribute__((target("avx512f"))) inline __m512d add_rounded(__m512d p, __m512d c) {
+  asm("" : "+v"(p));
+  return _mm512_add_pd(p, c);
+}
+
+// y = A(0..rows-1, :) x as Eigen's column-major GEMV computes `y.noalias() = a.topRows(rows) * x` (Eigen 3.4 without
+// FMA, as this library is built): per row one sum from 0 over the columns in order, each product rounded before
+// it is added. Here 8 rows per vector, so the same sums bit for bit.
+__attribute__((target("avx512f"))) void gemv_cols_avx512(const Eigen::MatrixXd& a, int rows, const double* x, double* y) {
+  const int cols = static_cast<int>(a.cols());
+  const Eigen::Index lda = a.rows();
+  for (int r = 0; r < rows; r += 32) {
+    __mmask8 mk[4];
+    __m512d c[4];
+    for (int v = 0; v < 4; ++v) {
+      mk[v] = rows_mask(rows - r - 8 * v);
+      c[v] = _mm512_setzero_pd();
+    }
+    const double* col = a.data() + r;
+    for (int j = 0; j < cols; ++j, col += lda) {
+      const __m512d b = _mm512_set1_pd(x[j]);
+      for (int v = 0; v < 4; ++v) c[v] = add_rounded(_mm512_mul_pd(_mm512_maskz_loadu_pd(mk[v], col + 8 * v), b), c[v]);
+    }
+    for (int v = 0; v < 4; ++v) _mm512_mask_storeu_pd(y + r + 8 * v, mk[v], c[v]);
+  }
+}
+
+// y -= A(0..k-1, :)' x as Eigen's row-major GEMV computes `y -= a.topRows(k).transpose() * x` (SSE2 packets of 2,
+// no FMA): per output two sums from 0, over the even and over the odd k in order, products rounded on their own;
+// then (even + odd), plus the last product for an odd k; then subtracted. Here 8 outputs per vector, read from
+// at = A' (at(i, kk) = a(kk, i): a row of A is a column of at), so the same sums bit for bit.
+__attribute__((target("avx512f"))) void gemv_rows_sub_avx512(const Eigen::MatrixXd& at, int k, const double* x,
+                                                             double* y) {
+  const int outs = static_cast<int>(at.rows());
+  const Eigen::Index ldt = at.rows();
+  for (int i = 0; i < outs; i += 8) {
+    const __mmask8 mk = rows_mask(outs - i);
+    __m512d ce = _mm512_setzero_pd(), co = _mm512_setzero_pd();
+    const double* col = at.data() + i;
+    int kk = 0;
+    for (; kk + 2 <= k; kk += 2, col += 2 * ldt) {
+      ce = add_rounded(_mm512_mul_pd(_mm512_maskz_loadu_pd(mk, col), _mm512_set1_pd(x[kk])), ce);
+      co = add_rounded(_mm512_mul_pd(_mm512_maskz_loadu_pd(mk, col + ldt), _mm512_set1_pd(x[kk + 1])), co);
+    }
+    __m512d cc = _mm512_add_pd(ce, co);
+    if (kk < k) cc = add_rounded(_mm512_mul_pd(_mm512_maskz_loadu_pd(mk, col), _mm512_set1_pd(x[kk])), cc);
+    _mm512_mask_storeu_pd(y + i, mk, _mm512_sub_pd(_mm512_maskz_loadu_pd(mk, y + i), cc));
+  }
+}
 #endif
 
 }  // namespace
@@ -638,6 +689,26 @@ void solve_right_upper_train(const Eigen::MatrixXd& u, Eigen::MatrixXd& y) {
   }
 #endif
   solve_right_upper(u, y);
+}
+
+void gemv_cols_train(const Eigen::MatrixXd& a, int rows, const double* x, double* y) {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  if (use_avx512()) {
+    gemv_cols_avx512(a, rows, x, y);
+    return;
+  }
+#endif
+  Eigen::Map<Eigen::VectorXd>(y, rows).noalias() = a.topRows(rows) * Eigen::Map<const Eigen::VectorXd>(x, a.cols());
+}
+
+void gemv_rows_sub_train(const Eigen::MatrixXd& a, const Eigen::MatrixXd& at, int k, const double* x, double* y) {
+#ifdef FS_LEARN_HAVE_AVX512_KERNELS
+  if (use_avx512()) {
+    gemv_rows_sub_avx512(at, k, x, y);
+    return;
+  }
+#endif
+  Eigen::Map<Eigen::VectorXd>(y, a.cols()).noalias() -= a.topRows(k).transpose() * Eigen::Map<const Eigen::VectorXd>(x, k);
 }
 
 bool cholesky_lower(Eigen::MatrixXd& a) {

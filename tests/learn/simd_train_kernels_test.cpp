@@ -195,6 +195,30 @@ TEST(UpperCholesky, Avx512IsBitwiseTheAvx2Kernel) {
   }
 }
 
+// The Schur step's two GEMVs must give Eigen's results bit for bit on every path (the trainer's trajectory rests on
+// them): the Schur shape of a 2-36-2 net, odd inner sizes and outputs that are not a multiple of 8.
+TEST_P(TrainKernelPaths, GemvsAreBitwiseEigensProducts) {
+  std::mt19937 rng(24);
+  std::normal_distribution<double> nd;
+  for (const auto& [rows, cols] : {std::pair{108, 37}, std::pair{45, 9}, std::pair{7, 3}, std::pair{33, 12}}) {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(simd::padded(rows, 8), cols);
+    for (int c = 0; c < cols; ++c)
+      for (int r = 0; r < rows; ++r) a(r, c) = nd(rng);
+    const Eigen::MatrixXd at = a.topRows(rows).transpose();
+    Eigen::VectorXd x(cols), xr(rows), y(rows), yref(rows), z(cols);
+    for (auto* v : {&x, &xr, &z})
+      for (Eigen::Index i = 0; i < v->size(); ++i) (*v)[i] = nd(rng);
+    simd::gemv_cols_train(a, rows, x.data(), y.data());
+    yref.noalias() = a.topRows(rows) * x;
+    EXPECT_TRUE(y == yref) << rows << " x " << cols;
+    Eigen::VectorXd zref = z;
+    simd::gemv_rows_sub_train(a, at, rows, xr.data(), z.data());
+    zref.noalias() -= a.topRows(rows).transpose() * xr;
+    EXPECT_TRUE(z == zref) << rows << " x " << cols;
+    EXPECT_NE(y[0], 0.0);
+  }
+}
+
 // B's columns of M from its A columns: the AVX-512 kernel must write the Eigen version's values bit for bit (the
 // trainer's trajectory must not change), f'(a) x_i and f'(a) for tanh and logistic, and leave the padding rows
 // alone (f'(0) = 1 there); row counts with and without a last partial vector.

@@ -74,6 +74,14 @@ void solve_right_upper_train(const Eigen::MatrixXd& u, Eigen::MatrixXd& y);
 void schur_update_upper_train(const Eigen::MatrixXd& b, const Eigen::MatrixXd& y, const Eigen::MatrixXd& wcols, int nh,
                               Eigen::MatrixXd& s);
 
+/// y = a.topRows(rows) * x (x: a.cols() values, y: rows), bit for bit as Eigen's GEMV computes it (the Schur step's
+/// B'A z); AVX-512 (8 rows per vector) where use_avx512(), else that Eigen expression.
+void gemv_cols_train(const Eigen::MatrixXd& a, int rows, const double* x, double* y);
+/// y -= a.topRows(k)' x (x: k values, y: a.cols()), bit for bit as Eigen's GEMV computes it (the Schur step's
+/// C_o' x); AVX-512 where use_avx512(), reading at = a' (at least a.cols() x k, 8 outputs per vector), else that
+/// Eigen expression on a.
+void gemv_rows_sub_train(const Eigen::MatrixXd& a, const Eigen::MatrixXd& at, int k, const double* x, double* y);
+
 /// Cholesky factorisation in place: the lower triangle of the square `a` becomes L with LL' = A (read from the
 /// lower triangle); false when A is not positive definite (then `a` is garbage). AVX-512 path (n % 4 == 0): a
 /// left-looking kernel whose inner loops run down L's contiguous columns with broadcast factors, no horizontal
