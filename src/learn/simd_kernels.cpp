@@ -639,7 +639,10 @@ __attribute__((target("avx2,fma"))) void transpose8x8_avx2(const float* src, Eig
 
 bool use_avx2() { return !g_forced_portable.load(std::memory_order_relaxed) && cpu_avx2(); }
 
-void force_portable(bool on) { g_forced_portable.store(on, std::memory_order_relaxed); }
+void force_portable(bool on) {
+  g_forced_portable.store(on, std::memory_order_relaxed);
+  reset_avx512_answer();  // use_avx512() depends on it
+}
 
 void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
   g.resize(a.cols(), a.cols());

@@ -621,9 +621,25 @@ __attribute__((target("avx512f"))) void gemv_rows_sub_avx512(const Eigen::Matrix
 
 }  // namespace
 
-bool use_avx512() { return use_avx2() && cpu_avx512() && avx512_wanted(); }
+// use_avx512()'s answer once known (-1: not yet): an inference call asks it once, and the function calls and static
+// guards behind it had cost 2-4% of a call. set_avx512 and force_portable (tests, single-threaded) reset it.
+std::atomic<int> g_avx512_answer{-1};
 
-void set_avx512(Avx512 mode) { g_avx512_mode.store(static_cast<int>(mode), std::memory_order_relaxed); }
+bool use_avx512() {
+  int a = g_avx512_answer.load(std::memory_order_relaxed);
+  if (a < 0) {
+    a = use_avx2() && cpu_avx512() && avx512_wanted() ? 1 : 0;
+    g_avx512_answer.store(a, std::memory_order_relaxed);
+  }
+  return a != 0;
+}
+
+void reset_avx512_answer() { g_avx512_answer.store(-1, std::memory_order_relaxed); }
+
+void set_avx512(Avx512 mode) {
+  g_avx512_mode.store(static_cast<int>(mode), std::memory_order_relaxed);
+  reset_avx512_answer();
+}
 
 double forward_float(const TrainNetF& net, const float* xt, const float* t, int n, int ld, float* a, float* e,
                      double stop) {

@@ -22,6 +22,8 @@ enum class Avx512 { kDefault, kOn, kOff };
 /// kOn / kOff: the AVX-512 kernels on (where the CPU has them) or off, whatever the environment (tests of
 /// both paths); kDefault: back to the CPU and FS_LEARN_NO_AVX512.
 void set_avx512(Avx512 mode);
+/// Internal: forgets use_avx512()'s remembered answer (set_avx512 and force_portable call it).
+void reset_avx512_answer();
 
 /// A one-hidden-layer net in float (Mlp's parameter layout, as TrainNet).
 struct TrainNetF {
