@@ -49,7 +49,8 @@ Result<SnapshotTable> import_rcg(const rcss::RcgLog& log, const RcgImportOptions
   cols.push_back("time");
   SnapshotTable t(cols);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> row(cols.size());
+  std::vector<double> row(cols.size()), data;  // rows appended at once at the end
+  int n = 0;
   s.shows = static_cast<int>(log.shows.size());
   for (const rcss::RcgShow& show : log.shows) {
     bool wanted = false;
@@ -66,8 +67,10 @@ Result<SnapshotTable> import_rcg(const rcss::RcgLog& log, const RcgImportOptions
     }
     row.back() = show.time;
     for (int i = 2; i < 2 + 2 * kNumAgents; i += 2) s.missing_players += SnapshotTable::missing(row[i]) ? 1 : 0;
-    t.add_row(row);
+    data.insert(data.end(), row.begin(), row.end());
+    ++n;
   }
+  t.add_rows(data, n);
   s.rows = t.rows();
   if (summary) *summary = s;
   if (t.rows() == 0)

@@ -76,7 +76,9 @@ Result<SnapshotTable> SnapshotTable::parse_csv(std::string_view text, const std:
   int context_col = -1;
   size_t n_cells = 0;
   bool have_header = false;
-  std::vector<double> row;
+  std::vector<double> row, data;
+  std::vector<std::string> contexts;
+  std::vector<int> lines;
   size_t pos = 0;
   while (pos < text.size()) {
     size_t nl = text.find('\n', pos);
@@ -119,8 +121,11 @@ Result<SnapshotTable> SnapshotTable::parse_csv(std::string_view text, const std:
       }
       row.push_back(v);
     }
-    t.add_row(row, ctx, line_no);
+    data.insert(data.end(), row.begin(), row.end());
+    if (t.has_context_) contexts.push_back(std::move(ctx));
+    lines.push_back(line_no);
   }
+  t.add_rows(data, static_cast<int>(lines.size()), contexts, lines);
   if (!have_header) return Error{source + ": empty file (no header line)"};
   if (t.rows() == 0) return Error{source + ": no data rows"};
   for (const char* c : {"ball_x", "ball_y"})
@@ -159,6 +164,19 @@ void SnapshotTable::add_row(const std::vector<double>& values, const std::string
   for (size_t c = 0; c < values.size(); ++c) values_(r, static_cast<Eigen::Index>(c)) = values[c];
   if (has_context_) contexts_.push_back(context);
   lines_.push_back(line);
+}
+
+void SnapshotTable::add_rows(const std::vector<double>& row_major, int n, const std::vector<std::string>& contexts,
+                             const std::vector<int>& lines) {
+  const auto nc = static_cast<Eigen::Index>(columns_.size());
+  FS_DEMAND(n >= 0 && row_major.size() == static_cast<size_t>(n) * columns_.size());
+  FS_DEMAND((contexts.empty() || contexts.size() == static_cast<size_t>(n)) && (lines.empty() || lines.size() == static_cast<size_t>(n)));
+  const Eigen::Index r0 = values_.rows();
+  values_.conservativeResize(r0 + n, nc);
+  values_.bottomRows(n) = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(row_major.data(), n, nc);
+  if (has_context_)
+    for (int i = 0; i < n; ++i) contexts_.push_back(contexts.empty() ? std::string() : contexts[static_cast<size_t>(i)]);
+  for (int i = 0; i < n; ++i) lines_.push_back(lines.empty() ? 0 : lines[static_cast<size_t>(i)]);
 }
 
 SnapshotTable SnapshotTable::select(const std::vector<int>& rows) const {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
+#include <string>
 
 #include "test_util.h"
 
@@ -23,6 +25,31 @@ TEST(SnapshotTable, ParsesHeaderRowsMissingCellsAndExtraColumns) {
   ASSERT_TRUE(attack.ok());
   EXPECT_EQ(attack->rows(), 1);
   EXPECT_FALSE(t->with_context("none").ok());
+}
+
+// add_rows (one reallocation, as parse_csv and the rcg import build their tables) appends what add_row would, row
+// by row: values in column order, contexts and line numbers; a large CSV loads in linear time.
+TEST(SnapshotTable, AddRowsAppendsWhatAddRowWould) {
+  auto t = SnapshotTable::parse_csv("ball_x,ball_y,context\n1,2,normal\n", "d.csv");
+  ASSERT_TRUE(t.ok());
+  SnapshotTable one = *t, bulk = *t;
+  one.add_row({3, 4}, "attack", 7);
+  one.add_row({5, std::numeric_limits<double>::quiet_NaN()}, "defense", 8);
+  bulk.add_rows({3, 4, 5, std::numeric_limits<double>::quiet_NaN()}, 2, {"attack", "defense"}, {7, 8});
+  ASSERT_EQ(bulk.rows(), 3);
+  EXPECT_EQ(bulk.to_csv(), one.to_csv());
+  EXPECT_EQ(bulk.contexts(), one.contexts());
+  EXPECT_EQ(bulk.lines(), one.lines());
+  bulk.add_rows({}, 0);
+  EXPECT_EQ(bulk.rows(), 3);
+
+  std::string csv = "ball_x,ball_y\n";
+  for (int i = 0; i < 60000; ++i) csv += std::to_string(i % 50) + ",1\n";
+  auto big = SnapshotTable::parse_csv(csv, "big.csv");  // ~30 GB of copies when each row reallocated
+  ASSERT_TRUE(big.ok());
+  EXPECT_EQ(big->rows(), 60000);
+  EXPECT_EQ(big->lines().back(), 60001);
+  EXPECT_DOUBLE_EQ(big->at(59999, 0), 49.0);
 }
 
 TEST(SnapshotTable, RoundTripsThroughCsvIncludingMissing) {

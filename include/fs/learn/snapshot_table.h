@@ -59,6 +59,10 @@ class SnapshotTable {
 
   /// Appends a row (values in column order; `context` used only when the table has contexts).
   void add_row(const std::vector<double>& values, const std::string& context = "", int line = 0);
+  /// Appends n rows at once, `row_major` holding n x columns() values (one reallocation: add_row copies the
+  /// table each time, so building a large table row by row is quadratic); contexts and lines empty or n long.
+  void add_rows(const std::vector<double>& row_major, int n, const std::vector<std::string>& contexts = {},
+                const std::vector<int>& lines = {});
   /// The rows with the given indices, in that order.
   SnapshotTable select(const std::vector<int>& rows) const;
   /// The rows whose `context` equals `name`; error when the table has no context column or none match.
