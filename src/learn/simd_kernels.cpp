@@ -666,7 +666,9 @@ bool cholesky_upper(Eigen::MatrixXd& a) {
   if (use_avx2()) return cholesky_upper_avx2(a);
 #endif
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Upper> llt(a);
-  return llt.info() == Eigen::Success;
+  // Eigen's LLT fails only on a pivot <= 0, so a NaN off the diagonal would pass; it reaches a later pivot
+  // (every entry of U's column feeds that column's pivot), so a finite diagonal is the check.
+  return llt.info() == Eigen::Success && a.diagonal().allFinite();
 }
 
 void transposed_to_double(const float* src, Eigen::Index lds, int rows, int cols, bool upper, double* dst,

@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <tuple>
 
@@ -107,6 +108,10 @@ TEST_P(BothPaths, UpperCholeskyMatchesEigenAndRejectsIndefinite) {
       Eigen::MatrixXd bad = spd;
       bad(k, k) = -1.0;
       EXPECT_FALSE(simd::cholesky_upper(bad)) << n << " " << k;
+      if (k == 0) continue;
+      bad = spd;
+      bad(0, k) = std::numeric_limits<double>::quiet_NaN();  // off the diagonal: no pivot is negative
+      EXPECT_FALSE(simd::cholesky_upper(bad)) << n << " NaN at (0, " << k << ")";
     }
   }
 }
