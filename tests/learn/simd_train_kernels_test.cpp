@@ -19,6 +19,14 @@ namespace {
 
 enum class Path { kAvx2, kAvx512, kPortable };
 
+// Whether the AVX-512 kernels run when switched on (the CPU has them), for the tests that compare both paths.
+bool cpu_runs_avx512() {
+  simd::set_avx512(simd::Avx512::kOn);
+  const bool on = simd::use_avx512();
+  simd::set_avx512(simd::Avx512::kDefault);
+  return on;
+}
+
 class TrainKernelPaths : public ::testing::TestWithParam<Path> {
  protected:
   void SetUp() override {
@@ -78,10 +86,7 @@ TEST_P(TrainKernelPaths, FloatForwardPassEqualsTheMlp) {
 // trajectory does not depend on which one ran: row counts with and without a last 8-sample half, padding rows.
 TEST(FloatForwardPass, Avx512IsBitwiseTheAvx2Pass) {
   if (!simd::use_avx2()) GTEST_SKIP() << "CPU without AVX2";
-  simd::set_avx512(simd::Avx512::kOn);
-  const bool have512 = simd::use_avx512();
-  simd::set_avx512(simd::Avx512::kDefault);
-  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  if (!cpu_runs_avx512()) GTEST_SKIP() << "CPU without AVX-512F";
   // 2 and 4 inputs with 2 outputs: the kernels with constant counts; 3 inputs, 1 output: the general one.
   for (const auto& [ni, no] : {std::pair{2, 2}, std::pair{4, 2}, std::pair{3, 1}})
   for (const Activation act : {Activation::kTanh, Activation::kLogistic})
@@ -115,10 +120,7 @@ TEST(FloatForwardPass, Avx512IsBitwiseTheAvx2Pass) {
 // trajectory whichever runs), for sizes whose 16 x 12 tiles overhang (m not a multiple of 16 or 12, a column tail) and Y's padding rows.
 TEST(SchurKernels, Avx512IsBitwiseTheAvx2Kernels) {
   if (!simd::use_avx2()) GTEST_SKIP() << "CPU without AVX2";
-  simd::set_avx512(simd::Avx512::kOn);
-  const bool have512 = simd::use_avx512();
-  simd::set_avx512(simd::Avx512::kDefault);
-  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  if (!cpu_runs_avx512()) GTEST_SKIP() << "CPU without AVX-512F";
   std::mt19937 rng(13);
   std::normal_distribution<double> nd;
   for (const auto& [m, k, nh] : {std::tuple{108, 37, 36}, std::tuple{13, 5, 4}, std::tuple{50, 9, 7}, std::tuple{6, 1, 3},
@@ -161,10 +163,7 @@ TEST(SchurKernels, Avx512IsBitwiseTheAvx2Kernels) {
 // failing pivot is.
 TEST(UpperCholesky, Avx512IsBitwiseTheAvx2Kernel) {
   if (!simd::use_avx2()) GTEST_SKIP() << "CPU without AVX2";
-  simd::set_avx512(simd::Avx512::kOn);
-  const bool have512 = simd::use_avx512();
-  simd::set_avx512(simd::Avx512::kDefault);
-  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  if (!cpu_runs_avx512()) GTEST_SKIP() << "CPU without AVX-512F";
   std::mt19937 rng(17);
   std::normal_distribution<double> nd;
   for (int n : {64, 65, 66, 67, 70, 77, 108, 182}) {
@@ -223,10 +222,7 @@ TEST_P(TrainKernelPaths, GemvsAreBitwiseEigensProducts) {
 // trainer's trajectory must not change), f'(a) x_i and f'(a) for tanh and logistic, and leave the padding rows
 // alone (f'(0) = 1 there); row counts with and without a last partial vector.
 TEST(HiddenColumns, Avx512IsBitwiseTheEigenVersionAndKeepsPaddingRows) {
-  simd::set_avx512(simd::Avx512::kOn);
-  const bool have512 = simd::use_avx512();
-  simd::set_avx512(simd::Avx512::kDefault);
-  if (!have512) GTEST_SKIP() << "CPU without AVX-512F";
+  if (!cpu_runs_avx512()) GTEST_SKIP() << "CPU without AVX-512F";
   std::mt19937 rng(22);
   std::uniform_real_distribution<float> u(-1, 1);
   for (const bool logistic : {false, true})
