@@ -158,12 +158,7 @@ std::string SnapshotTable::to_csv() const {
 Status SnapshotTable::save_csv(const std::string& path) const { return write_file_atomic(path, to_csv()); }
 
 void SnapshotTable::add_row(const std::vector<double>& values, const std::string& context, int line) {
-  FS_DEMAND(values.size() == columns_.size());
-  const Eigen::Index r = values_.rows();
-  values_.conservativeResize(r + 1, static_cast<Eigen::Index>(columns_.size()));
-  for (size_t c = 0; c < values.size(); ++c) values_(r, static_cast<Eigen::Index>(c)) = values[c];
-  if (has_context_) contexts_.push_back(context);
-  lines_.push_back(line);
+  add_rows(values, 1, {context}, {line});
 }
 
 void SnapshotTable::add_rows(const std::vector<double>& row_major, int n, const std::vector<std::string>& contexts,
