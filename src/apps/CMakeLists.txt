@@ -9,3 +9,4 @@ if(TARGET opencv::highgui)  # the window; Debian's libopencv-highgui-dev (Qt 5 b
   fs_app(fs_edit fs_edit.cpp fs_edit_lib opencv::highgui CLI11::CLI11 spdlog::spdlog)
 endif()
 fs_app(fs_view   fs_view.cpp   fs_viz CLI11::CLI11 spdlog::spdlog)
+fs_app(fs_stats  fs_stats.cpp  fs_stats_lib CLI11::CLI11)
