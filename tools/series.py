@@ -1,24 +1,30 @@
 #!/usr/bin/env python3
-"""tools/series.py: play N full matches on fs_server with tools/match.sh and print one table.
+"""tools/series.py: play N matches with tools/match.sh and print one table with confidence intervals.
 
-  tools/series.py --left learned --right static -n 10 [--half-time 300] [--out out/series] [--port 6100]
-                  [--left-option=ARG]... [--right-option=ARG]... [--label NAME]
+  tools/series.py --left learned --right team:/path/to/helios-base/start.sh --server-bin rcssserver -n 50
+                  [--half-time 300] [--mode synch|realtime] [--jobs J] [--out out/series] [--port 6100]
+                  [--left-option=ARG]... [--right-option=ARG]... [--label NAME] [--no-play]
   (write --left-option=--contexts with "=" when ARG starts with "-")
 
-Per match: the score from fs_server's result line; possession, the share of play_on cycles in which the
-player nearest to the ball (from the CSV trace) is the left team's; and each team's mean distance to its
-targets: the mean of |true position - target| (metres) over every row of the players' traces
-(DIR/{left,right}/*.trace.csv, `fs_player --trace`: the target the player chose that cycle) whose intent is
-`position` or `wait` (going to or standing at its formation / marking target, i.e. not chasing, kicking,
-catching or searching), goalie included, at the play_on cycles of the server trace (DIR/match.csv: true
-positions, joined on game time). Target step: each team's mean |target(t) - target(t-1)| of a player between
-consecutive play_on cycles, and the share of steps longer than 3 m (a player runs ~1 m per cycle).
---no-play recomputes the table from the match directories already in --out.
-Seeds are 1..N, so a series is repeatable. KIND: see tools/start.sh --help (learned, learned-base, static, sbsp).
+KIND (--left, --right): our formations (learned, learned-base, static, sbsp; tools/start.sh --help) or
+team:PATH, another team's start script taking -h HOST -p PORT -t TEAM (tools/match.sh --help).
+Seeds are 1..N (server::random_seed), so a series on fs_server is repeatable. --jobs J plays J matches at once
+on ports PORT, PORT+10, ... (each match uses three: PORT..PORT+2).
+
+The table has, per side: goals per match with a 95 % confidence interval (Student's t over the matches), the
+goal difference per match (left - right) with its interval, shots (on target) and passes completed per match
+with the completion rate, possession (share of play_on cycles in which that side's player is nearest the ball),
+and offences per match: fouls (charge/push), back passes. All from each match's game log (fs_stats, so the
+figures are the same on any server). On fs_server, whose CSV trace has the true positions, a second table gives
+each side's positioning: mean |position - target| of players going to or standing at their target (trace intent
+`position` or `wait`), and the mean step of a player's target between consecutive play_on cycles.
+--no-play recomputes the tables from the match directories already in --out.
 """
 import argparse
+import concurrent.futures
 import csv
 import glob
+import json
 import math
 import os
 import re
@@ -26,6 +32,28 @@ import subprocess
 import sys
 
 POSITIONING = {"position", "wait"}
+# Two-sided 95 % quantiles of Student's t by degrees of freedom (1..30); 1.96 beyond.
+T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
+       2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045,
+       2.042]
+
+
+def mean_ci(values):
+    """(mean, half width of the 95 % confidence interval of the mean); half width nan for fewer than 2."""
+    n = len(values)
+    if n == 0:
+        return float("nan"), float("nan")
+    m = sum(values) / n
+    if n < 2:
+        return m, float("nan")
+    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1))
+    t = T95[n - 2] if n - 1 <= len(T95) else 1.96
+    return m, t * sd / math.sqrt(n)
+
+
+def fmt_ci(values, digits=2):
+    m, h = mean_ci(values)
+    return f"{m:.{digits}f}" if math.isnan(h) else f"{m:.{digits}f} ± {h:.{digits}f}"
 
 
 def target_distance(match_dir, team_dir):
@@ -52,35 +80,15 @@ def target_distance(match_dir, team_dir):
                 n += 1
     return total / n if n else float("nan")
 
-def possession(trace_path):
-    ours = total = 0
-    with open(trace_path, newline="") as f:
-        for row in csv.DictReader(f):
-            if row["playmode"] != "play_on":
-                continue
-            bx, by = float(row["ball_x"]), float(row["ball_y"])
-            best = None
-            for side in "lr":
-                for u in range(1, 12):
-                    x, y = row.get(f"{side}{u}_x", ""), row.get(f"{side}{u}_y", "")
-                    if x == "" or y == "":
-                        continue
-                    d = math.hypot(float(x) - bx, float(y) - by)
-                    if best is None or d < best[0]:
-                        best = (d, side)
-            if best:
-                total += 1
-                ours += best[1] == "l"
-    return ours / total if total else float("nan")
 
 def target_steps(match_dir, team_dir):
-    """(mean |target(t) - target(t-1)| in m, share of steps > 3 m) over consecutive play_on cycles per player."""
+    """Mean |target(t) - target(t-1)| in m over consecutive play_on cycles per player; nan without data."""
     play_on = set()
     with open(os.path.join(match_dir, "match.csv"), newline="") as f:
         for row in csv.DictReader(f):
             if row["playmode"] == "play_on":
                 play_on.add(int(row["time"]))
-    total = jumps = n = 0
+    total = n = 0
     for path in glob.glob(os.path.join(match_dir, team_dir, "*.trace.csv")):
         prev = None
         with open(path, newline="") as f:
@@ -90,20 +98,82 @@ def target_steps(match_dir, team_dir):
                     continue
                 cur = (int(row["cycle"]), float(row["target_x"]), float(row["target_y"]))
                 if prev and cur[0] == prev[0] + 1 and cur[0] in play_on and prev[0] in play_on:
-                    step = math.hypot(cur[1] - prev[1], cur[2] - prev[2])
-                    total += step
-                    jumps += step > 3.0
+                    total += math.hypot(cur[1] - prev[1], cur[2] - prev[2])
                     n += 1
                 prev = cur
-    return (total / n, jumps / n) if n else (float("nan"), float("nan"))
+    return total / n if n else float("nan")
+
+
+def play(a, root, label, seed, port):
+    """Plays (or, with --no-play, re-reads) one match; returns (stats dict, positioning tuple or None) or raises."""
+    out = os.path.join(a.out, f"{label}-{seed}")
+    if not a.no_play:
+        cmd = ["bash", os.path.join(root, "tools/match.sh"), "--left", a.left, "--right", a.right,
+               "--half-time", str(a.half_time), "--seed", str(seed), "--out", out, "--port", str(port),
+               "--mode", a.mode]
+        if a.server_bin:
+            cmd += ["--server-bin", a.server_bin]
+        for o in a.left_option:
+            cmd += ["--left-option", o]
+        for o in a.right_option:
+            cmd += ["--right-option", o]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode != 0:
+            raise RuntimeError(f"match {seed} failed (exit {r.returncode}): {r.stderr.strip()[-400:]}")
+    try:
+        with open(os.path.join(out, "stats.json")) as f:
+            stats = json.load(f)
+    except (OSError, ValueError) as e:
+        raise RuntimeError(f"match {seed}: no stats ({e})")
+    positioning = None
+    if os.path.exists(os.path.join(out, "match.csv")):
+        positioning = (target_distance(out, "left"), target_distance(out, "right"),
+                       target_steps(out, "left"), target_steps(out, "right"))
+    return stats, positioning
+
+
+def side_cells(rows, side):
+    def per_match(key):
+        return [r[side][key] for r in rows]
+    passes = sum(per_match("passes"))
+    done = sum(per_match("passes_completed"))
+    shots, on_target = per_match("shots"), per_match("shots_on_target")
+    return [fmt_ci(per_match("goals")),
+            f"{sum(shots) / len(rows):.1f} ({sum(on_target) / len(rows):.1f})",
+            f"{done / len(rows):.1f} ({done / passes:.0%})" if passes else "0",
+            f"{sum(per_match('possession')) / len(rows):.0%}",
+            f"{sum(per_match('fouls')) / len(rows):.2f} / {sum(per_match('back_passes')) / len(rows):.2f}"]
+
+
+def print_tables(label, rows, positioning):
+    w = sum(r["left"]["goals"] > r["right"]["goals"] for r in rows)
+    d = sum(r["left"]["goals"] == r["right"]["goals"] for r in rows)
+    l = len(rows) - w - d
+    diff = [r["left"]["goals"] - r["right"]["goals"] for r in rows]
+    left, right = rows[0]["left"]["team"], rows[0]["right"]["team"]
+    print(f"\n{label}: {left} (left) vs {right} (right), {len(rows)} matches; per match, 95 % confidence intervals")
+    print("| side | team | goals | shots (on target) | passes completed (rate) | possession | fouls / back passes |")
+    print("|---|---|---|---|---|---|---|")
+    print(f"| left | {left} | " + " | ".join(side_cells(rows, "left")) + " |")
+    print(f"| right | {right} | " + " | ".join(side_cells(rows, "right")) + " |")
+    print(f"won-drawn-lost (left): {w}-{d}-{l}; goal difference per match (left - right): {fmt_ci(diff)}; "
+          f"goals {sum(r['left']['goals'] for r in rows)} - {sum(r['right']['goals'] for r in rows)}")
+    pos = [p for p in positioning if p]
+    if pos:
+        mean = lambda k: sum(p[k] for p in pos if not math.isnan(p[k])) / max(1, sum(not math.isnan(p[k]) for p in pos))
+        print(f"positioning (fs_server trace, {len(pos)} matches): distance to targets {mean(0):.2f} / "
+              f"{mean(1):.2f} m, target step {mean(2):.2f} / {mean(3):.2f} m (left / right)")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--left", default="learned")
     ap.add_argument("--right", default="static")
-    ap.add_argument("-n", type=int, default=10)
-    ap.add_argument("--half-time", type=int, default=300)
+    ap.add_argument("-n", type=int, default=10, help="matches (seeds 1..N)")
+    ap.add_argument("--half-time", type=int, default=300, help="seconds of 10 cycles (300 = 3000 cycles)")
+    ap.add_argument("--server-bin", help="server binary (default: the bundled fs_server; e.g. rcssserver)")
+    ap.add_argument("--mode", default="synch", choices=["synch", "realtime"])
+    ap.add_argument("--jobs", type=int, default=1, help="matches played at once (default 1)")
     ap.add_argument("--out", default="out/series")
     ap.add_argument("--port", type=int, default=6100)
     ap.add_argument("--left-option", action="append", default=[], metavar="ARG",
@@ -113,46 +183,38 @@ def main():
     ap.add_argument("--no-play", action="store_true",
                     help="do not play: recompute the table from the matches already in --out")
     a = ap.parse_args()
+    if a.n < 1 or a.jobs < 1:
+        ap.error("-n and --jobs must be >= 1")
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    label = a.label or f"{a.left}-vs-{a.right}"
-    passthrough = [x for o in a.left_option for x in ("--left-option", o)] + \
-                  [x for o in a.right_option for x in ("--right-option", o)]
-    rows = []
-    for seed in range(1, a.n + 1):
-        out = os.path.join(a.out, f"{label}-{seed}")
-        if a.no_play:
+    label = a.label or re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{a.left}-vs-{a.right}")
+    results = {}
+    failed = []
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        futures = {pool.submit(play, a, root, label, seed, a.port + 10 * ((seed - 1) % a.jobs)): seed
+                   for seed in range(1, a.n + 1)}
+        for fut in concurrent.futures.as_completed(futures):
+            seed = futures[fut]
             try:
-                with open(os.path.join(out, "server.log")) as f:
-                    stdout, code, err = f.read(), 0, ""
-            except OSError as e:
-                stdout, code, err = "", 1, str(e)
-        else:
-            r = subprocess.run(["bash", os.path.join(root, "tools/match.sh"), "--left", a.left, "--right", a.right,
-                                "--half-time", str(a.half_time), "--seed", str(seed), "--out", out,
-                                "--port", str(a.port)] + passthrough, capture_output=True, text=True)
-            stdout, code, err = r.stdout, r.returncode, r.stderr
-        m = re.search(r"^(\S+) (\d+) - (\d+) (\S+)$", stdout, re.M)
-        if code != 0 or not m:
-            print(f"series: match {seed} failed (exit {code}): {err.strip()[-300:]}", file=sys.stderr)
-            return 1
-        gf, ga = int(m.group(2)), int(m.group(3))
-        pos = possession(os.path.join(out, "match.csv"))
-        dist_l, dist_r = target_distance(out, "left"), target_distance(out, "right")
-        (step_l, jump_l), (step_r, jump_r) = target_steps(out, "left"), target_steps(out, "right")
-        rows.append((seed, gf, ga, pos, dist_l, dist_r, step_l, jump_l, step_r, jump_r))
-        print(f"  match {seed:2d}: {m.group(1)} {gf} - {ga} {m.group(4)}  possession {pos:.0%}  "
-              f"distance to targets {dist_l:.2f} / {dist_r:.2f} m  target step {step_l:.2f} ({jump_l:.1%} > 3 m) / "
-              f"{step_r:.2f} ({jump_r:.1%}) m", flush=True)
-    w = sum(r[1] > r[2] for r in rows); d = sum(r[1] == r[2] for r in rows); l = len(rows) - w - d
-    gf = sum(r[1] for r in rows); ga = sum(r[2] for r in rows)
-    mean = lambda k: sum(r[k] for r in rows) / len(rows)
-    print("| series | matches | won-drawn-lost | goals for | goals against | possession | "
-          "distance to targets, left / right (m) | target step per cycle, left / right (m) |")
-    print("|---|---|---|---|---|---|---|---|")
-    print(f"| {a.label or f'{a.left} vs {a.right}'} | {len(rows)} | {w}-{d}-{l} | {gf} | {ga} | "
-          f"{mean(3):.0%} | {mean(4):.2f} / {mean(5):.2f} | {mean(6):.2f} ({mean(7):.1%} > 3 m) / "
-          f"{mean(8):.2f} ({mean(9):.1%}) |")
+                stats, positioning = fut.result()
+            except RuntimeError as e:
+                failed.append(seed)
+                print(f"series: {e}", file=sys.stderr, flush=True)
+                continue
+            results[seed] = (stats, positioning)
+            L, R = stats["left"], stats["right"]
+            print(f"  [{len(results) + len(failed)}/{a.n}] match {seed:3d}: {stats['result']}  shots {L['shots']}/"
+                  f"{R['shots']}  passes {L['passes_completed']}/{R['passes_completed']}  possession "
+                  f"{L['possession']:.0%}", flush=True)
+    if not results:
+        print("series: no match finished", file=sys.stderr)
+        return 1
+    seeds = sorted(results)
+    print_tables(a.label or f"{a.left} vs {a.right}", [results[s][0] for s in seeds], [results[s][1] for s in seeds])
+    if failed:
+        print(f"series: {len(failed)} match(es) failed: seeds {sorted(failed)}", file=sys.stderr)
+        return 1
     return 0
+
 
 if __name__ == "__main__":
     sys.exit(main())
