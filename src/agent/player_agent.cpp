@@ -10,6 +10,23 @@
 
 namespace fs::agent {
 
+namespace {
+
+const char* body_name(BodyCommand::Kind k) {
+  switch (k) {
+    case BodyCommand::Kind::None: return "";
+    case BodyCommand::Kind::Turn: return "turn";
+    case BodyCommand::Kind::Dash: return "dash";
+    case BodyCommand::Kind::Kick: return "kick";
+    case BodyCommand::Kind::Move: return "move";
+    case BodyCommand::Kind::Catch: return "catch";
+    case BodyCommand::Kind::Tackle: return "tackle";
+  }
+  return "";
+}
+
+}  // namespace
+
 std::string AgentOptions::validate() const {
   if (team.empty() || team.size() > 15) return "team=" + team + ": must have 1-15 characters";
   for (char c : team)
@@ -33,7 +50,7 @@ PlayerAgent::PlayerAgent(AgentOptions options, Transport& transport, Clock& cloc
       log_(std::move(log)),
       trace_(trace) {
   decision_.set_mark_weights(options_.mark_weights);
-  if (trace_) *trace_ << TraceRow::header() << "\n";
+  if (trace_) *trace_ << TraceRow::header() << ",command\n";
 }
 
 void PlayerAgent::log(std::string_view s) const {
@@ -140,7 +157,8 @@ void PlayerAgent::act(bool synch_done) {
     if (auto st = transport_.send(out); !st) log(st.error().message);
   }
   ++acted_;
-  if (trace_) *trace_ << decision_.trace().to_csv() << "\n";
+  // The body command's name: tools/timing.py matches it with the server's text log (real-time mode).
+  if (trace_) *trace_ << decision_.trace().to_csv() << ',' << body_name(cmds.body.kind) << "\n";
 }
 
 AgentExit PlayerAgent::connect() {

@@ -103,11 +103,12 @@ TEST(PlayerAgent, SynchModeAnswersThinkWithCommandsAndDone) {
   std::istringstream in(trace.str());
   std::string header, row;
   std::getline(in, header);
-  EXPECT_EQ(header, "cycle,side,unum,context,target_x,target_y,mark_side,mark_unum,leader,intent");
+  EXPECT_EQ(header, "cycle,side,unum,context,target_x,target_y,mark_side,mark_unum,leader,intent,command");
   std::getline(in, row);
   EXPECT_EQ(row.rfind("0,l,3,before_kick_off,", 0), 0u) << row;
-  // The intent column says the kick-off (move) was this cycle's body command.
+  // The intent says the kick-off (move) was this cycle's aim, the command column what was sent for it.
   EXPECT_EQ(row.substr(row.rfind(',') + 1), "move") << row;
+  EXPECT_NE(row.find(",move,move"), std::string::npos) << row;
 }
 
 TEST(PlayerAgent, RealTimeModeActsOnSenseBodyWithoutThink) {
