@@ -5,17 +5,18 @@
 #
 #   tools/start.sh -h HOST -p PORT -t TEAM [-n N] [--formation learned|learned-base|static|sbsp]
 #                  [--formations DIR] [--player PATH] [--log-dir DIR] [--trace-dir DIR] [-- extra fs_player options]
-# Logs go to LOG_DIR/TEAM_UNUM.log, overlay traces to TRACE_DIR/TEAM_UNUM.trace.csv; --formation learned
-# defaults --formations to the repository's formations/. learned-base = the learned formation with only its
-# normal context (formations/contexts-normal-only.json) and --assignment off: the baseline for contexts +
-# assignment.
+# Without --formation the team plays its best configuration: the learned formation with the shipped contexts,
+# role assignment and marking. Logs go to LOG_DIR/TEAM_UNUM.log, overlay traces to TRACE_DIR/TEAM_UNUM.trace.csv;
+# --formation learned defaults --formations to the repository's formations/. learned-base = the learned
+# formation with only its normal context (formations/contexts-normal-only.json) and --assignment off: the
+# baseline for contexts + assignment.
 set -euo pipefail
 
 host=127.0.0.1
 port=6000
 team=FormationStr
 num=11
-formation=static
+formation=learned
 formations=""
 log_dir=""
 trace_dir=""
@@ -24,7 +25,7 @@ player="${FS_PLAYER:-$here/build/bin/fs_player}"
 extra=()
 
 usage() {
-  sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
 }
 
 while [ $# -gt 0 ]; do
