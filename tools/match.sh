@@ -85,14 +85,20 @@ text_log=false
 # player::random_seed fixes the heterogeneous player types drawn for the match.
 seed_option=server::random_seed="$seed"
 [ "$(basename "$server_bin")" = fs_server ] || seed_option=player::random_seed="$seed"
+# The server runs in DIR: rcssserver 19 writes its default configuration to "~/.rcssserver/" taken literally,
+# i.e. relative to its working directory, so each match gets fresh defaults and the repository stays clean.
+abs_out=$(cd "$out" && pwd)
+cd "$abs_out"
 setsid "$server_bin" server::port="$port" server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2)) \
   server::synch_mode="$synch" server::auto_mode=true server::half_time="$half_time" server::nr_normal_halfs=2 \
   server::nr_extra_halfs=0 server::penalty_shoot_outs=false "$seed_option" \
-  server::game_logging=true server::game_log_dir="$out" server::game_log_fixed=true server::game_log_fixed_name=match \
-  server::game_log_compression=0 server::text_logging="$text_log" server::text_log_dir="$out" \
+  server::game_logging=true server::game_log_dir="$abs_out" server::game_log_fixed=true server::game_log_fixed_name=match \
+  server::game_log_compression=0 server::text_logging="$text_log" server::text_log_dir="$abs_out" \
   server::text_log_fixed=true server::text_log_fixed_name=match server::text_log_compression=0 \
-  "${extra[@]}" >"$out/server.log" 2>&1 &
+  ${extra[@]+"${extra[@]}"} >"$abs_out/server.log" 2>&1 &
 server_pid=$!
+cd "$root"
+out=$abs_out
 pids+=("$server_pid")
 sleep 0.5
 
@@ -112,7 +118,7 @@ start_team() {
 start_team left "$left" "$name_l" "$seed" ${opt_l[@]+"${opt_l[@]}"}
 left_pid=$team_pid
 pids+=("$left_pid")
-sleep 1
+sleep 0.5
 start_team right "$right" "$name_r" $((seed + 100)) ${opt_r[@]+"${opt_r[@]}"}
 right_pid=$team_pid
 pids+=("$right_pid")
