@@ -2,14 +2,22 @@
 """tools/series.py: play N matches with tools/match.sh and print one table with confidence intervals.
 
   tools/series.py --left learned --right team:/path/to/helios-base/start.sh --server-bin rcssserver -n 50
-                  [--half-time 300] [--mode synch|realtime] [--jobs J] [--out out/series] [--port 6100]
+                  [--half-time 300] [--mode synch|realtime] [--out out/series] [--port 6100]
+                  [--workers [N] | --scheduler tcp://HOST:PORT [--project-dir DIR]] [--match-timeout S]
                   [--left-option=ARG]... [--right-option=ARG]... [--label NAME] [--no-play]
   (write --left-option=--contexts with "=" when ARG starts with "-")
 
 KIND (--left, --right): our formations (learned, learned-base, static, sbsp; tools/start.sh --help) or
 team:PATH, another team's start script taking -h HOST -p PORT -t TEAM (tools/match.sh --help).
-Seeds are 1..N (server::random_seed), so a series on fs_server is repeatable. --jobs J plays J matches at once
-on ports PORT, PORT+10, ... (each match uses three: PORT..PORT+2).
+Seeds are 1..N (server::random_seed), so a series on fs_server is repeatable.
+
+Without --workers/--scheduler the matches are played one after another on PORT..PORT+2. With them each match is
+one task of a Dask distributed cluster: --workers N starts a local cluster of N worker processes (default: one
+per core), --scheduler uses a running one (`dask scheduler`, and `dask worker tcp://HOST:PORT --nthreads 1` on
+each machine, the project built at the same path or at --project-dir). A task picks free ports on its worker's
+loopback, plays with tools/match.sh and returns the match's figures; the match directory stays on the worker's
+disk under --out. A match that fails or runs past --match-timeout is retried once on another worker, then
+reported; Ctrl-C stops every match started.
 
 The table has, per side: goals per match with a 95 % confidence interval (Student's t over the matches), the
 goal difference per match (left - right) with its interval, shots (on target) and passes completed per match
@@ -21,15 +29,19 @@ each side's positioning: mean |position - target| of players going to or standin
 --no-play recomputes the tables from the match directories already in --out.
 """
 import argparse
-import concurrent.futures
 import csv
+import ctypes
 import glob
 import json
 import math
 import os
+import random
 import re
+import signal
+import socket
 import subprocess
 import sys
+import time
 
 POSITIONING = {"position", "wait"}
 # Two-sided 95 % quantiles of Student's t by degrees of freedom (1..30); 1.96 beyond.
@@ -104,22 +116,21 @@ def target_steps(match_dir, team_dir):
     return total / n if n else float("nan")
 
 
-def play(a, root, label, seed, port):
-    """Plays (or, with --no-play, re-reads) one match; returns (stats dict, positioning tuple or None) or raises."""
-    out = os.path.join(a.out, f"{label}-{seed}")
-    if not a.no_play:
-        cmd = ["bash", os.path.join(root, "tools/match.sh"), "--left", a.left, "--right", a.right,
-               "--half-time", str(a.half_time), "--seed", str(seed), "--out", out, "--port", str(port),
-               "--mode", a.mode]
-        if a.server_bin:
-            cmd += ["--server-bin", a.server_bin]
-        for o in a.left_option:
-            cmd += ["--left-option", o]
-        for o in a.right_option:
-            cmd += ["--right-option", o]
-        r = subprocess.run(cmd, capture_output=True, text=True)
-        if r.returncode != 0:
-            raise RuntimeError(f"match {seed} failed (exit {r.returncode}): {r.stderr.strip()[-400:]}")
+def match_command(opts, root, out, seed, port):
+    cmd = ["bash", os.path.join(root, "tools/match.sh"), "--left", opts["left"], "--right", opts["right"],
+           "--half-time", str(opts["half_time"]), "--seed", str(seed), "--out", out, "--port", str(port),
+           "--mode", opts["mode"]]
+    if opts["server_bin"]:
+        cmd += ["--server-bin", opts["server_bin"]]
+    for o in opts["left_option"]:
+        cmd += ["--left-option", o]
+    for o in opts["right_option"]:
+        cmd += ["--right-option", o]
+    return cmd
+
+
+def read_match(out, seed):
+    """(stats dict, positioning tuple or None) of a played match directory; raises RuntimeError."""
     try:
         with open(os.path.join(out, "stats.json")) as f:
             stats = json.load(f)
@@ -130,6 +141,124 @@ def play(a, root, label, seed, port):
         positioning = (target_distance(out, "left"), target_distance(out, "right"),
                        target_steps(out, "left"), target_steps(out, "right"))
     return stats, positioning
+
+
+def play(opts, root, label, seed, port, stop=None):
+    """Plays (or, with no_play, re-reads) one match; returns (stats, positioning) or raises RuntimeError.
+    `stop()`: polled every second; when true the match is ended (SIGTERM: match.sh stops server and teams)."""
+    out = os.path.join(opts["out"], f"{label}-{seed}")
+    if not opts["no_play"]:
+        # The match ends with this process too (Linux: the parent-death signal), so no server or team is left
+        # behind by a worker that is stopped.
+        def die_with_parent():
+            try:
+                ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+            except OSError:
+                pass
+        proc = subprocess.Popen(match_command(opts, root, out, seed, port), stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True, preexec_fn=die_with_parent)
+        start = time.monotonic()
+        while True:
+            try:
+                _, err = proc.communicate(timeout=1.0)
+                break
+            except subprocess.TimeoutExpired:
+                late = time.monotonic() - start > opts["match_timeout"]
+                if late or (stop and stop()):
+                    proc.terminate()
+                    try:
+                        proc.communicate(timeout=15)
+                    except subprocess.TimeoutExpired:
+                        proc.kill()
+                    raise RuntimeError(f"match {seed} " + (f"ran past {opts['match_timeout']} s" if late else "stopped"))
+        if proc.returncode != 0:
+            raise RuntimeError(f"match {seed} failed (exit {proc.returncode}): {err.strip()[-400:]}")
+    return read_match(out, seed)
+
+
+def free_port_block(count=3):
+    """A base port with `count` consecutive free UDP ports on loopback (the server's player, trainer and coach
+    ports)."""
+    rng = random.Random()
+    for _ in range(200):
+        base = rng.randrange(20000, 60000)
+        socks = []
+        try:
+            for p in range(base, base + count):
+                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+                socks.append(s)
+                s.bind(("127.0.0.1", p))
+            return base
+        except OSError:
+            continue
+        finally:
+            for s in socks:
+                s.close()
+    raise RuntimeError("no free block of UDP ports on 127.0.0.1")
+
+
+def dask_task(opts, project_dir, label, seed, stop_name):
+    """One match on a Dask worker: free ports, tools/match.sh, the figures. Never raises: errors come back as
+    {"error": ...} with the worker's address, so the driver can retry on another worker."""
+    import distributed
+    worker = distributed.get_worker()
+    stop_event = distributed.Event(stop_name)
+    try:
+        stats, positioning = play(opts, project_dir, label, seed, free_port_block(), stop=stop_event.is_set)
+        return {"stats": stats, "positioning": positioning, "worker": worker.address, "name": str(worker.name)}
+    except Exception as e:  # noqa: BLE001 (reported to the driver)
+        return {"error": str(e), "worker": worker.address}
+
+
+def run_serial(opts, root, label, seeds, report):
+    for seed in seeds:
+        try:
+            stats, positioning = play(opts, root, label, seed, opts["port"])
+            report(seed, stats, positioning, None, None)
+        except RuntimeError as e:
+            report(seed, None, None, None, str(e))
+
+
+def run_dask(opts, a, root, label, seeds, report):
+    import distributed
+    cluster = None
+    if a.scheduler:
+        client = distributed.Client(a.scheduler)
+    else:
+        cluster = distributed.LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
+                                           host="127.0.0.1", dashboard_address=None)
+        client = distributed.Client(cluster)
+    project_dir = a.project_dir or root
+    stop_name = f"fs-series-stop-{os.getpid()}-{time.time_ns()}"
+    stop = distributed.Event(stop_name, client=client)
+    try:
+        futures = {client.submit(dask_task, opts, project_dir, label, seed, stop_name, pure=False): (seed, 0)
+                   for seed in seeds}
+        pending = distributed.as_completed(list(futures))
+        for fut in pending:
+            seed, tries = futures.pop(fut)
+            r = fut.result()
+            if "error" not in r:
+                report(seed, r["stats"], r["positioning"], r["name"], None)
+                continue
+            others = [w for w in client.scheduler_info()["workers"] if w != r["worker"]]
+            if tries == 0 and others:
+                print(f"series: {r['error']} on {r['worker']}; retrying on another worker", file=sys.stderr, flush=True)
+                retry = client.submit(dask_task, opts, project_dir, label, seed, stop_name, pure=False,
+                                      workers=others, allow_other_workers=False)
+                futures[retry] = (seed, 1)
+                pending.add(retry)
+            else:
+                report(seed, None, None, None, f"{r['error']} (on {r['worker']})")
+    except KeyboardInterrupt:
+        print("series: stopping every match", file=sys.stderr, flush=True)
+        stop.set()
+        time.sleep(2.0)
+        raise
+    finally:
+        client.close()
+        if cluster:
+            cluster.close()
 
 
 def side_cells(rows, side):
@@ -173,9 +302,13 @@ def main():
     ap.add_argument("--half-time", type=int, default=300, help="seconds of 10 cycles (300 = 3000 cycles)")
     ap.add_argument("--server-bin", help="server binary (default: the bundled fs_server; e.g. rcssserver)")
     ap.add_argument("--mode", default="synch", choices=["synch", "realtime"])
-    ap.add_argument("--jobs", type=int, default=1, help="matches played at once (default 1)")
+    ap.add_argument("--workers", type=int, nargs="?", const=os.cpu_count() or 1,
+                    help="play on a local Dask cluster of N worker processes (default N: one per core)")
+    ap.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="play on a running Dask cluster")
+    ap.add_argument("--project-dir", help="the project's path on the Dask workers (default: this one's)")
+    ap.add_argument("--match-timeout", type=float, default=1800, help="seconds before a match counts as hung")
     ap.add_argument("--out", default="out/series")
-    ap.add_argument("--port", type=int, default=6100)
+    ap.add_argument("--port", type=int, default=6100, help="base port of a serial series (uses PORT..PORT+2)")
     ap.add_argument("--left-option", action="append", default=[], metavar="ARG",
                     help="one more fs_player argument for the left team (repeat; match.sh --left-option)")
     ap.add_argument("--right-option", action="append", default=[], metavar="ARG")
@@ -183,37 +316,67 @@ def main():
     ap.add_argument("--no-play", action="store_true",
                     help="do not play: recompute the table from the matches already in --out")
     a = ap.parse_args()
-    if a.n < 1 or a.jobs < 1:
-        ap.error("-n and --jobs must be >= 1")
+    if a.n < 1 or (a.workers is not None and a.workers < 1):
+        ap.error("-n and --workers must be >= 1")
+    if a.workers and a.scheduler:
+        ap.error("--workers and --scheduler exclude each other")
+    distributed_run = (a.workers or a.scheduler) and not a.no_play
+    if distributed_run:
+        ensure_distributed()
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     label = a.label or re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{a.left}-vs-{a.right}")
-    results = {}
-    failed = []
-    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        futures = {pool.submit(play, a, root, label, seed, a.port + 10 * ((seed - 1) % a.jobs)): seed
-                   for seed in range(1, a.n + 1)}
-        for fut in concurrent.futures.as_completed(futures):
-            seed = futures[fut]
-            try:
-                stats, positioning = fut.result()
-            except RuntimeError as e:
-                failed.append(seed)
-                print(f"series: {e}", file=sys.stderr, flush=True)
-                continue
-            results[seed] = (stats, positioning)
-            L, R = stats["left"], stats["right"]
-            print(f"  [{len(results) + len(failed)}/{a.n}] match {seed:3d}: {stats['result']}  shots {L['shots']}/"
-                  f"{R['shots']}  passes {L['passes_completed']}/{R['passes_completed']}  possession "
-                  f"{L['possession']:.0%}", flush=True)
+    opts = {k: getattr(a, k) for k in ("left", "right", "half_time", "server_bin", "mode", "left_option",
+                                        "right_option", "no_play", "port", "match_timeout")}
+    opts["out"] = os.path.abspath(a.out)
+    results, failed, where = {}, [], {}
+
+    def report(seed, stats, positioning, worker, error):
+        done = len(results) + len(failed) + 1
+        bar = "#" * (20 * done // a.n) + "." * (20 - 20 * done // a.n)
+        if error:
+            failed.append(seed)
+            print(f"  [{bar}] {done}/{a.n} match {seed:3d}: FAILED {error}", flush=True)
+            return
+        results[seed] = (stats, positioning)
+        if worker:
+            where[worker] = where.get(worker, 0) + 1
+        L, R = stats["left"], stats["right"]
+        print(f"  [{bar}] {done}/{a.n} match {seed:3d}: {stats['result']}  shots {L['shots']}/{R['shots']}  "
+              f"passes {L['passes_completed']}/{R['passes_completed']}  possession {L['possession']:.0%}"
+              + (f"  ({worker})" if worker else ""), flush=True)
+
+    seeds = list(range(1, a.n + 1))
+    if distributed_run:
+        run_dask(opts, a, root, label, seeds, report)
+    else:
+        run_serial(opts, root, label, seeds, report)
     if not results:
         print("series: no match finished", file=sys.stderr)
         return 1
-    seeds = sorted(results)
-    print_tables(a.label or f"{a.left} vs {a.right}", [results[s][0] for s in seeds], [results[s][1] for s in seeds])
+    done = sorted(results)
+    print_tables(a.label or f"{a.left} vs {a.right}", [results[s][0] for s in done], [results[s][1] for s in done])
+    if where:
+        print("played on: " + ", ".join(f"{w}: {n}" for w, n in sorted(where.items())))
     if failed:
         print(f"series: {len(failed)} match(es) failed: seeds {sorted(failed)}", file=sys.stderr)
         return 1
     return 0
+
+
+def ensure_distributed():
+    """Dask distributed importable, or this script re-run by the interpreter that has it (Debian's
+    python3-distributed belongs to /usr/bin/python3, which need not be the python3 on PATH)."""
+    try:
+        import distributed  # noqa: F401
+        return
+    except ImportError:
+        pass
+    system = "/usr/bin/python3"
+    if (os.path.exists(system) and os.path.realpath(sys.executable) != os.path.realpath(system)
+            and not os.environ.get("FS_SERIES_REEXEC")):
+        os.environ["FS_SERIES_REEXEC"] = "1"
+        os.execv(system, [system, os.path.abspath(__file__)] + sys.argv[1:])
+    sys.exit("series: --workers / --scheduler need Dask distributed (Debian: python3-distributed; PyPI: distributed)")
 
 
 if __name__ == "__main__":

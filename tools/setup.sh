@@ -13,6 +13,7 @@ packages=(
   clang libclang-rt-14-dev            # the sanitizer tree of tools/test.sh (ASan/UBSan runtimes) and libFuzzer
   zlib1g-dev                          # gzip'd .rcg logs
   python3                             # small test drivers
+  python3-distributed                 # Dask distributed: tools/series.py --workers / --scheduler (batches of matches)
   time                                # /usr/bin/time: wall and CPU seconds of tools/experiments.sh
   chromium                            # headless browser test of the fs_view replay page (big: ~300 MB)
   xvfb xauth xdotool                  # edit_window_test: fs_edit's real window on a virtual X display, driven by
