@@ -9,7 +9,8 @@ one row per decision with the game cycle it was made for and the body command se
 in time when the server logged that player's body command at T (`T,0 Recv TEAM_UNUM: (dash ...`); one that
 arrived in T+1 or later was late, and the server runs it a cycle late or drops it as a second body command.
 Only play_on cycles with no play-mode change at T or T+1 count (during stoppages the clock stands still).
-Prints one row per player and the team's total; exits 1 when a player's share is below --min-share.
+Prints one row per player (also the share of steady cycles it decided at all, with or without a body command)
+and the team's total; exits 1 when a player's share is below --min-share.
 """
 import argparse
 import collections
@@ -73,8 +74,8 @@ def main():
         print(f"timing: no traces under {a.match_dir}/left or right", file=sys.stderr)
         return 2
     print(f"{len(steady)} steady play_on cycles")
-    print("| player | decisions with a body command | in time | share | cycles with a body command |")
-    print("|---|---|---|---|---|")
+    print("| player | cycles decided | decisions with a body command | in time | share | cycles with a body command |")
+    print("|---|---|---|---|---|---|")
     worst, total, total_ok = 1.0, 0, 0
     for path in traces:
         team, unum = os.path.basename(path)[: -len(".trace.csv")].rsplit("_", 1)
@@ -88,9 +89,11 @@ def main():
         seen = set()
         for r in rows:
             t = int(r["cycle"])
-            if t in seen or not r["command"]:
+            if t in seen:
                 continue
             seen.add(t)
+            if not r["command"]:
+                continue
             decided += 1
             ok += r["command"] in got.get((team, unum, t), ())
         share = ok / decided if decided else float("nan")
@@ -98,8 +101,9 @@ def main():
             worst = min(worst, share)
         total += decided
         total_ok += ok
-        print(f"| {team} {unum} | {decided} | {ok} | {share:.2%} | {decided / max(1, len(steady)):.1%} |")
-    print(f"| all | {total} | {total_ok} | {total_ok / max(1, total):.2%} | |")
+        print(f"| {team} {unum} | {len(seen) / max(1, len(steady)):.1%} | {decided} | {ok} | {share:.2%} | "
+              f"{decided / max(1, len(steady)):.1%} |")
+    print(f"| all | | {total} | {total_ok} | {total_ok / max(1, total):.2%} | |")
     print(f"worst player: {worst:.2%} (aim >= {a.min_share:.1%})")
     return 0 if worst >= a.min_share else 1
 

@@ -35,14 +35,14 @@ class TimingTest(unittest.TestCase):
             self.make_match(d, late_cycle=20)
             r = run(d)
             # Steady cycles: 3..38 (2 and 39 border a play-mode change): 36 decisions, cycle 20's late.
-            self.assertIn("| FS_A 7 | 36 | 35 | 97.22% |", r.stdout, r.stdout + r.stderr)
+            self.assertIn("| FS_A 7 | 100.0% | 36 | 35 | 97.22% |", r.stdout, r.stdout + r.stderr)
             self.assertEqual(r.returncode, 1, "below the 99.5 % aim")
 
     def test_all_in_time(self):
         with tempfile.TemporaryDirectory() as d:
             self.make_match(d, late_cycle=-1)
             r = run(d)
-            self.assertIn("| FS_A 7 | 36 | 36 | 100.00% |", r.stdout, r.stdout + r.stderr)
+            self.assertIn("| FS_A 7 | 100.0% | 36 | 36 | 100.00% |", r.stdout, r.stdout + r.stderr)
             self.assertEqual(r.returncode, 0)
 
     def test_missing_text_log_is_a_clear_error(self):
