@@ -39,7 +39,7 @@ target_compile_features(fs_common INTERFACE cxx_std_20)
 
 # One library per concern; dependencies point one way: rcss -> world -> agent; sim uses rcss;
 # learn, assign and context depend on none of ours but common.
-foreach(module rcss sim server world learn context assign agent scenario stats viz edit eval)
+foreach(module rcss sim server world learn context assign agent coach scenario stats viz edit eval)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
   endif()

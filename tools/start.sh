@@ -4,7 +4,10 @@
 # all on SIGINT/SIGTERM.
 #
 #   tools/start.sh -h HOST -p PORT -t TEAM [-n N] [--formation learned|learned-base|static|sbsp]
-#                  [--formations DIR] [--player PATH] [--log-dir DIR] [--trace-dir DIR] [-- extra fs_player options]
+#                  [--formations DIR] [--player PATH] [--log-dir DIR] [--trace-dir DIR] [-P COACH_PORT] [-C]
+#                  [-- extra fs_player options]
+# After the players it starts the online coach fs_coach on COACH_PORT (default PORT+2, rcssserver's
+# olcoach_port), which gives each player a heterogeneous type for its role; -C / --without-coach: no coach.
 # Without --formation the team plays its best configuration: the learned formation with the shipped contexts,
 # role assignment and marking. Logs go to LOG_DIR/TEAM_UNUM.log, overlay traces to TRACE_DIR/TEAM_UNUM.trace.csv;
 # --formation learned defaults --formations to the repository's formations/. learned-base = the learned
@@ -22,10 +25,13 @@ log_dir=""
 trace_dir=""
 here="$(cd "$(dirname "$0")/.." && pwd)"
 player="${FS_PLAYER:-$here/build/bin/fs_player}"
+coach="${FS_COACH:-$(dirname "$player")/fs_coach}"
+coach_port=""
+use_coach=1
 extra=()
 
 usage() {
-  sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'
 }
 
 while [ $# -gt 0 ]; do
@@ -39,6 +45,8 @@ while [ $# -gt 0 ]; do
     --player) player="$2"; shift 2 ;;
     --log-dir) log_dir="$2"; shift 2 ;;
     --trace-dir) trace_dir="$2"; shift 2 ;;
+    -P|--coach-port) coach_port="$2"; shift 2 ;;
+    -C|--without-coach) use_coach=0; shift ;;
     --help) usage; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "start.sh: unknown option '$1' (see --help)" >&2; exit 1 ;;
@@ -89,6 +97,17 @@ for i in $(seq 1 "$num"); do
   # The server numbers players in connect order: give the goalie's init a head start.
   [ "$i" -eq 1 ] && sleep 0.5 || sleep 0.1
 done
+
+if [ "$use_coach" -eq 1 ] && [ "$num" -eq 11 ]; then
+  if [ -x "$coach" ]; then
+    coach_args=(-h "$host" -p "${coach_port:-$((port + 2))}" -t "$team")
+    [ -n "$log_dir" ] && coach_args+=(--log "$log_dir/${team}_coach.log")
+    "$coach" "${coach_args[@]}" &
+    pids+=($!)
+  else
+    echo "start.sh: no coach binary at $coach: players keep the server's default types" >&2
+  fi
+fi
 
 status=0
 for pid in "${pids[@]}"; do

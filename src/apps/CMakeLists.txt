@@ -10,3 +10,4 @@ if(TARGET opencv::highgui)  # the window; Debian's libopencv-highgui-dev (Qt 5 b
 endif()
 fs_app(fs_view   fs_view.cpp   fs_viz CLI11::CLI11 spdlog::spdlog)
 fs_app(fs_stats  fs_stats.cpp  fs_stats_lib CLI11::CLI11)
+fs_app(fs_coach  fs_coach.cpp  fs_coach_lib CLI11::CLI11 spdlog::spdlog)
