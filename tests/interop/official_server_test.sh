@@ -3,7 +3,7 @@
 # against the team whose start script FS_OPPONENT names (helios-base's takes -h HOST -p PORT -t TEAM), else
 # against our static formation. Skips (exit 77) when no rcssserver is installed. Checks: 22 players on the
 # field, no (error ...) or (warning ...) reply to any of our players, every one of our players connected once
-# and ended cleanly, a result line. Mode: synch (default) or FS_INTEROP_MODE=realtime.
+# and ended cleanly, our coach connected without an error and gave the types, a result line. Mode: synch (default) or FS_INTEROP_MODE=realtime.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 server=${FS_RCSSSERVER:-$(command -v rcssserver || true)}
@@ -38,12 +38,18 @@ if n != (11, 11):
     print("FAIL: expected 11 + 11 players"); sys.exit(1)
 PY
 fail=0
-logs=("$out"/left/*.log)
+logs=("$out"/left/FS_LEARNED_[0-9]*.log)
 [ ${#logs[@]} -eq 11 ] || { echo "FAIL: expected 11 player logs, got ${#logs[@]}"; fail=1; }
 for f in "${logs[@]}"; do
   c=$(grep -c "connected as" "$f" || true)
   [ "$c" -eq 1 ] || { echo "FAIL: $(basename "$f"): connected $c times"; fail=1; }
   if grep -E "server (error|warning)|reconnect" "$f"; then echo "FAIL: $(basename "$f") got the lines above"; fail=1; fi
 done
-[ "$fail" -eq 0 ] && echo "PASS: 22 players, no error or warning reply, one connect each, result line"
+coach="$out/left/FS_LEARNED_coach.log"
+if [ -f "$coach" ]; then
+  grep -q "connected" "$coach" || { echo "FAIL: the coach did not connect"; fail=1; }
+  if grep "server error" "$coach"; then echo "FAIL: the coach got the error above"; fail=1; fi
+  grep "types confirmed" "$coach" || { echo "FAIL: the coach did not report its player types"; fail=1; }
+fi
+[ "$fail" -eq 0 ] && echo "PASS: 22 players, no error or warning reply, one connect each, coach connected, result line"
 exit "$fail"
