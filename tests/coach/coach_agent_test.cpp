@@ -65,6 +65,12 @@ std::vector<std::string> handshake() {
   return m;
 }
 
+CoachOptions team_fs() {
+  CoachOptions o;
+  o.team = "FS";
+  return o;
+}
+
 int changes_sent(const FakeTransport& t) {
   int n = 0;
   for (const auto& s : t.sent) n += s.rfind("(change_player_type", 0) == 0;
@@ -76,9 +82,7 @@ TEST(CoachAgent, GivesTenFieldPlayersTheirTypesBeforeKickOff) {
   FakeTransport t(clock);
   t.on_init = handshake();
   t.on_init.insert(t.on_init.end(), {"(think)", "@wait 100", "(hear 1 referee kick_off_l)", "(hear 6000 referee time_over)"});
-  CoachOptions o;
-  o.team = "FS";
-  CoachAgent coach(o, t, clock);
+  CoachAgent coach(team_fs(), t, clock);
   const auto e = coach.run();
   EXPECT_EQ(e.code, 0) << e.reason;
   EXPECT_EQ(t.sent.front(), "(init FS (version 19))");
@@ -96,9 +100,7 @@ TEST(CoachAgent, ResendsUnconfirmedChangesUntilKickOff) {
   t.on_init = handshake();
   t.on_init.insert(t.on_init.end(), {"(warning no_such_player)", "@wait 1200", "(hear 1 referee kick_off_l)",
                                      "@wait 5000", "(hear 6000 referee time_over)"});
-  CoachOptions o;
-  o.team = "FS";
-  CoachAgent coach(o, t, clock);
+  CoachAgent coach(team_fs(), t, clock);
   EXPECT_EQ(coach.run().code, 0);
   EXPECT_EQ(coach.confirmed(), 0);
   const int sent = changes_sent(t);
@@ -110,9 +112,7 @@ TEST(CoachAgent, RefusedInitIsAnError) {
   ManualClock clock;
   FakeTransport t(clock);
   t.on_init = {"(error no_more_team_or_player_or_goalie)"};
-  CoachOptions o;
-  o.team = "FS";
-  CoachAgent coach(o, t, clock);
+  CoachAgent coach(team_fs(), t, clock);
   const auto e = coach.run();
   EXPECT_EQ(e.code, 1);
   EXPECT_NE(e.reason.find("no_more_team"), std::string::npos) << e.reason;
@@ -122,8 +122,7 @@ TEST(CoachAgent, SilentServerEndsTheCoach) {
   ManualClock clock;
   FakeTransport t(clock);
   t.on_init = {"(init r ok)"};
-  CoachOptions o;
-  o.team = "FS";
+  CoachOptions o = team_fs();
   o.server_timeout_ms = 3000;
   CoachAgent coach(o, t, clock);
   const auto e = coach.run();
