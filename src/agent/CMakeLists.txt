@@ -1,5 +1,6 @@
 fs_library(fs_agent SOURCES
   body_command.cpp
+  team_voice.cpp
   intercept.cpp
   body_skills.cpp
   kick_planner.cpp

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <type_traits>
 
+#include "fs/agent/team_voice.h"
 #include "fs/world/rcss_adapter.h"
 
 namespace fs::agent {
@@ -121,6 +122,12 @@ void PlayerAgent::handle(std::string_view datagram) {
           if (m.sender == rcss::Hear::Sender::Referee && m.message) {
             wm_.update_referee(m.time, *m.message);
             if (wm_.gameMode().type == world::GameType::TimeOver) time_over_ = true;
+          } else if (m.sender == rcss::Hear::Sender::Our && m.unum && m.message && options_.say) {
+            if (auto heard = decode(*m.message)) {
+              const int before = wm_.ball().pos_count;
+              apply(wm_, *m.unum, *heard);
+              ball_stats_.heard += wm_.ball().pos_count != before;
+            }
           }
         } else if constexpr (std::is_same_v<T, rcss::ThinkMessage>) {
           think_pending_ = true;
@@ -146,6 +153,11 @@ void PlayerAgent::act(bool synch_done) {
   acted_cycle_ = wm_.cycle();
   CycleCommands cmds = decision_.decide(wm_);
   cmds.done = synch_done;
+  if (options_.say && !cmds.say) cmds.say = compose(wm_);
+  if (wm_.gameMode().type == world::GameType::PlayOn) {
+    ++ball_stats_.decisions;
+    ball_stats_.fresh += wm_.ball().pos && wm_.ball().pos_count < 3;
+  }
   switch (cmds.body.kind) {
     case BodyCommand::Kind::Turn: wm_.note_turn(cmds.body.a); break;
     case BodyCommand::Kind::Move: wm_.note_move({cmds.body.a, cmds.body.b}); break;
@@ -215,6 +227,12 @@ AgentExit PlayerAgent::run() {
       if (time_over_at < 0) time_over_at = now;
       // Keep answering (think) for a moment so a synch-mode server can finish its game_over_wait.
       if (now - time_over_at > 1000) {
+        if (ball_stats_.decisions > 0) {
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "ball younger than 3 cycles in %.1f %% of %d play_on decisions (%d heard)",
+                        100.0 * ball_stats_.fresh / ball_stats_.decisions, ball_stats_.decisions, ball_stats_.heard);
+          log(buf);
+        }
         if (loc_stats_.samples > 0) {
           char buf[160];
           std::snprintf(buf, sizeof buf, "localisation vs fullstate: %d samples, mean %.3f m, max %.3f m, max body %.2f deg",

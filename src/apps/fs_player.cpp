@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
   app.add_option("--assignment", assignment, "Dynamic position assignment (Hungarian, roles swap): on | off")
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
+  std::string say = "on";
+  app.add_option("--say", say, "Tell teammates the ball by say and merge what they say (team_voice): on | off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--role-memory", role_memory,
                  "Role the assignment's keep bonus rewards: home (own unum, stateless) | previous (last solution)")
       ->capture_default_str()
@@ -128,6 +132,7 @@ int main(int argc, char** argv) {
     contexts = std::move(*loaded);
   }
   opt.decision.team.assignment = assignment == "on";
+  opt.say = say == "on";
   opt.decision.team.role_memory = *fs::agent::parse_role_memory(role_memory);
   if (mark_weights_file.empty() && !formations_dir.empty() &&
       std::filesystem::exists(std::filesystem::path(formations_dir) / "mark_weights.json"))

@@ -318,6 +318,24 @@ double WorldModel::ball_dist() const {
   return ball_.pos->dist(*self_.pos);
 }
 
+void WorldModel::hear_ball(Vector2D pos, Vector2D vel) {
+  if (ball_.pos && ball_.pos_count <= 1) return;
+  ball_.pos = pos + vel;
+  ball_.vel = game_mode_.type == GameType::PlayOn ? vel * sp_.ball_decay : Vector2D{};
+  ball_.pos_count = 1;
+  ball_.vel_count = 1;
+}
+
+void WorldModel::hear_teammate(int unum, Vector2D pos) {
+  if (unum < 1 || unum > 11 || unum == unum_) return;
+  auto& p = teammates_[unum];
+  if (p.pos && p.pos_count <= 1) return;
+  p.pos = pos;
+  p.pos_count = 1;
+  p.unum = unum;
+  p.teammate = true;
+}
+
 bool WorldModel::kickable() const {
   return ball_dist() <= self_type_.player_size + sp_.ball_size + self_type_.kickable_margin;
 }

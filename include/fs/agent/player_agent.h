@@ -32,6 +32,7 @@ struct AgentOptions {
   int poll_ms = 10;                   ///< receive granularity
   DecisionOptions decision;           ///< decision options (assignment on/off, marking context, ...)
   std::optional<assign::MarkWeights> mark_weights;  ///< marking weights; nullopt = no marking
+  bool say = true;                    ///< tell teammates the ball (team_voice.h) and merge what they say
 
   /// Empty when valid, else "field=value: rule".
   std::string validate() const;
@@ -69,6 +70,13 @@ class PlayerAgent {
     double max_dir_error = 0.0;  ///< deg (body direction)
   };
   const LocalizationStats& localization_stats() const { return loc_stats_; }
+  /// Play-on decisions, and those made with a ball estimate younger than 3 cycles (seen or heard).
+  struct BallAgeStats {
+    int decisions = 0;
+    int fresh = 0;
+    int heard = 0;  ///< teammates' ball messages taken into the world model
+  };
+  const BallAgeStats& ball_age_stats() const { return ball_stats_; }
 
  private:
   AgentExit connect();
@@ -97,6 +105,7 @@ class PlayerAgent {
   int malformed_ = 0;
   bool time_over_ = false;
   LocalizationStats loc_stats_;
+  BallAgeStats ball_stats_;
   bool bye_ = false;
 };
 

@@ -89,6 +89,13 @@ class WorldModel {
   /// True if the ball is within our kickable area (by the latest estimate).
   bool kickable() const;
 
+  // ---- heard from teammates (say/hear, one cycle old when heard) ----
+  /// A teammate saw the ball at `pos` with `vel` last cycle: taken (advanced one step, age 1) unless our own
+  /// estimate is as fresh.
+  void hear_ball(Vector2D pos, Vector2D vel);
+  /// Teammate `unum` was at `pos` last cycle: taken (age 1) unless we saw it more recently.
+  void hear_teammate(int unum, Vector2D pos);
+
   // ---- frames ----
   /// Own frame -> rcssserver global frame (identity for the left side, 180 deg rotation for the right).
   Vector2D to_global(Vector2D own) const { return side_ == SideId::Left ? own : -own; }
