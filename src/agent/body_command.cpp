@@ -41,7 +41,7 @@ std::string CycleCommands::to_string() const {
   if (change_view) {
     if (auto w = rcss::view_width_from_string(*change_view)) cmds.push_back(rcss::ChangeViewCommand{*w, std::nullopt});
   }
-  if (say) cmds.push_back(rcss::SayCommand{*say, false});
+  if (say) cmds.push_back(rcss::SayCommand{*say, true});
   if (done) cmds.push_back(rcss::DoneCommand{});
   return rcss::to_string(cmds);
 }

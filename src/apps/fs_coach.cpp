@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("-t,--team", opt.team, "team name (the players' -t)")->required();
   app.add_flag("--default-types", keep_default, "choose no player types (the server assigns 0, 1, 2, ... at kick-off)");
   app.add_option("--log", log_file, "log file");
+  app.add_flag("--log-messages", opt.log_messages, "log the start of every message received");
   CLI11_PARSE(app, argc, argv);
   opt.change_types = !keep_default;
   std::shared_ptr<spdlog::logger> logger;

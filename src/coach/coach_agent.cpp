@@ -20,6 +20,7 @@ int CoachAgent::confirmed() const {
 }
 
 void CoachAgent::handle(std::string_view datagram) {
+  if (options_.log_messages) log("recv " + std::string(datagram.substr(0, 100)));
   auto parsed = parser_.parse(datagram);
   if (!parsed) return;  // see_global, clang and the like: nothing the coach needs
   std::visit(

@@ -3,7 +3,7 @@
 # against the team whose start script FS_OPPONENT names (helios-base's takes -h HOST -p PORT -t TEAM), else
 # against our static formation. Skips (exit 77) when no rcssserver is installed. Checks: 22 players on the
 # field, no (error ...) or (warning ...) reply to any of our players, every one of our players connected once
-# and ended cleanly, our coach connected without an error and gave the types, a result line. Mode: synch (default) or FS_INTEROP_MODE=realtime.
+# and ended cleanly, no cycle missed (synch mode: every (done) arrived), our coach connected without an error and gave the types, a result line. Mode: synch (default) or FS_INTEROP_MODE=realtime.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 server=${FS_RCSSSERVER:-$(command -v rcssserver || true)}
@@ -45,11 +45,15 @@ for f in "${logs[@]}"; do
   [ "$c" -eq 1 ] || { echo "FAIL: $(basename "$f"): connected $c times"; fail=1; }
   if grep -E "server (error|warning)|reconnect" "$f"; then echo "FAIL: $(basename "$f") got the lines above"; fail=1; fi
 done
+# In synch mode the server waits up to 1.25 s for every client's (done): a datagram it cannot take whole (e.g. a
+# say it does not parse) loses the (done) and shows up here.
+missed=$(grep -c "missed a cycle" "$out/server.log" || true)
+[ "$missed" -eq 0 ] || { echo "FAIL: the server reported $missed missed cycles"; fail=1; }
 coach="$out/left/FS_LEARNED_coach.log"
 if [ -f "$coach" ]; then
   grep -q "connected" "$coach" || { echo "FAIL: the coach did not connect"; fail=1; }
   if grep "server error" "$coach"; then echo "FAIL: the coach got the error above"; fail=1; fi
   grep "types confirmed" "$coach" || { echo "FAIL: the coach did not report its player types"; fail=1; }
 fi
-[ "$fail" -eq 0 ] && echo "PASS: 22 players, no error or warning reply, one connect each, coach connected, result line"
+[ "$fail" -eq 0 ] && echo "PASS: 22 players, no error or warning reply, one connect each, no missed cycle, coach connected, result line"
 exit "$fail"

@@ -29,6 +29,7 @@ struct CoachOptions {
   int poll_ms = 20;
   int retry_ms = 500;         ///< resend unconfirmed type changes this often, until kick-off
   int server_timeout_ms = 10000;
+  bool log_messages = false;  ///< log the start of every datagram received (protocol debugging)
 };
 
 struct CoachExit {
