@@ -132,7 +132,7 @@ void PlayerAgent::act(bool synch_done) {
   switch (cmds.body.kind) {
     case BodyCommand::Kind::Turn: wm_.note_turn(cmds.body.a); break;
     case BodyCommand::Kind::Move: wm_.note_move({cmds.body.a, cmds.body.b}); break;
-    case BodyCommand::Kind::Kick: wm_.note_kick(); break;
+    case BodyCommand::Kind::Kick: wm_.note_kick(cmds.body.a, cmds.body.b); break;
     default: break;
   }
   const std::string out = cmds.to_string();

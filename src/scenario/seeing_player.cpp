@@ -38,7 +38,7 @@ void SeeingPlayer::act(sim::Engine& engine) {
   switch (c.body.kind) {
     case agent::BodyCommand::Kind::Turn: wm_.note_turn(c.body.a); break;
     case agent::BodyCommand::Kind::Move: wm_.note_move({c.body.a, c.body.b}); break;
-    case agent::BodyCommand::Kind::Kick: wm_.note_kick(); break;
+    case agent::BodyCommand::Kind::Kick: wm_.note_kick(c.body.a, c.body.b); break;
     default: break;
   }
   apply_commands(engine, side_, unum_, c);

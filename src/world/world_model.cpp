@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fs/world/kick_model.h"
 #include "fs/world/localization.h"
 
 namespace fs::world {
@@ -42,6 +43,14 @@ void WorldModel::change_self_type(int type_id) {
     if (t.id == type_id) self_type_ = t;
 }
 
+void WorldModel::note_kick(double power, double dir) {
+  last_kick_cycle_ = cycle_;
+  pending_kick_vel_.reset();
+  if (!ball_.pos || !self_.pos) return;
+  pending_kick_vel_ =
+      ball_velocity_after_kick(sp_, self_type_, *ball_.pos - *self_.pos, ball_.vel, self_.body, power, dir);
+}
+
 void WorldModel::update_body(const BodyPercept& b) {
   ++cycle_;
   time_ = b.time;
@@ -69,8 +78,16 @@ void WorldModel::update_body(const BodyPercept& b) {
     ++self_.pos_count;
   }
 
+  // Our kick of last cycle: the server counted it (kick_count went up), so the ball moved with the kick
+  // model's velocity during the step (a "lost" kick, not counted, leaves the old estimate).
+  if (pending_kick_vel_ && have_body_ && b.kick_count > last_kick_count_) {
+    ball_.vel = *pending_kick_vel_;
+    ball_.vel_count = 0;
+  }
+  pending_kick_vel_.reset();
+  last_kick_count_ = b.kick_count;
   if (ball_.pos) {
-    if (game_mode_.type == GameType::PlayOn) {
+    if (game_mode_.type == GameType::PlayOn || last_kick_cycle_ == cycle_ - 1) {
       *ball_.pos += ball_.vel;
       ball_.vel *= sp_.ball_decay;
     } else {
@@ -139,15 +156,34 @@ void WorldModel::update_see(const SeePercept& see) {
     } else if (see.ball->dist_chg && see.ball->dir_chg) {
       ball_.vel = self_.vel + relative_velocity(*see.ball->dist, gdir, *see.ball->dist_chg, *see.ball->dir_chg);
       ball_.vel_count = 0;
-    } else if (ball_.seen_pos && ball_.vel_count > 1) {
-      // Differencing two positions: p1 = p0 + v0 (1 - d^k) / (1 - d), v_now = v0 d^k.
-      const int k = cycle_ - ball_.seen_pos_cycle;
-      if (k >= 1 && k <= 3) {
-        const double d = sp_.ball_decay;
-        const Vector2D v0 = (pos - *ball_.seen_pos) * ((1.0 - d) / (1.0 - std::pow(d, k)));
-        ball_.vel = v0 * std::pow(d, k);
-        ball_.vel_count = k;
+    } else if (ball_.seen_pos && ball_.vel_count > 0) {
+      // Differencing two sightings with no kick of ours in between: p1 = p0 + v0 (1 - d^k) / (1 - d),
+      // v_now = v0 d^k. The seen distance has a relative quantisation error of ~5 %, which one step of
+      // motion does not average out far away: one cycle apart only close by (librcsc: 3.15 m), otherwise the
+      // older sighting (2-3 cycles) when there is one.
+      const bool near = *see.ball->dist < 5.0;
+      std::optional<Vector2D> base;
+      int k = 0;
+      if (older_seen_pos_ && cycle_ - older_seen_cycle_ <= 3 && last_kick_cycle_ < older_seen_cycle_ &&
+          (!near || cycle_ - ball_.seen_pos_cycle > 1)) {
+        base = older_seen_pos_;
+        k = cycle_ - older_seen_cycle_;
       }
+      if (!base && last_kick_cycle_ < ball_.seen_pos_cycle) {
+        base = ball_.seen_pos;
+        k = cycle_ - ball_.seen_pos_cycle;
+        if (k == 1 && !near && older_seen_pos_) base.reset();
+      }
+      if (base && k >= 1 && k <= 3) {
+        const double d = sp_.ball_decay;
+        const Vector2D v0 = (pos - *base) * ((1.0 - d) / (1.0 - std::pow(d, k)));
+        ball_.vel = v0 * std::pow(d, k);
+        ball_.vel_count = 0;
+      }
+    }
+    if (ball_.seen_pos) {
+      older_seen_pos_ = ball_.seen_pos;
+      older_seen_cycle_ = ball_.seen_pos_cycle;
     }
     ball_.pos = pos;
     ball_.pos_count = 0;

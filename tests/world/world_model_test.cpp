@@ -9,6 +9,7 @@
 #include "fs/rcss/fullstate.h"
 #include "fs/rcss/see.h"
 #include "fs/rcss/sense_body.h"
+#include "fs/world/kick_model.h"
 #include "fs/world/rcss_adapter.h"
 #include "fs/world/world_model.h"
 
@@ -163,6 +164,62 @@ TEST(WorldModel, BallVelocityFromSuccessivePositionsWhenNoMotionFields) {
   // After the third see the estimate is the velocity after two decays.
   EXPECT_NEAR(wm.ball().vel.x, v0.x * std::pow(0.94, 3), 0.02);
   EXPECT_NEAR(wm.ball().vel.y, v0.y * std::pow(0.94, 3), 0.02);
+}
+
+SeenBall seen_at_rest(Vector2D self, Vector2D ball) {
+  const Vector2D r = ball - self;
+  SeenBall b;
+  b.dist = r.length();
+  b.dir = r.dir_deg();
+  b.dist_chg = 0.0;
+  b.dir_chg = 0.0;
+  return b;
+}
+
+TEST(WorldModel, OwnKickSetsTheBallVelocityFromTheKickModel) {
+  WorldModel wm;
+  wm.on_init(SideId::Left, 7, rcss::PlayMode::PlayOn, "A", false);
+  BodyPercept body;
+  body.time = 10;
+  wm.update_body(body);
+  const Vector2D self{-10.0, 4.0}, ball{-9.4, 4.0};
+  auto see = exact_see(10, self);
+  see.ball = seen_at_rest(self, ball);
+  wm.update_see(see);
+  ASSERT_TRUE(wm.kickable());
+  wm.note_kick(100.0, 0.0);
+  body.time = 11;
+  body.kick_count = 1;  // the server counted the kick
+  wm.update_body(body);
+  // rate = 0.027 (1 - 0.25 (0.6 - 0.385) / 0.7) = 0.024927; the ball moved with 2.4927 and decayed by 0.94.
+  const double v = 100.0 * 0.027 * (1.0 - 0.25 * (0.6 - 0.385) / 0.7);
+  EXPECT_NEAR(wm.ball().pos->x, ball.x + v, 1e-6);
+  EXPECT_NEAR(wm.ball().vel.x, v * 0.94, 1e-6);
+  EXPECT_NEAR(wm.ball().vel.y, 0.0, 1e-9);
+}
+
+TEST(WorldModel, LostKickLeavesTheBallWhereItWas) {
+  WorldModel wm;
+  wm.on_init(SideId::Left, 7, rcss::PlayMode::PlayOn, "A", false);
+  BodyPercept body;
+  body.time = 10;
+  wm.update_body(body);
+  const Vector2D self{-10.0, 4.0}, ball{-9.4, 4.0};
+  auto see = exact_see(10, self);
+  see.ball = seen_at_rest(self, ball);
+  wm.update_see(see);
+  wm.note_kick(100.0, 0.0);
+  body.time = 11;  // kick_count still 0: the command arrived too late
+  wm.update_body(body);
+  EXPECT_NEAR(wm.ball().vel.length(), 0.0, 1e-9);
+  EXPECT_NEAR(wm.ball().pos->x, ball.x, 1e-9);
+}
+
+TEST(WorldModel, KickModelCapsTheVelocityAtBallSpeedMax) {
+  rcss::ServerParam sp;
+  PlayerTypeParams t;
+  const Vector2D v = ball_velocity_after_kick(sp, t, {0.4, 0.0}, {2.5, 0.0}, 0.0, 100.0, 0.0);
+  EXPECT_NEAR(v.length(), sp.ball_speed_max, 1e-9);
 }
 
 TEST(WorldModel, DeadReckoningUsesVelocityBeforeDecay) {

@@ -49,7 +49,11 @@ class WorldModel {
   /// Called by the agent right after it sent its commands, so dead reckoning knows what was done.
   void note_turn(double moment) { pending_turn_ = moment; }
   void note_move(Vector2D own_pos) { pending_move_ = own_pos; }
-  void note_kick() { last_kick_cycle_ = cycle_; }
+  /// A kick (power, dir relative to the body) was sent this cycle: the next sense_body that counts it sets the
+  /// ball velocity to the kick model's prediction (kick_model.h) until a see measures it.
+  void note_kick(double power, double dir);
+  /// World cycle of the last kick we sent (-1000 before any).
+  int last_kick_cycle() const { return last_kick_cycle_; }
 
   // ---- queries (librcsc names) ----
   const SelfObject& self() const { return self_; }
@@ -134,6 +138,10 @@ class WorldModel {
   int last_see_cycle_ = -1000;
   int last_fullstate_cycle_ = -1000;
   int last_kick_cycle_ = -1000;
+  int last_kick_count_ = 0;
+  std::optional<Vector2D> pending_kick_vel_;
+  std::optional<Vector2D> older_seen_pos_;  // the ball sighting before ball_.seen_pos (velocity by differencing)
+  int older_seen_cycle_ = -1000;  // ball velocity after the kick sent this cycle (own frame)
   bool have_body_ = false;
 };
 
