@@ -1,6 +1,9 @@
 fs_library(fs_agent SOURCES
   body_command.cpp
   intercept.cpp
+  intercept_table.cpp
+  smart_kick.cpp
+  action_planner.cpp
   body_skills.cpp
   kick_planner.cpp
   ball_handler.cpp
