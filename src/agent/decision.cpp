@@ -7,6 +7,7 @@
 #include "fs/agent/ball_handler.h"
 #include "fs/agent/body_skills.h"
 #include "fs/agent/intercept.h"
+#include "fs/agent/smart_kick.h"
 
 namespace fs::agent {
 
@@ -155,6 +156,38 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
   return cmds;
 }
 
+BodyCommand Decision::play_with_ball(const world::WorldModel& wm) {
+  // A sequence whose previous touch only prepared the ball: finish it rather than re-plan from a spot that
+  // was chosen for that kick.
+  if (commit_.cycle == wm.cycle() - 1) {
+    const KickSequence seq = smart_kick(wm, commit_.target, commit_.speed, commit_.min_speed);
+    if (seq.found) {
+      commit_.cycle = seq.kicks > 1 ? wm.cycle() : -1000;
+      return seq.first;
+    }
+  }
+  commit_.cycle = -1000;
+  last_action_ = planner_.plan(wm);
+  const Vector2D self = wm.self().pos.value_or(Vector2D{});
+  switch (last_action_.kind) {
+    case ActionKind::None:
+      return hold_ball(wm);
+    case ActionKind::Hold: {
+      // Face their goal while keeping the ball (turn with it when the body points far away).
+      const double to_goal = (Vector2D{52.5, 0.0} - self).dir_deg();
+      if (std::abs(normalize_deg(to_goal - wm.self().body)) > 60.0) return turn_with_ball(wm, to_goal);
+      return hold_ball(wm);
+    }
+    default: break;
+  }
+  SmartKickOptions ko;
+  if (last_action_.kind == ActionKind::Dribble) ko.max_kicks = 2;
+  const KickSequence seq = smart_kick(wm, last_action_.target, last_action_.first_speed, last_action_.min_speed, ko);
+  if (!seq.found) return hold_ball(wm);
+  if (seq.kicks > 1) commit_ = {wm.cycle(), last_action_.target, last_action_.first_speed, last_action_.min_speed};
+  return seq.first;
+}
+
 BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) {
   const auto& gm = wm.gameMode();
   const auto& self = wm.self();
@@ -206,10 +239,11 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
       if ((u != wm.unum() && at_ball(wm.teammates()[u])) || at_ball(wm.opponents()[u])) cooldown_until_ = -1;
   }
   const bool cooling = wm.cycle() < cooldown_until_;
+  if (play_on) table_.update(wm);
   if (wm.kickable() && !cooling) {
     if (play_on) {
       intent_ = Intent::Kick;
-      return handle_ball(wm, false);
+      return play_with_ball(wm);
     }
     // Only the restart modes themselves accept a kick; offender modes (offside_X, foul_*, back_pass_X, ...)
     // are stoppages the referee turns into a free kick after a while.
@@ -229,8 +263,18 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
     }
   }
 
-  // Who goes for the ball: in play on the fastest teammate, in our set plays the nearest one (same estimate).
-  const bool may_chase = !cooling && (play_on || wm.our_set_play() || gm.type == GameType::DropBall);
+  // Play on: the interception table decides who chases (helios-base's rule: self <= 3 cycles, or no slower
+  // than the fastest teammate and less than 3 cycles behind the fastest opponent) and how (the plan's first
+  // command: turn, dash or omni dash toward the reach point, stamina-safe).
+  if (play_on && !cooling && should_chase(table_) &&
+      (!wm.is_goalie() || (table_.self().point.x < -36.0 && std::abs(table_.self().point.y) < 20.16))) {
+    intent_ = Intent::Intercept;
+    const BodyCommand& c = table_.self().first;
+    if (!c.is_none()) return c;
+    return turn_to_point(wm, ball);
+  }
+  // Who goes for the ball in our set plays: the nearest teammate (same estimate for everybody).
+  const bool may_chase = !cooling && (wm.our_set_play() || gm.type == GameType::DropBall);
   int my_cycle = 0;
   if (may_chase && is_fastest_to_ball(wm, &my_cycle)) {
     if (!wm.is_goalie() || (ball.x < -36.0 && std::abs(ball.y) < 20.16)) {

@@ -9,10 +9,12 @@
 #include <optional>
 #include <string>
 
+#include "fs/agent/action_planner.h"
 #include "fs/agent/body_command.h"
 #include "fs/agent/context_blend.h"
 #include "fs/agent/context_source.h"
 #include "fs/agent/formation.h"
+#include "fs/agent/intercept_table.h"
 #include "fs/agent/team_assignment.h"
 #include "fs/world/world_model.h"
 
@@ -85,10 +87,16 @@ class Decision {
   const TeamAssignment& team() const { return team_; }
   /// The last error of the assignment (empty when fine); the formation targets were used that cycle.
   const std::string& assignment_error() const { return assignment_error_; }
+  /// This cycle's interception table (updated in play on before the body decision).
+  const InterceptTable& intercept_table() const { return table_; }
+  /// The with-ball action chosen in the last cycle that had a kickable ball in play on.
+  const PlannedAction& last_action() const { return last_action_; }
 
  private:
   BodyCommand decide_body(const world::WorldModel& wm, Vector2D target);
   bool our_kickoff_expected(const world::WorldModel& wm) const;
+  /// Kickable ball in play on: continue a multi-kick sequence or plan (shoot / pass / dribble / hold / clear).
+  BodyCommand play_with_ball(const world::WorldModel& wm);
 
   std::unique_ptr<Formation> formation_;
   DecisionOptions options_;
@@ -103,6 +111,15 @@ class Decision {
   ContextBlend blend_;
   int cooldown_until_ = -1;
   int last_catch_cycle_ = -1000;
+  InterceptTable table_;
+  ActionPlanner planner_;
+  PlannedAction last_action_;
+  /// A kick sequence under way (the previous touch prepared the ball): continued next cycle.
+  struct KickCommit {
+    int cycle = -1000;  ///< world cycle of the preparing touch
+    Vector2D target;
+    double speed = 0.0, min_speed = 0.0;
+  } commit_;
 };
 
 }  // namespace fs::agent
