@@ -1,0 +1,46 @@
+// fs_skills: the ball skills on engine scenarios (fs_sim physics and noise): interception prediction against
+// what happened, and the smart kick (1-3 touches) against a one-kick baseline.
+//   fs_skills --intercept 2000 --kick 2000 --seed 1
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+
+#include "fs/scenario/skill_scenarios.h"
+
+namespace {
+
+int run(int argc, char** argv) {
+  CLI::App app{"fs_skills: interception and kick figures on engine scenarios"};
+  int intercept = 1000, kick = 1000;
+  std::uint64_t seed = 1;
+  app.add_option("--intercept", intercept, "interception scenarios (0 = skip)")->check(CLI::NonNegativeNumber);
+  app.add_option("--kick", kick, "kick scenarios, each for the smart kick and the baseline (0 = skip)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", seed, "scenario seed");
+  CLI11_PARSE(app, argc, argv);
+  using clock = std::chrono::steady_clock;
+  if (intercept > 0) {
+    const auto t0 = clock::now();
+    const auto f = fs::scenario::run_intercept_scenarios(intercept, seed);
+    std::printf("%s  [%.1f s]\n", f.summary().c_str(), std::chrono::duration<double>(clock::now() - t0).count());
+  }
+  if (kick > 0) {
+    const auto s = fs::scenario::run_kick_scenarios(kick, seed, true);
+    std::printf("smart %s\n", s.summary().c_str());
+    const auto b = fs::scenario::run_kick_scenarios(kick, seed, false);
+    std::printf("one-kick baseline %s\n", b.summary().c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fs_skills: %s\n", e.what());
+    return 1;
+  }
+}
