@@ -14,6 +14,7 @@ constexpr double kGoalieControl = 1.3 + 0.2;             // reliable catch radiu
 
 bool in_their_area(Vector2D p) { return p.x > 36.0 && std::abs(p.y) < 20.16; }
 bool in_pitch(Vector2D p) { return std::abs(p.x) < 51.5 && std::abs(p.y) < 33.0; }
+bool in_our_area(Vector2D p) { return p.x < -36.0 && std::abs(p.y) < 20.16; }
 
 }  // namespace
 
@@ -31,7 +32,9 @@ const char* to_string(ActionKind k) {
 
 double field_value(Vector2D p) {
   const Vector2D goal{52.5, 0.0};
-  return p.x + std::max(0.0, 40.0 - p.dist(goal));
+  // Ball x and closeness to their goal; the ball near our own goal costs as much again.
+  const Vector2D own{-52.5, 0.0};
+  return p.x + std::max(0.0, 40.0 - p.dist(goal)) - std::max(0.0, 20.0 - p.dist(own));
 }
 
 int ball_cycles_for(double dist, double speed, double decay) {
@@ -94,6 +97,14 @@ PlannedAction ActionPlanner::plan(const world::WorldModel& wm) {
   auto consider = [&](PlannedAction a) {
     if (a.value > best.value) best = a;
   };
+  // The least risky forward-going candidate (largest opponent margin, then value), for when nothing is safe
+  // and an opponent is on us: a pass or dribble he may still not reach beats holding the ball into a tackle.
+  PlannedAction risky;
+  risky.opp_margin = -1000;
+  auto consider_risky = [&](const PlannedAction& a) {
+    if (a.target.x < ball.x - 10.0) return;
+    if (a.opp_margin > risky.opp_margin || (a.opp_margin == risky.opp_margin && a.value > risky.value)) risky = a;
+  };
 
   // ---- shots ----
   if (ball.dist(goal) < options_.shoot_max_dist) {
@@ -135,6 +146,8 @@ PlannedAction ActionPlanner::plan(const world::WorldModel& wm) {
         target += Vector2D{k == 9 ? 10.0 : 16.0, 0.0};
       }
       if (!in_pitch(target)) continue;
+      // Inside our penalty area the ball only goes away from our goal (a lost back pass there is a chance).
+      if (in_our_area(target) && target.x < ball.x + 2.0) continue;
       const Vector2D to = target - ball;
       const double dist = to.length();
       if (dist < options_.pass_min_dist || dist > options_.pass_max_dist) continue;
@@ -150,9 +163,11 @@ PlannedAction ActionPlanner::plan(const world::WorldModel& wm) {
       const int recv = InterceptTable::player_cycles_to(m, target, mate_control, dashes_, mate_opt);
       if (recv > steps + delay + (direct ? 2 : 0)) continue;
       const int margin = opponent_margin(wm, ball, u, speed, steps, delay);
-      if (margin < options_.safety_margin) continue;
       const double value = field_value(target) + std::min(margin, 4) * 1.0 - (direct ? 0.0 : 0.5);
-      consider({ActionKind::Pass, target, speed, speed * 0.85, n, steps, margin, value});
+      const PlannedAction a{ActionKind::Pass, target, speed, speed * 0.85, n, steps, margin, value};
+      consider_risky(a);
+      if (margin < options_.safety_margin) continue;
+      consider(a);
     }
   }
 
@@ -175,7 +190,7 @@ PlannedAction ActionPlanner::plan(const world::WorldModel& wm) {
         if (evaluated_ >= options_.max_candidates) break;
         const Vector2D u = Vector2D::polar(1.0, base + da);
         const Vector2D target = ball + u * dd;
-        if (!in_pitch(target)) continue;
+        if (!in_pitch(target) || in_our_area(target)) continue;
         ++evaluated_;
         const double speed = first_speed_for_dist(sp, dd, 0.35);
         const int steps = ball_cycles_for(dd, speed, d);
@@ -183,9 +198,12 @@ PlannedAction ActionPlanner::plan(const world::WorldModel& wm) {
         if (self_cycles > steps + 2) continue;
         const int delay = kick_delay(u, speed);
         const int margin = opponent_margin(wm, ball, u, speed, std::max(steps, self_cycles), delay);
-        if (margin < options_.safety_margin + 1) continue;
         const double value = field_value(target) + std::min(margin, 4) * 0.8 - 1.0;
-        consider({ActionKind::Dribble, target, speed, speed * 0.8, wm.unum(), steps, margin, value});
+        const PlannedAction a{ActionKind::Dribble, target, speed, speed * 0.8, wm.unum(), steps, margin, value};
+        // A dribble the opponent only just cannot reach counts as risky: we have to reach it too.
+        consider_risky({a.kind, a.target, a.first_speed, a.min_speed, a.receiver, a.ball_steps, a.opp_margin - 1, a.value});
+        if (margin < options_.safety_margin + 1) continue;
+        consider(a);
       }
     }
   }
@@ -216,6 +234,8 @@ PlannedAction ActionPlanner::plan(const world::WorldModel& wm) {
         c = {ActionKind::Clear, target, sp.ball_speed_max, 1.8, 0, 15, m, field_value(target)};
       }
     }
+    // A risky pass or dribble with a better margin than the best clearance (and not hopeless) goes first.
+    if (risky.kind != ActionKind::None && risky.opp_margin >= 0 && risky.opp_margin >= best_m) return risky;
     return c;
   }
   // Nothing safe and nobody close: keep the ball.

@@ -182,6 +182,13 @@ BodyCommand Decision::play_with_ball(const world::WorldModel& wm) {
   }
   SmartKickOptions ko;
   if (last_action_.kind == ActionKind::Dribble) ko.max_kicks = 2;
+  // Pressed: every preparing touch gives the opponent a cycle; release now with what one kick gives.
+  double opp_near = 1e9;
+  for (int u = 1; u <= 11; ++u) {
+    const auto& o = wm.opponents()[static_cast<std::size_t>(u)];
+    if (o.known(3) && wm.ball().pos) opp_near = std::min(opp_near, o.pos->dist(*wm.ball().pos));
+  }
+  if (opp_near < options_.pressed_dist) ko.max_kicks = 1;
   const KickSequence seq = smart_kick(wm, last_action_.target, last_action_.first_speed, last_action_.min_speed, ko);
   if (!seq.found) return hold_ball(wm);
   if (seq.kicks > 1) commit_ = {wm.cycle(), last_action_.target, last_action_.first_speed, last_action_.min_speed};

@@ -1,6 +1,6 @@
 // fs_skills: the ball skills on engine scenarios (fs_sim physics and noise): interception prediction against
 // what happened, and the smart kick (1-3 touches) against a one-kick baseline.
-//   fs_skills --intercept 2000 --kick 2000 --seed 1
+//   fs_skills --intercept 1000 --kick 1000 --planner 1000 --seed 1
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -12,10 +12,12 @@ namespace {
 
 int run(int argc, char** argv) {
   CLI::App app{"fs_skills: interception and kick figures on engine scenarios"};
-  int intercept = 1000, kick = 1000;
+  int intercept = 1000, kick = 1000, planner = 0;
   std::uint64_t seed = 1;
   app.add_option("--intercept", intercept, "interception scenarios (0 = skip)")->check(CLI::NonNegativeNumber);
   app.add_option("--kick", kick, "kick scenarios, each for the smart kick and the baseline (0 = skip)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--planner", planner, "random 11 vs 11 states timed through the action planner (0 = skip)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--seed", seed, "scenario seed");
   CLI11_PARSE(app, argc, argv);
@@ -31,6 +33,7 @@ int run(int argc, char** argv) {
     const auto b = fs::scenario::run_kick_scenarios(kick, seed, false);
     std::printf("one-kick baseline %s\n", b.summary().c_str());
   }
+  if (planner > 0) std::printf("%s\n", fs::scenario::run_planner_scenarios(planner, seed).summary().c_str());
   return 0;
 }
 

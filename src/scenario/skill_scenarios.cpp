@@ -1,10 +1,12 @@
 #include "fs/scenario/skill_scenarios.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
 
+#include "fs/agent/action_planner.h"
 #include "fs/agent/intercept_table.h"
 #include "fs/agent/smart_kick.h"
 #include "fs/scenario/seeing_player.h"
@@ -152,6 +154,7 @@ InterceptFigures run_intercept_scenarios(int trials, std::uint64_t seed) {
     }
     ++fig.trials;
     const int err = actual - predicted;
+    abs_sum += std::abs(err);
     if (err == 0) ++fig.exact;
     if (std::abs(err) <= 1) ++fig.within_one;
     if (err > 1) ++fig.later;
@@ -271,6 +274,62 @@ KickFigures run_kick_scenarios(int trials, std::uint64_t seed, bool smart) {
   fig.share_speed_2_9 = static_cast<double>(fast) / ok;
   fig.mean_dir_error = dir_sum / ok;
   fig.mean_kicks = kicks_sum / std::max(fig.trials, 1);
+  return fig;
+}
+
+std::string PlannerFigures::summary() const {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "planner: %d states: %.0f us per plan (max %.0f), %.0f candidates; chose shoot %d, pass %d, dribble %d, "
+                "hold %d, clear %d",
+                trials, mean_us, max_us, mean_evaluated, shoot, pass, dribble, hold, clear);
+  return buf;
+}
+
+PlannerFigures run_planner_scenarios(int trials, std::uint64_t seed) {
+  PlannerFigures fig;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const rcss::ServerParam sp = scenario_params();
+  agent::ActionPlanner planner;
+  double sum_us = 0.0, sum_eval = 0.0;
+  for (int trial = 0; trial < trials; ++trial) {
+    sim::Engine eng(sp);
+    eng.set_team_name(sim::Side::Left, "A");
+    eng.set_team_name(sim::Side::Right, "B");
+    for (auto side : {sim::Side::Left, sim::Side::Right})
+      for (int u = 1; u <= 11; ++u) (void)eng.add_player(side, u == 1, u);
+    const Vector2D self{-45.0 + 90.0 * uni(rng), -30.0 + 60.0 * uni(rng)};
+    for (auto side : {sim::Side::Left, sim::Side::Right}) {
+      for (int u = 1; u <= 11; ++u) {
+        Vector2D p{-50.0 + 100.0 * uni(rng), -32.0 + 64.0 * uni(rng)};
+        if (u == 1) p = {side == sim::Side::Left ? -50.0 : 50.0, -5.0 + 10.0 * uni(rng)};
+        if (side == sim::Side::Left && u == 7) p = self;
+        (void)eng.place_player(side, u, p, -180.0 + 360.0 * uni(rng));
+      }
+    }
+    eng.place_ball(self + Vector2D::polar(0.6, -180.0 + 360.0 * uni(rng)), {});
+    eng.change_play_mode(rcss::PlayMode::PlayOn);
+    world::WorldModel wm = make_engine_world(eng, sim::Side::Left, 7);
+    sync_world_from_engine(wm, eng, sim::Side::Left, 7);
+    const auto t0 = std::chrono::steady_clock::now();
+    const agent::PlannedAction a = planner.plan(wm);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    ++fig.trials;
+    sum_us += us;
+    fig.max_us = std::max(fig.max_us, us);
+    sum_eval += planner.evaluated();
+    switch (a.kind) {
+      case agent::ActionKind::Shoot: ++fig.shoot; break;
+      case agent::ActionKind::Pass: ++fig.pass; break;
+      case agent::ActionKind::Dribble: ++fig.dribble; break;
+      case agent::ActionKind::Hold: ++fig.hold; break;
+      case agent::ActionKind::Clear: ++fig.clear; break;
+      case agent::ActionKind::None: break;
+    }
+  }
+  fig.mean_us = sum_us / std::max(fig.trials, 1);
+  fig.mean_evaluated = sum_eval / std::max(fig.trials, 1);
   return fig;
 }
 

@@ -55,6 +55,8 @@ struct DecisionOptions {
   TeamAssignmentOptions team;
   /// Name of the context in which field players other than the chaser mark (needs mark weights).
   std::string mark_context = "mark";
+  /// With an opponent this close to the ball, the with-ball kick uses one touch (no preparing kicks) (m).
+  double pressed_dist = 2.5;
 };
 
 /// What the decision did this cycle (for logs and tests).

@@ -59,4 +59,17 @@ struct KickFigures {
 /// wanted direction).
 KickFigures run_kick_scenarios(int trials, std::uint64_t seed, bool smart);
 
+struct PlannerFigures {
+  int trials = 0;
+  double mean_us = 0.0;          ///< wall time of one ActionPlanner::plan (microseconds)
+  double max_us = 0.0;
+  double mean_evaluated = 0.0;   ///< candidates per plan
+  int shoot = 0, pass = 0, dribble = 0, hold = 0, clear = 0;  ///< chosen kinds
+  std::string summary() const;
+};
+
+/// `trials` random 11 vs 11 states (all players seen) with the ball kickable by our player 7: the cost of one
+/// plan and what it chose.
+PlannerFigures run_planner_scenarios(int trials, std::uint64_t seed);
+
 }  // namespace fs::scenario
