@@ -1,31 +1,71 @@
 #!/usr/bin/env python3
-"""tools/series.py: play N full matches on fs_server with tools/match.sh and print one table.
+"""tools/series.py: play N matches with tools/match.sh and print one table with confidence intervals.
 
-  tools/series.py --left learned --right static -n 10 [--half-time 300] [--out out/series] [--port 6100]
-                  [--left-option=ARG]... [--right-option=ARG]... [--label NAME]
+  tools/series.py --left learned --right team:/path/to/helios-base/start.sh --server-bin rcssserver -n 50
+                  [--half-time 300] [--mode synch|realtime] [--out out/series] [--port 6100]
+                  [--workers [N] | --scheduler tcp://HOST:PORT [--project-dir DIR]] [--match-timeout S]
+                  [--left-option=ARG]... [--right-option=ARG]... [--label NAME] [--no-play]
   (write --left-option=--contexts with "=" when ARG starts with "-")
 
-Per match: the score from fs_server's result line; possession, the share of play_on cycles in which the
-player nearest to the ball (from the CSV trace) is the left team's; and each team's mean distance to its
-targets: the mean of |true position - target| (metres) over every row of the players' traces
-(DIR/{left,right}/*.trace.csv, `fs_player --trace`: the target the player chose that cycle) whose intent is
-`position` or `wait` (going to or standing at its formation / marking target, i.e. not chasing, kicking,
-catching or searching), goalie included, at the play_on cycles of the server trace (DIR/match.csv: true
-positions, joined on game time). Target step: each team's mean |target(t) - target(t-1)| of a player between
-consecutive play_on cycles, and the share of steps longer than 3 m (a player runs ~1 m per cycle).
---no-play recomputes the table from the match directories already in --out.
-Seeds are 1..N, so a series is repeatable. KIND: see tools/start.sh --help (learned, learned-base, static, sbsp).
+KIND (--left, --right): our formations (learned, learned-base, static, sbsp; tools/start.sh --help) or
+team:PATH, another team's start script taking -h HOST -p PORT -t TEAM (tools/match.sh --help).
+Seeds are 1..N (server::random_seed), so a series on fs_server is repeatable.
+
+Without --workers/--scheduler the matches are played one after another on PORT..PORT+2. With them each match is
+one task of a Dask distributed cluster: --workers N starts a local cluster of N worker processes (default: one
+per core), --scheduler uses a running one (`dask scheduler`, and `dask worker tcp://HOST:PORT --nthreads 1` on
+each machine, the project built at the same path or at --project-dir). A task picks free ports on its worker's
+loopback, plays with tools/match.sh and returns the match's figures; the match directory stays on the worker's
+disk under --out. A match that fails or runs past --match-timeout is retried once on another worker, then
+reported; Ctrl-C stops every match started.
+
+The table has, per side: goals per match with a 95 % confidence interval (Student's t over the matches), the
+goal difference per match (left - right) with its interval, shots (on target) and passes completed per match
+with the completion rate, possession (share of play_on cycles in which that side's player is nearest the ball),
+and offences per match: fouls (charge/push), back passes. All from each match's game log (fs_stats, so the
+figures are the same on any server). On fs_server, whose CSV trace has the true positions, a second table gives
+each side's positioning: mean |position - target| of players going to or standing at their target (trace intent
+`position` or `wait`), and the mean step of a player's target between consecutive play_on cycles.
+--no-play recomputes the tables from the match directories already in --out.
 """
 import argparse
 import csv
+import ctypes
 import glob
+import json
 import math
 import os
+import random
 import re
+import signal
+import socket
 import subprocess
 import sys
+import time
 
 POSITIONING = {"position", "wait"}
+# Two-sided 95 % quantiles of Student's t by degrees of freedom (1..30); 1.96 beyond.
+T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
+       2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045,
+       2.042]
+
+
+def mean_ci(values):
+    """(mean, half width of the 95 % confidence interval of the mean); half width nan for fewer than 2."""
+    n = len(values)
+    if n == 0:
+        return float("nan"), float("nan")
+    m = sum(values) / n
+    if n < 2:
+        return m, float("nan")
+    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1))
+    t = T95[n - 2] if n - 1 <= len(T95) else 1.96
+    return m, t * sd / math.sqrt(n)
+
+
+def fmt_ci(values, digits=2):
+    m, h = mean_ci(values)
+    return f"{m:.{digits}f}" if math.isnan(h) else f"{m:.{digits}f} ± {h:.{digits}f}"
 
 
 def target_distance(match_dir, team_dir):
@@ -52,35 +92,15 @@ def target_distance(match_dir, team_dir):
                 n += 1
     return total / n if n else float("nan")
 
-def possession(trace_path):
-    ours = total = 0
-    with open(trace_path, newline="") as f:
-        for row in csv.DictReader(f):
-            if row["playmode"] != "play_on":
-                continue
-            bx, by = float(row["ball_x"]), float(row["ball_y"])
-            best = None
-            for side in "lr":
-                for u in range(1, 12):
-                    x, y = row.get(f"{side}{u}_x", ""), row.get(f"{side}{u}_y", "")
-                    if x == "" or y == "":
-                        continue
-                    d = math.hypot(float(x) - bx, float(y) - by)
-                    if best is None or d < best[0]:
-                        best = (d, side)
-            if best:
-                total += 1
-                ours += best[1] == "l"
-    return ours / total if total else float("nan")
 
 def target_steps(match_dir, team_dir):
-    """(mean |target(t) - target(t-1)| in m, share of steps > 3 m) over consecutive play_on cycles per player."""
+    """Mean |target(t) - target(t-1)| in m over consecutive play_on cycles per player; nan without data."""
     play_on = set()
     with open(os.path.join(match_dir, "match.csv"), newline="") as f:
         for row in csv.DictReader(f):
             if row["playmode"] == "play_on":
                 play_on.add(int(row["time"]))
-    total = jumps = n = 0
+    total = n = 0
     for path in glob.glob(os.path.join(match_dir, team_dir, "*.trace.csv")):
         prev = None
         with open(path, newline="") as f:
@@ -90,22 +110,205 @@ def target_steps(match_dir, team_dir):
                     continue
                 cur = (int(row["cycle"]), float(row["target_x"]), float(row["target_y"]))
                 if prev and cur[0] == prev[0] + 1 and cur[0] in play_on and prev[0] in play_on:
-                    step = math.hypot(cur[1] - prev[1], cur[2] - prev[2])
-                    total += step
-                    jumps += step > 3.0
+                    total += math.hypot(cur[1] - prev[1], cur[2] - prev[2])
                     n += 1
                 prev = cur
-    return (total / n, jumps / n) if n else (float("nan"), float("nan"))
+    return total / n if n else float("nan")
+
+
+def match_command(opts, root, out, seed, port):
+    cmd = ["bash", os.path.join(root, "tools/match.sh"), "--left", opts["left"], "--right", opts["right"],
+           "--half-time", str(opts["half_time"]), "--seed", str(seed), "--out", out, "--port", str(port),
+           "--mode", opts["mode"]]
+    if opts["server_bin"]:
+        cmd += ["--server-bin", opts["server_bin"]]
+    for o in opts["left_option"]:
+        cmd += ["--left-option", o]
+    for o in opts["right_option"]:
+        cmd += ["--right-option", o]
+    return cmd
+
+
+def read_match(out, seed):
+    """(stats dict, positioning tuple or None) of a played match directory; raises RuntimeError."""
+    try:
+        with open(os.path.join(out, "stats.json")) as f:
+            stats = json.load(f)
+    except (OSError, ValueError) as e:
+        raise RuntimeError(f"match {seed}: no stats ({e})")
+    positioning = None
+    if os.path.exists(os.path.join(out, "match.csv")):
+        positioning = (target_distance(out, "left"), target_distance(out, "right"),
+                       target_steps(out, "left"), target_steps(out, "right"))
+    return stats, positioning
+
+
+def play(opts, root, label, seed, port, stop=None):
+    """Plays (or, with no_play, re-reads) one match; returns (stats, positioning) or raises RuntimeError.
+    `stop()`: polled every second; when true the match is ended (SIGTERM: match.sh stops server and teams)."""
+    out = os.path.join(opts["out"], f"{label}-{seed}")
+    if not opts["no_play"]:
+        # The match ends with this process too (Linux: the parent-death signal), so no server or team is left
+        # behind by a worker that is stopped.
+        def die_with_parent():
+            try:
+                ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+            except OSError:
+                pass
+        proc = subprocess.Popen(match_command(opts, root, out, seed, port), stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True, preexec_fn=die_with_parent)
+        start = time.monotonic()
+        while True:
+            try:
+                _, err = proc.communicate(timeout=1.0)
+                break
+            except subprocess.TimeoutExpired:
+                late = time.monotonic() - start > opts["match_timeout"]
+                if late or (stop and stop()):
+                    proc.terminate()
+                    try:
+                        proc.communicate(timeout=15)
+                    except subprocess.TimeoutExpired:
+                        proc.kill()
+                    raise RuntimeError(f"match {seed} " + (f"ran past {opts['match_timeout']} s" if late else "stopped"))
+        if proc.returncode != 0:
+            raise RuntimeError(f"match {seed} failed (exit {proc.returncode}): {err.strip()[-400:]}")
+    return read_match(out, seed)
+
+
+def free_port_block(count=3):
+    """A base port with `count` consecutive free UDP ports on loopback (the server's player, trainer and coach
+    ports)."""
+    rng = random.Random()
+    for _ in range(200):
+        base = rng.randrange(20000, 60000)
+        socks = []
+        try:
+            for p in range(base, base + count):
+                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+                socks.append(s)
+                s.bind(("127.0.0.1", p))
+            return base
+        except OSError:
+            continue
+        finally:
+            for s in socks:
+                s.close()
+    raise RuntimeError("no free block of UDP ports on 127.0.0.1")
+
+
+def dask_task(opts, project_dir, label, seed, stop_name):
+    """One match on a Dask worker: free ports, tools/match.sh, the figures. Never raises: errors come back as
+    {"error": ...} with the worker's address, so the driver can retry on another worker."""
+    import distributed
+    worker = distributed.get_worker()
+    stop_event = distributed.Event(stop_name)
+    try:
+        stats, positioning = play(opts, project_dir, label, seed, free_port_block(), stop=stop_event.is_set)
+        return {"stats": stats, "positioning": positioning, "worker": worker.address, "name": str(worker.name)}
+    except Exception as e:  # noqa: BLE001 (reported to the driver)
+        return {"error": str(e), "worker": worker.address}
+
+
+def run_serial(opts, root, label, seeds, report):
+    for seed in seeds:
+        try:
+            stats, positioning = play(opts, root, label, seed, opts["port"])
+            report(seed, stats, positioning, None, None)
+        except RuntimeError as e:
+            report(seed, None, None, None, str(e))
+
+
+def run_dask(opts, a, root, label, seeds, report):
+    import distributed
+    cluster = None
+    if a.scheduler:
+        client = distributed.Client(a.scheduler)
+    else:
+        cluster = distributed.LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
+                                           host="127.0.0.1", dashboard_address=None)
+        client = distributed.Client(cluster)
+    project_dir = a.project_dir or root
+    stop_name = f"fs-series-stop-{os.getpid()}-{time.time_ns()}"
+    stop = distributed.Event(stop_name, client=client)
+    try:
+        futures = {client.submit(dask_task, opts, project_dir, label, seed, stop_name, pure=False): (seed, 0)
+                   for seed in seeds}
+        pending = distributed.as_completed(list(futures))
+        for fut in pending:
+            seed, tries = futures.pop(fut)
+            r = fut.result()
+            if "error" not in r:
+                report(seed, r["stats"], r["positioning"], r["name"], None)
+                continue
+            others = [w for w in client.scheduler_info()["workers"] if w != r["worker"]]
+            if tries == 0 and others:
+                print(f"series: {r['error']} on {r['worker']}; retrying on another worker", file=sys.stderr, flush=True)
+                retry = client.submit(dask_task, opts, project_dir, label, seed, stop_name, pure=False,
+                                      workers=others, allow_other_workers=False)
+                futures[retry] = (seed, 1)
+                pending.add(retry)
+            else:
+                report(seed, None, None, None, f"{r['error']} (on {r['worker']})")
+    except KeyboardInterrupt:
+        print("series: stopping every match", file=sys.stderr, flush=True)
+        stop.set()
+        time.sleep(2.0)
+        raise
+    finally:
+        client.close()
+        if cluster:
+            cluster.close()
+
+
+def side_cells(rows, side):
+    def per_match(key):
+        return [r[side][key] for r in rows]
+    passes = sum(per_match("passes"))
+    done = sum(per_match("passes_completed"))
+    shots, on_target = per_match("shots"), per_match("shots_on_target")
+    return [fmt_ci(per_match("goals")),
+            f"{sum(shots) / len(rows):.1f} ({sum(on_target) / len(rows):.1f})",
+            f"{done / len(rows):.1f} ({done / passes:.0%})" if passes else "0",
+            f"{sum(per_match('possession')) / len(rows):.0%}",
+            f"{sum(per_match('fouls')) / len(rows):.2f} / {sum(per_match('back_passes')) / len(rows):.2f}"]
+
+
+def print_tables(label, rows, positioning):
+    w = sum(r["left"]["goals"] > r["right"]["goals"] for r in rows)
+    d = sum(r["left"]["goals"] == r["right"]["goals"] for r in rows)
+    l = len(rows) - w - d
+    diff = [r["left"]["goals"] - r["right"]["goals"] for r in rows]
+    left, right = rows[0]["left"]["team"], rows[0]["right"]["team"]
+    print(f"\n{label}: {left} (left) vs {right} (right), {len(rows)} matches; per match, 95 % confidence intervals")
+    print("| side | team | goals | shots (on target) | passes completed (rate) | possession | fouls / back passes |")
+    print("|---|---|---|---|---|---|---|")
+    print(f"| left | {left} | " + " | ".join(side_cells(rows, "left")) + " |")
+    print(f"| right | {right} | " + " | ".join(side_cells(rows, "right")) + " |")
+    print(f"won-drawn-lost (left): {w}-{d}-{l}; goal difference per match (left - right): {fmt_ci(diff)}; "
+          f"goals {sum(r['left']['goals'] for r in rows)} - {sum(r['right']['goals'] for r in rows)}")
+    pos = [p for p in positioning if p]
+    if pos:
+        mean = lambda k: sum(p[k] for p in pos if not math.isnan(p[k])) / max(1, sum(not math.isnan(p[k]) for p in pos))
+        print(f"positioning (fs_server trace, {len(pos)} matches): distance to targets {mean(0):.2f} / "
+              f"{mean(1):.2f} m, target step {mean(2):.2f} / {mean(3):.2f} m (left / right)")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--left", default="learned")
     ap.add_argument("--right", default="static")
-    ap.add_argument("-n", type=int, default=10)
-    ap.add_argument("--half-time", type=int, default=300)
+    ap.add_argument("-n", type=int, default=10, help="matches (seeds 1..N)")
+    ap.add_argument("--half-time", type=int, default=300, help="seconds of 10 cycles (300 = 3000 cycles)")
+    ap.add_argument("--server-bin", help="server binary (default: the bundled fs_server; e.g. rcssserver)")
+    ap.add_argument("--mode", default="synch", choices=["synch", "realtime"])
+    ap.add_argument("--workers", type=int, nargs="?", const=os.cpu_count() or 1,
+                    help="play on a local Dask cluster of N worker processes (default N: one per core)")
+    ap.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="play on a running Dask cluster")
+    ap.add_argument("--project-dir", help="the project's path on the Dask workers (default: this one's)")
+    ap.add_argument("--match-timeout", type=float, default=1800, help="seconds before a match counts as hung")
     ap.add_argument("--out", default="out/series")
-    ap.add_argument("--port", type=int, default=6100)
+    ap.add_argument("--port", type=int, default=6100, help="base port of a serial series (uses PORT..PORT+2)")
     ap.add_argument("--left-option", action="append", default=[], metavar="ARG",
                     help="one more fs_player argument for the left team (repeat; match.sh --left-option)")
     ap.add_argument("--right-option", action="append", default=[], metavar="ARG")
@@ -113,46 +316,68 @@ def main():
     ap.add_argument("--no-play", action="store_true",
                     help="do not play: recompute the table from the matches already in --out")
     a = ap.parse_args()
+    if a.n < 1 or (a.workers is not None and a.workers < 1):
+        ap.error("-n and --workers must be >= 1")
+    if a.workers and a.scheduler:
+        ap.error("--workers and --scheduler exclude each other")
+    distributed_run = (a.workers or a.scheduler) and not a.no_play
+    if distributed_run:
+        ensure_distributed()
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    label = a.label or f"{a.left}-vs-{a.right}"
-    passthrough = [x for o in a.left_option for x in ("--left-option", o)] + \
-                  [x for o in a.right_option for x in ("--right-option", o)]
-    rows = []
-    for seed in range(1, a.n + 1):
-        out = os.path.join(a.out, f"{label}-{seed}")
-        if a.no_play:
-            try:
-                with open(os.path.join(out, "server.log")) as f:
-                    stdout, code, err = f.read(), 0, ""
-            except OSError as e:
-                stdout, code, err = "", 1, str(e)
-        else:
-            r = subprocess.run(["bash", os.path.join(root, "tools/match.sh"), "--left", a.left, "--right", a.right,
-                                "--half-time", str(a.half_time), "--seed", str(seed), "--out", out,
-                                "--port", str(a.port)] + passthrough, capture_output=True, text=True)
-            stdout, code, err = r.stdout, r.returncode, r.stderr
-        m = re.search(r"^(\S+) (\d+) - (\d+) (\S+)$", stdout, re.M)
-        if code != 0 or not m:
-            print(f"series: match {seed} failed (exit {code}): {err.strip()[-300:]}", file=sys.stderr)
-            return 1
-        gf, ga = int(m.group(2)), int(m.group(3))
-        pos = possession(os.path.join(out, "match.csv"))
-        dist_l, dist_r = target_distance(out, "left"), target_distance(out, "right")
-        (step_l, jump_l), (step_r, jump_r) = target_steps(out, "left"), target_steps(out, "right")
-        rows.append((seed, gf, ga, pos, dist_l, dist_r, step_l, jump_l, step_r, jump_r))
-        print(f"  match {seed:2d}: {m.group(1)} {gf} - {ga} {m.group(4)}  possession {pos:.0%}  "
-              f"distance to targets {dist_l:.2f} / {dist_r:.2f} m  target step {step_l:.2f} ({jump_l:.1%} > 3 m) / "
-              f"{step_r:.2f} ({jump_r:.1%}) m", flush=True)
-    w = sum(r[1] > r[2] for r in rows); d = sum(r[1] == r[2] for r in rows); l = len(rows) - w - d
-    gf = sum(r[1] for r in rows); ga = sum(r[2] for r in rows)
-    mean = lambda k: sum(r[k] for r in rows) / len(rows)
-    print("| series | matches | won-drawn-lost | goals for | goals against | possession | "
-          "distance to targets, left / right (m) | target step per cycle, left / right (m) |")
-    print("|---|---|---|---|---|---|---|---|")
-    print(f"| {a.label or f'{a.left} vs {a.right}'} | {len(rows)} | {w}-{d}-{l} | {gf} | {ga} | "
-          f"{mean(3):.0%} | {mean(4):.2f} / {mean(5):.2f} | {mean(6):.2f} ({mean(7):.1%} > 3 m) / "
-          f"{mean(8):.2f} ({mean(9):.1%}) |")
+    label = a.label or re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{a.left}-vs-{a.right}")
+    opts = {k: getattr(a, k) for k in ("left", "right", "half_time", "server_bin", "mode", "left_option",
+                                        "right_option", "no_play", "port", "match_timeout")}
+    opts["out"] = os.path.abspath(a.out)
+    results, failed, where = {}, [], {}
+
+    def report(seed, stats, positioning, worker, error):
+        done = len(results) + len(failed) + 1
+        bar = "#" * (20 * done // a.n) + "." * (20 - 20 * done // a.n)
+        if error:
+            failed.append(seed)
+            print(f"  [{bar}] {done}/{a.n} match {seed:3d}: FAILED {error}", flush=True)
+            return
+        results[seed] = (stats, positioning)
+        if worker:
+            where[worker] = where.get(worker, 0) + 1
+        L, R = stats["left"], stats["right"]
+        print(f"  [{bar}] {done}/{a.n} match {seed:3d}: {stats['result']}  shots {L['shots']}/{R['shots']}  "
+              f"passes {L['passes_completed']}/{R['passes_completed']}  possession {L['possession']:.0%}"
+              + (f"  ({worker})" if worker else ""), flush=True)
+
+    seeds = list(range(1, a.n + 1))
+    if distributed_run:
+        run_dask(opts, a, root, label, seeds, report)
+    else:
+        run_serial(opts, root, label, seeds, report)
+    if not results:
+        print("series: no match finished", file=sys.stderr)
+        return 1
+    done = sorted(results)
+    print_tables(a.label or f"{a.left} vs {a.right}", [results[s][0] for s in done], [results[s][1] for s in done])
+    if where:
+        print("played on: " + ", ".join(f"{w}: {n}" for w, n in sorted(where.items())))
+    if failed:
+        print(f"series: {len(failed)} match(es) failed: seeds {sorted(failed)}", file=sys.stderr)
+        return 1
     return 0
+
+
+def ensure_distributed():
+    """Dask distributed importable, or this script re-run by the interpreter that has it (Debian's
+    python3-distributed belongs to /usr/bin/python3, which need not be the python3 on PATH)."""
+    try:
+        import distributed  # noqa: F401
+        return
+    except ImportError:
+        pass
+    system = "/usr/bin/python3"
+    if (os.path.exists(system) and os.path.realpath(sys.executable) != os.path.realpath(system)
+            and not os.environ.get("FS_SERIES_REEXEC")):
+        os.environ["FS_SERIES_REEXEC"] = "1"
+        os.execv(system, [system, os.path.abspath(__file__)] + sys.argv[1:])
+    sys.exit("series: --workers / --scheduler need Dask distributed (Debian: python3-distributed; PyPI: distributed)")
+
 
 if __name__ == "__main__":
     sys.exit(main())
