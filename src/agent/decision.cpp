@@ -271,9 +271,9 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
   }
 
   // Play on: the interception table decides who chases (helios-base's rule: self <= 3 cycles, or no slower
-  // than the fastest teammate and less than 3 cycles behind the fastest opponent) and how (the plan's first
+  // than the fastest teammate and, unless chaser_presses, less than 3 cycles behind the fastest opponent) and how (the plan's first
   // command: turn, dash or omni dash toward the reach point, stamina-safe).
-  if (play_on && !cooling && should_chase(table_) &&
+  if (play_on && !cooling && should_chase(table_, !options_.chaser_presses) &&
       (!wm.is_goalie() || (table_.self().point.x < -36.0 && std::abs(table_.self().point.y) < 20.16))) {
     intent_ = Intent::Intercept;
     const BodyCommand& c = table_.self().first;

@@ -50,7 +50,6 @@ void BallPath::build(Vector2D p, Vector2D v, double decay, int max_steps) {
     pos[static_cast<std::size_t>(i)] = p;
     vel[static_cast<std::size_t>(i)] = v;
     ++size;
-    if (i >= 10 && v.length() < 0.005) break;
     if (std::abs(p.x) > 52.5 + 5.0 || std::abs(p.y) > 34.0 + 5.0) break;
     p += v;
     v *= decay;
@@ -286,10 +285,10 @@ void InterceptTable::update(const world::WorldModel& wm) {
   }
 }
 
-bool should_chase(const InterceptTable& t) {
+bool should_chase(const InterceptTable& t, bool opponent_clause) {
   const int s = t.self_step();
   if (s >= 1000) return false;
-  return s <= 3 || (s <= t.mate_step() && s < t.opp_step() + 3);
+  return s <= 3 || (s <= t.mate_step() && (!opponent_clause || s < t.opp_step() + 3));
 }
 
 }  // namespace fs::agent

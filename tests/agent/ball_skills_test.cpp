@@ -87,6 +87,26 @@ TEST(InterceptTable, OthersAreFasterWhenNearerAndTheChaseRuleFollows) {
   EXPECT_TRUE(should_chase(t6));
 }
 
+TEST(InterceptTable, TheOpponentClauseLeavesABallTheOpponentWinsEasily) {
+  rcss::ServerParam sp;
+  sim::Engine eng(sp);
+  eng.set_team_name(Side::Left, "A");
+  eng.set_team_name(Side::Right, "B");
+  ASSERT_TRUE(eng.add_player(Side::Left, false, 5).ok());
+  ASSERT_TRUE(eng.add_player(Side::Right, false, 9).ok());
+  ASSERT_TRUE(eng.place_player(Side::Left, 5, {-15.0, 0.0}, 0.0).ok());
+  ASSERT_TRUE(eng.place_player(Side::Right, 9, {1.0, 0.0}, 180.0).ok());  // faces the ball, 1 m from it
+  eng.place_ball({0.0, 0.0}, {});
+  eng.change_play_mode(rcss::PlayMode::PlayOn);
+  auto wm = make_engine_world(eng, Side::Left, 5);
+  sync_world_from_engine(wm, eng, Side::Left, 5);
+  InterceptTable t;
+  t.update(wm);
+  ASSERT_GT(t.self_step(), t.opp_step() + 3);
+  EXPECT_FALSE(should_chase(t, true));   // helios-base: leave it
+  EXPECT_TRUE(should_chase(t, false));   // the fastest teammate presses
+}
+
 // ---- smart kick ----
 
 KickState state(Vector2D ball_rel, Vector2D ball_vel, double body) {

@@ -57,6 +57,10 @@ struct DecisionOptions {
   std::string mark_context = "mark";
   /// With an opponent this close to the ball, the with-ball kick uses one touch (no preparing kicks) (m).
   double pressed_dist = 2.5;
+  /// The fastest teammate chases even when an opponent is 3+ cycles faster (he presses the holder). false =
+  /// helios-base's full rule, which leaves such balls to defensive behaviours this team does not have yet:
+  /// against helios-base the full rule halved the number of balls we won (66 -> 31-34 per match).
+  bool chaser_presses = true;
 };
 
 /// What the decision did this cycle (for logs and tests).

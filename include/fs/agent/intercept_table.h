@@ -21,10 +21,10 @@ struct BallPath {
   static constexpr int kMaxSteps = 60;
   std::array<Vector2D, kMaxSteps> pos{};
   std::array<Vector2D, kMaxSteps> vel{};
-  int size = 0;  ///< valid entries (the path stops when the ball rests or leaves the pitch + 5 m)
+  int size = 0;  ///< valid entries (the path stops when the ball leaves the pitch + 5 m)
 
-  /// Fills the path from (p, v); stops after `max_steps`, when the ball is slower than 0.005 m/cycle after 10
-  /// steps, or when it is more than 5 m outside the pitch.
+  /// Fills the path from (p, v); stops after `max_steps` or when the ball is more than 5 m outside the pitch.
+  /// A resting ball keeps its full length: a far player still gets a reach step for it.
   void build(Vector2D p, Vector2D v, double decay, int max_steps = kMaxSteps);
   /// Position after `step` steps (the last one beyond the end).
   Vector2D at(int step) const { return pos[static_cast<std::size_t>(std::clamp(step, 0, size - 1))]; }
@@ -102,7 +102,9 @@ class InterceptTable {
 };
 
 /// The helios-base chase rule (bhv_basic_move.cpp): chase when self <= 3, or when self <= fastest mate and
-/// self < fastest opponent + 3.
-bool should_chase(const InterceptTable& t);
+/// self < fastest opponent + 3. `opponent_clause` false drops the last condition: the fastest teammate always
+/// goes (helios-base can leave a ball the opponent wins anyway because its block/mark behaviours engage the
+/// holder; a team without them has to press with the chaser).
+bool should_chase(const InterceptTable& t, bool opponent_clause = true);
 
 }  // namespace fs::agent
