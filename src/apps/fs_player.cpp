@@ -42,6 +42,12 @@ int main(int argc, char** argv) {
   app.add_option("--assignment", assignment, "Dynamic position assignment (Hungarian, roles swap): on | off")
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
+  std::string chaser_presses = "on";
+  app.add_option("--chaser-presses", chaser_presses,
+                 "The fastest teammate chases even when an opponent is 3+ cycles faster (presses the holder): on | "
+                 "off (helios-base's full chase rule)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--role-memory", role_memory,
                  "Role the assignment's keep bonus rewards: home (own unum, stateless) | previous (last solution)")
       ->capture_default_str()
@@ -128,6 +134,7 @@ int main(int argc, char** argv) {
     contexts = std::move(*loaded);
   }
   opt.decision.team.assignment = assignment == "on";
+  opt.decision.chaser_presses = chaser_presses == "on";
   opt.decision.team.role_memory = *fs::agent::parse_role_memory(role_memory);
   if (mark_weights_file.empty() && !formations_dir.empty() &&
       std::filesystem::exists(std::filesystem::path(formations_dir) / "mark_weights.json"))

@@ -58,9 +58,11 @@ struct DecisionOptions {
   /// With an opponent this close to the ball, the with-ball kick uses one touch (no preparing kicks) (m).
   double pressed_dist = 2.5;
   /// The fastest teammate chases even when an opponent is 3+ cycles faster (he presses the holder). false =
-  /// helios-base's full rule, which leaves such balls to defensive behaviours this team does not have yet:
-  /// against helios-base the full rule halved the number of balls we won (66 -> 31-34 per match).
-  bool chaser_presses = true;
+  /// helios-base's full rule, which leaves such balls to defensive behaviours this team does not have yet.
+  /// fs_player turns it on (`--chaser-presses on`, its default): against helios-base the team won the ball
+  /// more often and conceded fewer goals with it (docs/modules/agent.md). Off by default here: with both teams
+  /// pressing, the symmetric engine games of agent_sim_match_test stall in duels at the forwards.
+  bool chaser_presses = false;
 };
 
 /// What the decision did this cycle (for logs and tests).
