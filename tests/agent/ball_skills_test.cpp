@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 
 #include "fs/agent/action_planner.h"
 #include "fs/agent/decision.h"
@@ -11,6 +13,20 @@
 #include "fs/agent/smart_kick.h"
 #include "fs/scenario/seeing_player.h"
 #include "fs/scenario/skill_scenarios.h"
+
+// Counts heap allocations while `g_counting` is set (the per-cycle skills must not allocate).
+namespace {
+bool g_counting = false;
+long g_allocations = 0;
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace fs::agent {
 namespace {
@@ -303,6 +319,37 @@ TEST(DecisionWithBall, KickableBallInPlayOnIsKickedAndTheActionRecorded) {
   // 32.5 m from the goal, nobody near: a dribble toward the goal (no shot from there).
   EXPECT_EQ(d.last_action().kind, ActionKind::Dribble) << to_string(d.last_action().kind);
   EXPECT_GT(d.last_action().target.x, 20.5);
+}
+
+TEST(BallSkills, PerCycleWorkDoesNotAllocate) {
+  rcss::ServerParam sp;
+  sim::Engine eng(sp);
+  eng.set_team_name(Side::Left, "A");
+  eng.set_team_name(Side::Right, "B");
+  for (int u = 2; u <= 11; ++u) {
+    ASSERT_TRUE(eng.add_player(Side::Left, false, u).ok());
+    ASSERT_TRUE(eng.add_player(Side::Right, false, u).ok());
+    ASSERT_TRUE(eng.place_player(Side::Left, u, {-40.0 + 7.0 * u, (u % 3 - 1) * 12.0}, 0.0).ok());
+    ASSERT_TRUE(eng.place_player(Side::Right, u, {-35.0 + 7.0 * u, (u % 3 - 1) * 10.0 + 4.0}, 180.0).ok());
+  }
+  eng.place_ball({7.5, 0.3}, {});  // kickable by our 7 at (7, 0)
+  ASSERT_TRUE(eng.place_player(Side::Left, 7, {7.0, 0.0}, 0.0).ok());
+  auto wm = planner_world(eng);
+  ASSERT_TRUE(wm.kickable());
+  InterceptTable table;
+  ActionPlanner planner;
+  table.update(wm);  // warm-up (nothing is built lazily on the second call)
+  g_allocations = 0;
+  g_counting = true;
+  table.update(wm);
+  const PlannedAction a = planner.plan(wm);
+  const KickSequence k = smart_kick(wm, a.target, 3.0, 2.8);
+  const BodyCommand h = hold_ball(wm);
+  g_counting = false;
+  EXPECT_EQ(g_allocations, 0);
+  EXPECT_NE(a.kind, ActionKind::None);
+  EXPECT_TRUE(k.found);
+  EXPECT_EQ(h.kind, BodyCommand::Kind::Kick);
 }
 
 }  // namespace
