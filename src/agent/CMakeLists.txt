@@ -1,5 +1,6 @@
 fs_library(fs_agent SOURCES
   body_command.cpp
+  team_voice.cpp
   intercept.cpp
   intercept_table.cpp
   smart_kick.cpp
