@@ -9,10 +9,12 @@
 #include <optional>
 #include <string>
 
+#include "fs/agent/action_planner.h"
 #include "fs/agent/body_command.h"
 #include "fs/agent/context_blend.h"
 #include "fs/agent/context_source.h"
 #include "fs/agent/formation.h"
+#include "fs/agent/intercept_table.h"
 #include "fs/agent/team_assignment.h"
 #include "fs/world/world_model.h"
 
@@ -53,6 +55,14 @@ struct DecisionOptions {
   TeamAssignmentOptions team;
   /// Name of the context in which field players other than the chaser mark (needs mark weights).
   std::string mark_context = "mark";
+  /// With an opponent this close to the ball, the with-ball kick uses one touch (no preparing kicks) (m).
+  double pressed_dist = 2.5;
+  /// The fastest teammate chases even when an opponent is 3+ cycles faster (he presses the holder). false =
+  /// helios-base's full rule, which leaves such balls to defensive behaviours this team does not have yet.
+  /// fs_player turns it on (`--chaser-presses on`, its default): against helios-base the team won the ball
+  /// more often and conceded fewer goals with it (docs/modules/agent.md). Off by default here: with both teams
+  /// pressing, the symmetric engine games of agent_sim_match_test stall in duels at the forwards.
+  bool chaser_presses = false;
 };
 
 /// What the decision did this cycle (for logs and tests).
@@ -85,10 +95,16 @@ class Decision {
   const TeamAssignment& team() const { return team_; }
   /// The last error of the assignment (empty when fine); the formation targets were used that cycle.
   const std::string& assignment_error() const { return assignment_error_; }
+  /// This cycle's interception table (updated in play on before the body decision).
+  const InterceptTable& intercept_table() const { return table_; }
+  /// The with-ball action chosen in the last cycle that had a kickable ball in play on.
+  const PlannedAction& last_action() const { return last_action_; }
 
  private:
   BodyCommand decide_body(const world::WorldModel& wm, Vector2D target);
   bool our_kickoff_expected(const world::WorldModel& wm) const;
+  /// Kickable ball in play on: continue a multi-kick sequence or plan (shoot / pass / dribble / hold / clear).
+  BodyCommand play_with_ball(const world::WorldModel& wm);
 
   std::unique_ptr<Formation> formation_;
   DecisionOptions options_;
@@ -103,6 +119,15 @@ class Decision {
   ContextBlend blend_;
   int cooldown_until_ = -1;
   int last_catch_cycle_ = -1000;
+  InterceptTable table_;
+  ActionPlanner planner_;
+  PlannedAction last_action_;
+  /// A kick sequence under way (the previous touch prepared the ball): continued next cycle.
+  struct KickCommit {
+    int cycle = -1000;  ///< world cycle of the preparing touch
+    Vector2D target;
+    double speed = 0.0, min_speed = 0.0;
+  } commit_;
 };
 
 }  // namespace fs::agent
