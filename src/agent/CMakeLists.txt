@@ -10,6 +10,10 @@ fs_library(fs_agent SOURCES
   context_source.cpp
   team_assignment.cpp
   context_blend.cpp
+  stamina_policy.cpp
+  tackle.cpp
+  goalie.cpp
+  defence.cpp
   decision.cpp
   player_agent.cpp
   udp_transport.cpp

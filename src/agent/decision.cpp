@@ -22,6 +22,7 @@ const char* to_string(Intent i) {
     case Intent::Catch: return "catch";
     case Intent::Wait: return "wait";
     case Intent::Search: return "search";
+    case Intent::Tackle: return "tackle";
   }
   return "?";
 }
@@ -42,7 +43,7 @@ std::string TraceRow::to_csv() const {
 
 Decision::Decision(std::unique_ptr<Formation> formation, DecisionOptions options, ContextSource contexts)
     : formation_(std::move(formation)), options_(options), contexts_(std::move(contexts)), team_(options.team),
-      blend_(options.context_blend_cycles) {}
+      blend_(options.context_blend_cycles), goalie_(options.goalie), stamina_(options.stamina) {}
 
 bool Decision::our_kickoff_expected(const world::WorldModel& wm) const {
   const auto& gm = wm.gameMode();
@@ -97,6 +98,9 @@ bool Decision::is_fastest_to_ball(const world::WorldModel& wm, int* my_cycle) co
 
 CycleCommands Decision::decide(const world::WorldModel& wm) {
   const auto& gm = wm.gameMode();
+  // Stamina: recover-mode hysteresis and the recovery estimate (reset when a half starts).
+  stamina_.update(wm.self().stamina, wm.server_param(),
+                  gm.type == GameType::BeforeKickOff && last_mode_type_ != GameType::BeforeKickOff);
   if (gm.play_mode != last_play_mode_) {
     last_play_mode_ = gm.play_mode;
     last_mode_type_ = gm.type;
@@ -128,6 +132,9 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
 
   CycleCommands cmds;
   cmds.body = decide_body(wm, target);
+  // The goalie's back-pass bookkeeping: its own kicks and tackles touch the ball too.
+  if (wm.is_goalie() && (cmds.body.kind == BodyCommand::Kind::Kick || cmds.body.kind == BodyCommand::Kind::Tackle))
+    goalie_.note_own_touch();
 
   // Neck: keep the ball in view; the body turn of this cycle changes what "relative to the body" means.
   double body_after = wm.self().body;
@@ -138,6 +145,7 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
   } else if (std::abs(wm.self().neck) > 1.0) {
     cmds.turn_neck = -wm.self().neck;
   }
+  if (wm.is_goalie() && !options_.goalie.legacy) cmds.change_view = goalie_.view_change(wm);
 
   trace_.cycle = wm.time();
   trace_.side = world::side_char(wm.side());
@@ -189,8 +197,23 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
   const Vector2D ball = *wm.ball().pos;
   const bool play_on = gm.type == GameType::PlayOn;
 
-  // Goalie: catch balls coming into our penalty area (not ones we just kicked ourselves).
-  if (wm.is_goalie() && play_on && wm.cycle() - last_catch_cycle_ > sp.catch_ban_cycle &&
+  // Goalie (goalie.h): positioning, shots, catches without back passes, the restart after a catch; nullopt
+  // leaves the cycle to the branches below (kickable ball -> ball handler).
+  if (wm.is_goalie() && !options_.goalie.legacy) {
+    if (auto c = goalie_.decide(wm, stamina_, target)) {
+      switch (goalie_.action()) {
+        case GoalieAction::Catch: intent_ = Intent::Catch; break;
+        case GoalieAction::RestartKick: intent_ = Intent::Kick; break;
+        case GoalieAction::Move: intent_ = Intent::Move; break;
+        case GoalieAction::Intercept: intent_ = Intent::Intercept; break;
+        case GoalieAction::Wait: intent_ = Intent::Wait; break;
+        default: intent_ = Intent::Position; break;
+      }
+      return *c;
+    }
+  }
+  // The previous goalie (options.goalie.legacy): catch balls coming into our penalty area.
+  if (wm.is_goalie() && options_.goalie.legacy && play_on && wm.cycle() - last_catch_cycle_ > sp.catch_ban_cycle &&
       ball.x < -36.0 + 0.5 && std::abs(ball.y) < 20.16 - 0.5 && wm.ball_dist() < sp.catchable_area_l - 0.05 &&
       wm.ball().vel.x <= 0.05) {
     intent_ = Intent::Catch;
@@ -229,6 +252,14 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
     }
   }
 
+  // Tackle (tackle.h) before the chase: only when likely, not a foul, and the ball is otherwise lost.
+  if (options_.tackles && play_on && !cooling) {
+    if (const auto t = choose_tackle(wm, options_.tackle)) {
+      intent_ = Intent::Tackle;
+      return BodyCommand::tackle(t->dir);
+    }
+  }
+
   // Who goes for the ball: in play on the fastest teammate, in our set plays the nearest one (same estimate).
   const bool may_chase = !cooling && (play_on || wm.our_set_play() || gm.type == GameType::DropBall);
   int my_cycle = 0;
@@ -238,7 +269,10 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
       const auto res = intercept(self_runner(wm), ball, wm.ball().vel, sp, wm.self_type());
       GoToOptions go;
       go.dist_thr = 0.3;
-      go.max_power = self.stamina > 1000.0 ? sp.max_dash_power : 50.0;
+      go.max_power = options_.stamina_policy
+                         ? stamina_.dash_power(ball.x < -25.0 ? DashNeed::Decisive : DashNeed::Full, self.stamina, sp,
+                                               wm.self_type())
+                         : (self.stamina > 1000.0 ? sp.max_dash_power : 50.0);
       // Set-play balls do not move: stand next to it rather than on it.
       const Vector2D point = play_on ? res.point : ball + (*self.pos - ball).with_length(0.6);
       BodyCommand c = go_to_point(wm, point, go);
@@ -250,7 +284,10 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
   intent_ = Intent::Position;
   GoToOptions go;
   go.dist_thr = 1.0;
-  go.max_power = self.stamina > options_.tired_stamina ? options_.positioning_power : options_.tired_power;
+  go.max_power = options_.stamina_policy
+                     ? stamina_.dash_power(positioning_need(wm, target, options_.defence), self.stamina, sp,
+                                           wm.self_type())
+                     : (self.stamina > options_.tired_stamina ? options_.positioning_power : options_.tired_power);
   BodyCommand c = go_to_point(wm, target, go);
   if (!c.is_none()) return c;
   intent_ = Intent::Wait;

@@ -17,6 +17,12 @@ void apply_commands(sim::Engine& eng, sim::Side side, int unum, const agent::Cyc
     case Kind::None: break;
   }
   if (c.turn_neck) eng.queue(side, unum, sim::cmd::TurnNeck{*c.turn_neck});
+  if (c.change_view) {
+    sim::cmd::ChangeView v;
+    v.width = *c.change_view == "narrow" ? sim::ViewWidth::Narrow
+              : *c.change_view == "wide" ? sim::ViewWidth::Wide : sim::ViewWidth::Normal;
+    eng.queue(side, unum, v);
+  }
 }
 
 SeeingPlayer::SeeingPlayer(const rcss::ServerParam& sp, sim::Side side, int unum, bool goalie,

@@ -2,3 +2,5 @@
 fs_gtest(scenario_test SOURCES engine_marking_test.cpp DEPS fs_scenario LABELS match)
 # A full closed-loop match (learned + contexts + marking vs SBSP, see-based): label match.
 fs_gtest(scenario_match_test SOURCES seeing_match_test.cpp DEPS fs_scenario LABELS match)
+# Random shots at our goalie on the in-process engine (see-based goalie): new vs previous goalie, label match.
+fs_gtest(scenario_goalie_test SOURCES goalie_shots_test.cpp DEPS fs_scenario LABELS match)

@@ -12,7 +12,11 @@
 #include "fs/agent/body_command.h"
 #include "fs/agent/context_blend.h"
 #include "fs/agent/context_source.h"
+#include "fs/agent/defence.h"
 #include "fs/agent/formation.h"
+#include "fs/agent/goalie.h"
+#include "fs/agent/stamina_policy.h"
+#include "fs/agent/tackle.h"
 #include "fs/agent/team_assignment.h"
 #include "fs/world/world_model.h"
 
@@ -43,9 +47,19 @@ struct DecisionOptions {
   int set_play_max_wait = 45;    ///< kick at the latest this long after the mode started (< drop_ball_time 100)
   int kicker_cooldown = 80;      ///< after a set-play kick, leave the ball to others until one of them was at
                                  ///< the ball, at most this long (cycles)
-  double positioning_power = 80.0;  ///< dash power when moving to a formation target
-  double tired_stamina = 3200.0;    ///< below this stamina, positioning dashes are weak
+  /// Positioning dash power from the stamina policy by role and situation (defence.h positioning_need);
+  /// false = the fixed powers below (the previous behaviour).
+  bool stamina_policy = true;
+  StaminaPolicyOptions stamina;
+  DefenceOptions defence;
+  double positioning_power = 80.0;  ///< without stamina_policy: dash power when moving to a formation target
+  double tired_stamina = 3200.0;    ///< without stamina_policy: below this stamina, positioning dashes are weak
   double tired_power = 35.0;
+  /// The goalie (goalie.h); `goalie.legacy` = the previous two-line catch rule and field-player moves.
+  GoalieOptions goalie;
+  /// Tackle before chasing when tackle.h's choose_tackle says so (false: never tackle).
+  bool tackles = true;
+  TackleOptions tackle;
   /// In play on, a context switch does not make the targets jump: the difference between the targets used
   /// last cycle and the new context's is carried over and shrinks linearly to 0 in this many cycles (0 = off).
   int context_blend_cycles = 10;
@@ -56,7 +70,7 @@ struct DecisionOptions {
 };
 
 /// What the decision did this cycle (for logs and tests).
-enum class Intent { None, Move, Position, Intercept, Kick, Catch, Wait, Search };
+enum class Intent { None, Move, Position, Intercept, Kick, Catch, Wait, Search, Tackle };
 const char* to_string(Intent i);
 
 class Decision {
@@ -70,6 +84,8 @@ class Decision {
   const TraceRow& trace() const { return trace_; }
   Intent intent() const { return intent_; }
   const Formation& formation() const { return *formation_; }
+  const Goalie& goalie() const { return goalie_; }
+  const StaminaPolicy& stamina() const { return stamina_; }
 
   /// Kick-off position of `unum` (own frame): formation targets for a centred ball, in our half, outside the
   /// centre circle unless this player takes our kick-off.
@@ -103,6 +119,8 @@ class Decision {
   ContextBlend blend_;
   int cooldown_until_ = -1;
   int last_catch_cycle_ = -1000;
+  Goalie goalie_;
+  StaminaPolicy stamina_;
 };
 
 }  // namespace fs::agent

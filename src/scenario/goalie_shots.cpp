@@ -1,0 +1,86 @@
+#include "fs/scenario/goalie_shots.h"
+
+#include <cmath>
+#include <random>
+
+#include "fs/scenario/seeing_player.h"
+#include "fs/sim/engine.h"
+
+namespace fs::scenario {
+
+using sim::Side;
+
+Result<GoalieShotResult> run_goalie_shots(const GoalieShotOptions& o) {
+  GoalieShotResult res;
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  rcss::ServerParam sp;
+  for (int s = 0; s < o.shots; ++s) {
+    // Shot origin: 10..30 m from the goal centre, in front of the goal line (angle within +-70 deg).
+    const double dist = uniform(10.0, 30.0), ang = uniform(-70.0, 70.0);
+    const Vector2D from = Vector2D{-52.5, 0.0} + Vector2D::polar(dist, ang);
+    const Vector2D aim{-52.5, uniform(-sp.goal_width * 0.5 + 0.3, sp.goal_width * 0.5 - 0.3)};
+    const double speed = uniform(2.0, 3.0);
+
+    sim::EngineOptions eo;
+    eo.seed = o.seed * 7919 + static_cast<std::uint64_t>(s);
+    sim::Engine eng(sp, eo);
+    eng.set_team_name(Side::Left, "Keep");
+    eng.set_team_name(Side::Right, "Shoot");
+    if (auto r = eng.add_player(Side::Left, true, 1); !r.ok()) return r.error();
+    if (auto r = eng.add_player(Side::Right, false, 9); !r.ok()) return r.error();
+    (void)eng.place_player(Side::Left, 1, {-50.0 + uniform(-1.0, 1.0), uniform(-3.0, 3.0)}, uniform(-180.0, 180.0));
+    const Vector2D shooter = from + (from - aim).with_length(0.7);
+    (void)eng.place_player(Side::Right, 9, shooter, (aim - from).dir_deg());
+    eng.place_ball(from);
+    eng.change_play_mode(rcss::PlayMode::PlayOn);
+
+    agent::DecisionOptions dopt;
+    dopt.goalie = o.goalie;
+    SeeingTeam ours(eo.seed + 1);
+    ours.add(std::make_unique<SeeingPlayer>(sp, Side::Left, 1, true, "Keep", rcss::PlayMode::PlayOn,
+                                            std::make_unique<agent::Decision>(
+                                                std::make_unique<agent::StaticFormation>(), dopt)));
+    std::vector<sim::RefereeMessage> referee;
+    eng.take_referee_messages(referee);
+    ours.sense(eng, referee);
+    bool shot = false;
+    int after = 0;
+    for (int t = 0; t < o.settle_cycles + o.max_cycles; ++t) {
+      if (!shot && t < o.settle_cycles) {
+        eng.place_ball(from);  // the shooter holds it
+        (void)eng.place_player(Side::Right, 9, shooter, (aim - from).dir_deg());
+      } else if (!shot) {
+        // The shooter kicks: the kick is the opponent's touch (the engine's referee records it).
+        // The shooter 0.7 m behind the ball kicks (so the referee records an opponent's kick); the ball
+        // velocity is then set to the drawn shot exactly.
+        const Vector2D want = (aim - from).with_length(speed);
+        eng.queue(Side::Right, 9, sim::cmd::Kick{100.0, 0.0});
+        shot = true;
+        ours.act(eng);
+        eng.step();
+        eng.place_ball(eng.ball().pos, want);
+        eng.take_referee_messages(referee);
+        ours.sense(eng, referee);
+        continue;
+      }
+      ours.act(eng);
+      eng.step();
+      eng.take_referee_messages(referee);
+      ours.sense(eng, referee);
+      if (shot) ++after;
+      const rcss::PlayMode pm = eng.play_mode();
+      if (pm != rcss::PlayMode::PlayOn) break;
+      if (shot && eng.ball().vel.length() < 0.3 && after > 5) break;
+    }
+    ++res.shots;
+    const rcss::PlayMode pm = eng.play_mode();
+    if (eng.score(Side::Right) > 0 || pm == rcss::PlayMode::AfterGoal_Right) ++res.goals;
+    if (pm == rcss::PlayMode::FreeKick_Left || eng.ball_catcher()) ++res.caught;
+    if (pm == rcss::PlayMode::Back_Pass_Left) ++res.back_passes;
+  }
+  return res;
+}
+
+}  // namespace fs::scenario

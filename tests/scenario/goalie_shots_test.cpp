@@ -1,0 +1,37 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "fs/scenario/goalie_shots.h"
+
+namespace fs::scenario {
+namespace {
+
+int shots_from_env() {
+  const char* s = std::getenv("FS_GOALIE_SHOTS");
+  return s ? std::max(1, std::atoi(s)) : 150;
+}
+
+// The figure of docs/modules/agent.md: share of random shots saved, new goalie vs the previous one, same shots.
+// FS_GOALIE_SHOTS=N build/bin/scenario_goalie_test prints it for N shots.
+TEST(GoalieShots, TheGoalieSavesMoreShotsThanThePreviousOneWithoutBackPasses) {
+  GoalieShotOptions o;
+  o.shots = shots_from_env();
+  o.seed = 11;
+  auto now = run_goalie_shots(o);
+  ASSERT_TRUE(now.ok()) << now.error().message;
+  o.goalie.legacy = true;
+  auto before = run_goalie_shots(o);
+  ASSERT_TRUE(before.ok()) << before.error().message;
+  std::printf("goalie shots (%d, seed 11): saved %.1f %% (caught %d, goals %d) vs previous goalie %.1f %% "
+              "(caught %d, goals %d)\n",
+              now->shots, 100.0 * now->saved_share(), now->caught, now->goals, 100.0 * before->saved_share(),
+              before->caught, before->goals);
+  EXPECT_EQ(now->back_passes, 0);
+  EXPECT_GT(now->saved_share(), before->saved_share());
+  EXPECT_GE(now->saved_share(), 0.5);
+}
+
+}  // namespace
+}  // namespace fs::scenario
