@@ -99,8 +99,12 @@ bool Decision::is_fastest_to_ball(const world::WorldModel& wm, int* my_cycle) co
 CycleCommands Decision::decide(const world::WorldModel& wm) {
   const auto& gm = wm.gameMode();
   // Stamina: recover-mode hysteresis and the recovery estimate (reset when a half starts).
-  stamina_.update(wm.self().stamina, wm.server_param(),
-                  gm.type == GameType::BeforeKickOff && last_mode_type_ != GameType::BeforeKickOff);
+  {
+    const auto& sp = wm.server_param();
+    const int match_cycles = 2 * sp.half_time * 1000 / std::max(1, sp.simulator_step);
+    stamina_.update(wm.self().stamina, sp, gm.type == GameType::BeforeKickOff && last_mode_type_ != GameType::BeforeKickOff,
+                    last_dash_cost_, std::max(1, match_cycles - wm.time()));
+  }
   if (gm.play_mode != last_play_mode_) {
     last_play_mode_ = gm.play_mode;
     last_mode_type_ = gm.type;
@@ -132,6 +136,10 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
 
   CycleCommands cmds;
   cmds.body = decide_body(wm, target);
+  // v19 dash cost: forward power, backward twice (rcssserver leg model); for the capacity estimate.
+  last_dash_cost_ = cmds.body.kind == BodyCommand::Kind::Dash
+                        ? std::clamp(cmds.body.a, 0.0, 100.0) * (std::abs(cmds.body.b) > 90.0 ? 2.0 : 1.0)
+                        : 0.0;
   // The goalie's back-pass bookkeeping: its own kicks and tackles touch the ball too.
   if (wm.is_goalie() && (cmds.body.kind == BodyCommand::Kind::Kick || cmds.body.kind == BodyCommand::Kind::Tackle))
     goalie_.note_own_touch();

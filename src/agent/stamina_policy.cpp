@@ -4,8 +4,19 @@
 
 namespace fs::agent {
 
-void StaminaPolicy::update(double stamina, const rcss::ServerParam& sp, bool half_started) {
+void StaminaPolicy::update(double stamina, const rcss::ServerParam& sp, bool half_started, double last_dash_cost,
+                           int cycles_left) {
   if (half_started) recovery_ = sp.recover_init;
+  if (capacity_ < 0.0) capacity_ = sp.stamina_capacity;
+  if (last_stamina_ >= 0.0) {
+    // rcssserver updateStamina: the regeneration comes out of the capacity.
+    const double gain = stamina - (last_stamina_ - last_dash_cost);
+    if (gain > 0.0 && gain <= sp.stamina_inc_max * 1.5) capacity_ = std::max(0.0, capacity_ - gain);
+  }
+  last_stamina_ = stamina;
+  budget_scale_ = 1.0;
+  if (cycles_left > 0 && sp.stamina_capacity > 0.0)
+    budget_scale_ = std::clamp(capacity_ / cycles_left / options_.capacity_per_cycle, 0.0, 1.0);
   // rcssserver updateStamina: below recover_dec_thr the recovery decays, permanently for the half.
   if (stamina <= sp.recover_dec_thr * sp.stamina_max) recovery_ = std::max(sp.recover_min, recovery_ - sp.recover_dec);
   if (stamina < options_.recover_on * sp.stamina_max) recovering_ = true;
@@ -30,6 +41,7 @@ double StaminaPolicy::dash_power(DashNeed need, double stamina, const rcss::Serv
     case DashNeed::Cruise:
       wanted = recovering_ ? std::max(0.0, inc - options_.recover_jog_offset)
                            : std::min(sp.max_dash_power, options_.cruise_factor * inc);
+      if (budget_scale_ < 1.0) wanted = std::max(std::min(wanted, options_.min_cruise), wanted * budget_scale_);
       break;
     case DashNeed::Hurry:
       wanted = recovering_ ? std::min(sp.max_dash_power, options_.cruise_factor * inc) : sp.max_dash_power;

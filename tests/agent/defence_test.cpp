@@ -160,3 +160,26 @@ TEST(BlockPoint, LiesOnTheDribblersPathTowardOurGoal) {
 
 }  // namespace
 }  // namespace fs::agent
+
+namespace fs::agent {
+namespace {
+
+TEST(StaminaPolicy, TracksCapacityAndSavesItWhenTheBudgetRunsShort) {
+  rcss::ServerParam sp;
+  world::PlayerTypeParams t;
+  StaminaPolicy p;
+  p.update(8000.0, sp, true, 0.0, 6000);
+  // A dash of 100 then the regeneration of 45 (the server's capture: 8000 -> 7945, capacity -45).
+  p.update(7945.0, sp, false, 100.0, 5999);
+  EXPECT_NEAR(p.capacity(), sp.stamina_capacity - 45.0, 1e-9);
+  EXPECT_NEAR(p.dash_power(DashNeed::Cruise, 7945.0, sp, t), 76.5, 1e-9);  // 130555 / 5999 > 20 per cycle
+  // Drain the estimate: 2800 cycles of 45 regenerated each (stamina stays put under a dash of 45).
+  for (int i = 0; i < 2800; ++i) p.update(7945.0, sp, false, 45.0, 5998 - i);
+  EXPECT_NEAR(p.capacity(), sp.stamina_capacity - 45.0 * 2801, 1e-6);
+  // 4555 left for 3198 cycles: 1.4 per cycle of the 20 budgeted -> cruise at the floor; a chase stays full.
+  EXPECT_NEAR(p.dash_power(DashNeed::Cruise, 7945.0, sp, t), 30.0, 1e-9);
+  EXPECT_EQ(p.dash_power(DashNeed::Full, 7945.0, sp, t), 100.0);
+}
+
+}  // namespace
+}  // namespace fs::agent

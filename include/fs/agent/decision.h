@@ -121,6 +121,7 @@ class Decision {
   int last_catch_cycle_ = -1000;
   Goalie goalie_;
   StaminaPolicy stamina_;
+  double last_dash_cost_ = 0.0;
 };
 
 }  // namespace fs::agent

@@ -25,6 +25,11 @@ struct StaminaPolicyOptions {
   double cruise_factor = 1.7;
   /// Power while in recover mode = recovery x stamina_inc_max - this (a slow jog that still regains stamina).
   double recover_jog_offset = 25.0;
+  /// Capacity budget: when the capacity left per remaining cycle falls below this (stamina per cycle), cruise
+  /// power is scaled down in proportion (never below `min_cruise`), so the team does not run dry before the
+  /// end (130600 / 6000 = 21.8 per cycle on average).
+  double capacity_per_cycle = 20.0;
+  double min_cruise = 30.0;
 
   /// True when the shares are ordered (0 < recover_on < recover_off <= 1) and nothing is negative.
   bool valid() const { return reserve_margin >= 0.0 && recover_on > 0.0 && recover_on < recover_off &&
@@ -44,9 +49,12 @@ class StaminaPolicy {
  public:
   explicit StaminaPolicy(StaminaPolicyOptions options = {}) : options_(options) {}
 
-  /// Call once per cycle with the sense_body values; keeps the recover-mode hysteresis and the recovery
-  /// estimate (recovery is not in sense_body: it is rebuilt from the server rule, reset at each half start).
-  void update(double stamina, const rcss::ServerParam& sp, bool half_started);
+  /// Call once per cycle with the sense_body stamina; keeps the recover-mode hysteresis, the recovery estimate
+  /// (not in sense_body: rebuilt from the server rule, reset at each half start) and the capacity estimate
+  /// (what this cycle regenerated = stamina now - (stamina last cycle - `last_dash_cost`)).
+  /// `cycles_left`: cycles left in the match (regular time), for the capacity budget.
+  void update(double stamina, const rcss::ServerParam& sp, bool half_started, double last_dash_cost = 0.0,
+              int cycles_left = -1);
 
   /// Power for a dash of the given need, capped so that stamina stays above the reserve (except Decisive).
   double dash_power(DashNeed need, double stamina, const rcss::ServerParam& sp,
@@ -59,6 +67,8 @@ class StaminaPolicy {
   double reserve(const rcss::ServerParam& sp) const;
 
   bool recovering() const { return recovering_; }
+  /// Estimated stamina capacity left (stamina_capacity at the start).
+  double capacity() const { return capacity_; }
   /// Estimated recovery (1 at a half start, - 0.002 per cycle spent at or below the threshold).
   double recovery() const { return recovery_; }
   const StaminaPolicyOptions& options() const { return options_; }
@@ -67,6 +77,9 @@ class StaminaPolicy {
   StaminaPolicyOptions options_;
   bool recovering_ = false;
   double recovery_ = 1.0;
+  double capacity_ = -1.0;      // < 0 until the first update
+  double last_stamina_ = -1.0;  // < 0 until the first update
+  double budget_scale_ = 1.0;   // cruise scale from the capacity budget
 };
 
 }  // namespace fs::agent
