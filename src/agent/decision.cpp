@@ -289,6 +289,19 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
     }
   }
 
+  // Defence (defence.h): one field player besides the chaser blocks the dribbler's path toward our goal.
+  if (play_on && !wm.is_goalie()) {
+    if (const auto b = my_block_target(wm, ball_chaser(wm), options_.defence)) {
+      intent_ = Intent::Position;
+      GoToOptions go;
+      go.dist_thr = 0.5;
+      go.max_power = stamina_.dash_power(DashNeed::Full, self.stamina, sp, wm.self_type());
+      BodyCommand c = go_to_point(wm, *b, go);
+      if (!c.is_none()) return c;
+      return turn_to_point(wm, ball);
+    }
+  }
+
   intent_ = Intent::Position;
   GoToOptions go;
   go.dist_thr = 1.0;

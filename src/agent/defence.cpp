@@ -58,4 +58,33 @@ std::optional<Vector2D> block_point(const world::WorldModel& wm, Vector2D dribbl
   return std::nullopt;
 }
 
+std::optional<Vector2D> my_block_target(const world::WorldModel& wm, int chaser, const DefenceOptions& o) {
+  if (!o.block || wm.is_goalie() || !wm.self().pos || !wm.ball().pos) return std::nullopt;
+  const Vector2D ball = *wm.ball().pos;
+  if (ball.x > o.block_max_x || !ball_holder_opponent(wm)) return std::nullopt;
+  int best = 0;
+  double best_cost = o.block_max_dist;
+  std::optional<Vector2D> mine;
+  for (int u = 1; u <= 11; ++u) {
+    if (u == chaser) continue;
+    const auto& m = wm.teammates()[u];
+    const bool self = u == wm.unum();
+    if (!self && (!m.known(10) || m.goalie)) continue;
+    const Vector2D pos = self ? *wm.self().pos : *m.pos;
+    const Vector2D vel = self ? wm.self().vel : m.vel;
+    const std::optional<double> body = self ? std::optional<double>(wm.self().body) : m.body;
+    if (pos.x > ball.x + 5.0) continue;  // far on the wrong side of the ball: not a blocker
+    const auto p = block_point(wm, ball, pos, vel, body, o);
+    if (!p) continue;
+    const double cost = pos.dist(*p);
+    if (cost < best_cost || (cost == best_cost && u < best)) {
+      best_cost = cost;
+      best = u;
+      if (self) mine = p;
+    }
+  }
+  if (best != wm.unum()) return std::nullopt;
+  return mine;
+}
+
 }  // namespace fs::agent

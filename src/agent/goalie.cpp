@@ -164,7 +164,8 @@ int Goalie::goalie_reach_cycles(const world::WorldModel& wm, Vector2D p, double 
   return 1000;
 }
 
-BodyCommand Goalie::move_to(const world::WorldModel& wm, Vector2D target, double power, double tolerance) {
+BodyCommand Goalie::move_to(const world::WorldModel& wm, Vector2D target, double power, double tolerance,
+                            bool allow_turn) {
   const auto& self = wm.self();
   const auto& sp = wm.server_param();
   const Vector2D to = target - (*self.pos + self.vel);
@@ -186,7 +187,11 @@ BodyCommand Goalie::move_to(const world::WorldModel& wm, Vector2D target, double
       if (turned == 1000 && n >= 2 && goalie_cover(n - 1, a, 0.0, t.player_decay, t.player_speed_max) >= dist)
         turned = n;
     }
-    if (turned < omni && std::abs(rel) > 20.0) return turn_to_point(wm, *self.pos + to);
+    // Never two turns in a row (a new estimate next cycle would turn again and the goalie never runs).
+    if (allow_turn && turned < omni && std::abs(rel) > 20.0 && wm.cycle() - last_turn_cycle_ > 1) {
+      last_turn_cycle_ = wm.cycle();
+      return turn_to_point(wm, *self.pos + to);
+    }
   }
   const double accel_per_power = wm.self_type().dash_power_rate * std::max(self.effort, 0.1) * best_eff;
   const double p = std::min(power, dist / std::max(accel_per_power, 1e-6));
@@ -391,7 +396,9 @@ std::optional<BodyCommand> Goalie::decide(const world::WorldModel& wm, StaminaPo
     target_ = point.value_or(Vector2D{-51.5, std::clamp(cross.y, -7.0, 7.0)});
     if (target_.x < -52.0) target_.x = -52.0;
     const double power = stamina.dash_power(DashNeed::Decisive, self.stamina, sp, type);
-    BodyCommand c = move_to(wm, target_, power, 0.2);
+    // No turn against a shot: the body already stands across the ball line (face_for_lateral_moves), and a
+    // turn costs one of the few cycles there are.
+    BodyCommand c = move_to(wm, target_, power, 0.2, false);
     if (!c.is_none()) return c;
     return face_for_lateral_moves(wm, ball);
   }
@@ -399,8 +406,11 @@ std::optional<BodyCommand> Goalie::decide(const world::WorldModel& wm, StaminaPo
   // 4. Chase a loose ball we reach first inside our area (with a margin that grows with the distance).
   {
     const Vector2D point = predict_ball(ball, bvel, sp.ball_decay, my_cycle);
-    const bool safe_inside = in_our_penalty_area(point, 1.0 + 0.1 * self.pos->dist(point));
-    if (safe_inside && my_cycle < opp_cycle - 1 && my_cycle <= mate_cycle && !just_restarted) {
+    const bool safe_inside = in_our_penalty_area(point, std::min(2.0, 0.5 + 0.1 * self.pos->dist(point)));
+    // Near the goal mouth the catch reach (1.2 m against 1.085 m) lets the goalie contest even balls.
+    const bool mouth = point.x < -52.5 + 8.0 && std::abs(point.y) < sp.goal_width * 0.5 + 3.0;
+    const bool first = my_cycle < opp_cycle - 1 || (mouth && my_cycle <= opp_cycle + 1);
+    if (safe_inside && first && my_cycle <= mate_cycle && !just_restarted) {
       action_ = GoalieAction::Intercept;
       target_ = point;
       const double power = stamina.dash_power(opp_cycle <= my_cycle + 4 ? DashNeed::Decisive : DashNeed::Full,

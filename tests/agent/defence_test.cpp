@@ -183,3 +183,26 @@ TEST(StaminaPolicy, TracksCapacityAndSavesItWhenTheBudgetRunsShort) {
 
 }  // namespace
 }  // namespace fs::agent
+
+namespace fs::agent {
+namespace {
+
+TEST(BlockTarget, TheNearestNonChaserBlocksAndOnlyHe) {
+  // Opponent 9 dribbles at (-20, 10); our 6 at (-19, 11) presses (chaser); 4 at (-35, 2) and 3 at (-30, -15).
+  const std::vector<world::FullstatePlayer> ps = {
+      dplayer(world::SideId::Left, 6, {-19.0, 11.0}), dplayer(world::SideId::Left, 4, {-35.0, 2.0}),
+      dplayer(world::SideId::Left, 3, {-30.0, -15.0}), dplayer(world::SideId::Right, 9, {-19.6, 10.0})};
+  auto wm4 = dworld(4, {-20.0, 10.0}, {}, ps);
+  const auto b4 = my_block_target(wm4, 6);
+  ASSERT_TRUE(b4);
+  EXPECT_LT(b4->x, -20.0);
+  EXPECT_FALSE(my_block_target(dworld(3, {-20.0, 10.0}, {}, ps), 6));
+  EXPECT_FALSE(my_block_target(dworld(6, {-20.0, 10.0}, {}, ps), 6));  // the chaser presses instead
+  // Ball in their half: nobody blocks.
+  auto far = ps;
+  far[3].pos = {19.6, 10.0};
+  EXPECT_FALSE(my_block_target(dworld(4, {20.0, 10.0}, {}, far), 6));
+}
+
+}  // namespace
+}  // namespace fs::agent

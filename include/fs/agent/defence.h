@@ -17,6 +17,9 @@ struct DefenceOptions {
   double far_from_target = 8.0;      ///< a target this far away with the ball in our half: hurry (m)
   double dribble_speed = 0.7;        ///< predicted speed of an opponent dribbling toward our goal (m/cycle)
   int block_horizon = 30;            ///< cycles of the dribble path searched for a block point
+  bool block = true;                 ///< send one defender onto the dribbler's path (my_block_target)
+  double block_max_x = 0.0;          ///< only for a dribbler in our half (ball x below this, m)
+  double block_max_dist = 30.0;      ///< defenders farther than this from the block point don't go (m)
 };
 
 /// The need of a positioning dash toward `target` (own frame) for this player: Hurry when it stands offside,
@@ -33,5 +36,10 @@ std::optional<int> ball_holder_opponent(const world::WorldModel& wm);
 std::optional<Vector2D> block_point(const world::WorldModel& wm, Vector2D dribbler, Vector2D runner_pos,
                                     Vector2D runner_vel, std::optional<double> runner_body,
                                     const DefenceOptions& options = {});
+
+/// If this player is the blocker, its block point: an opponent holds the ball in our half, and of the field
+/// players other than the `chaser` (who presses the ball) this one is nearest to its own block point (every
+/// teammate computes the same from its view: no messages). nullopt otherwise.
+std::optional<Vector2D> my_block_target(const world::WorldModel& wm, int chaser, const DefenceOptions& options = {});
 
 }  // namespace fs::agent

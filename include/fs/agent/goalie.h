@@ -119,7 +119,8 @@ class Goalie {
 
  private:
   std::optional<BodyCommand> restart(const world::WorldModel& wm);
-  BodyCommand move_to(const world::WorldModel& wm, Vector2D target, double power, double tolerance);
+  BodyCommand move_to(const world::WorldModel& wm, Vector2D target, double power, double tolerance,
+                      bool allow_turn = true);
   /// Cycles until the goalie has `p` within `reach` m (omni dash, or a turn then forward dashes).
   int goalie_reach_cycles(const world::WorldModel& wm, Vector2D p, double reach) const;
   BodyCommand face_for_lateral_moves(const world::WorldModel& wm, Vector2D ball);
@@ -132,7 +133,8 @@ class Goalie {
   int caught_cycle_ = -1000;  ///< cycle of our successful catch (free kick started)
   int restart_moves_ = 0;
   bool holding_ = false;
-  int restart_done_cycle_ = -1000;  ///< cycle of the restart kick (the goalie then leaves the ball alone)
+  int restart_done_cycle_ = -1000;
+  int last_turn_cycle_ = -1000;  ///< move_to's last turn  ///< cycle of the restart kick (the goalie then leaves the ball alone)
 };
 
 }  // namespace fs::agent
