@@ -278,7 +278,8 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
       GoToOptions go;
       go.dist_thr = 0.3;
       go.max_power = options_.stamina_policy
-                         ? stamina_.dash_power(ball.x < -25.0 ? DashNeed::Decisive : DashNeed::Full, self.stamina, sp,
+                         ? stamina_.dash_power(ball.x < -36.0 && std::abs(ball.y) < 20.16 ? DashNeed::Decisive : DashNeed::Full,
+                                               self.stamina, sp,
                                                wm.self_type())
                          : (self.stamina > 1000.0 ? sp.max_dash_power : 50.0);
       // Set-play balls do not move: stand next to it rather than on it.

@@ -77,7 +77,9 @@ std::optional<TackleChoice> choose_tackle(const world::WorldModel& wm, const Tac
   const auto& sp = wm.server_param();
   const Vector2D rel = (*ball.pos - *self.pos).rotated(-self.body);
   const double prob = tackle_probability(rel, sp);
-  if (prob < opt.min_probability) return std::nullopt;
+  const bool danger = ball.pos->dist(Vector2D{-52.5, 0.0}) < opt.danger_dist;
+  if (prob < (danger ? std::min(opt.danger_probability, opt.min_probability) : opt.min_probability))
+    return std::nullopt;
   if (wm.kickable()) return std::nullopt;  // a kick is better than a tackle
   const bool in_our_area = ball.pos->x < -36.0 && std::abs(ball.pos->y) < 20.16;
   if (wm.is_goalie() && in_our_area) return std::nullopt;  // the goalie catches there

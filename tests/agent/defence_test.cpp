@@ -206,3 +206,20 @@ TEST(BlockTarget, TheNearestNonChaserBlocksAndOnlyHe) {
 
 }  // namespace
 }  // namespace fs::agent
+
+namespace fs::agent {
+namespace {
+
+TEST(Tackle, NearOurGoalALessLikelyTackleIsTaken) {
+  // Ball 1.75 m ahead: p = 1 - 0.875^6 = 0.55 -> no; 1.65 m: p = 1 - 0.825^6 = 0.68: only near our goal.
+  auto at = [](Vector2D self, double ahead) {
+    return dworld(4, self + Vector2D{ahead, 0.0}, {}, {dplayer(world::SideId::Left, 4, self, 0.0),
+                                                       dplayer(world::SideId::Right, 9, self + Vector2D{ahead + 0.6, 0.0}, 180.0)});
+  };
+  EXPECT_FALSE(choose_tackle(at({-10.0, 0.0}, 1.65)));
+  EXPECT_TRUE(choose_tackle(at({-45.0, 0.0}, 1.65)));
+  EXPECT_FALSE(choose_tackle(at({-45.0, 0.0}, 1.75)));
+}
+
+}  // namespace
+}  // namespace fs::agent

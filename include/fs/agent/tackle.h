@@ -29,6 +29,10 @@ Vector2D tackle_ball_velocity(Vector2D ball_rel, Vector2D ball_vel, double body,
 
 struct TackleOptions {
   double min_probability = 0.8;    ///< tackle only at least this likely (helios: 0.8)
+  /// ... or this likely when the ball is within `danger_dist` of our goal centre (a shot is near: a likely
+  /// failure still beats letting the shooter shoot).
+  double danger_probability = 0.6;
+  double danger_dist = 25.0;       ///< m
   double dir_step = 10.0;          ///< candidate directions every this many degrees (deg)
   /// Tackle a loose ball (nobody controls it) only if it is heading into our goal (a last-ditch block).
   bool loose_ball_into_goal_only = true;
