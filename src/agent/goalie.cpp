@@ -54,7 +54,9 @@ void BallTouchTracker::update(const world::WorldModel& wm) {
   }
   for (const auto& p : wm.unknown_players())
     if (p.teammate) consider(p, *p.teammate);
-  const bool mate_near = mate <= options_.touch_radius, opp_near = opp <= options_.touch_radius;
+  const double radius = options_.touch_radius +
+                        options_.touch_radius_per_m * (wm.self().pos ? wm.self().pos->dist(*ball.pos) : 0.0);
+  const bool mate_near = mate <= radius, opp_near = opp <= radius;
   if (mate_near && !opp_near) set(Toucher::Teammate);
   else if (opp_near && !mate_near) set(Toucher::Opponent);
   else if (mate_near && opp_near) set(ball.vel.x < -0.3 ? Toucher::Opponent : Toucher::Teammate);

@@ -83,4 +83,66 @@ Result<GoalieShotResult> run_goalie_shots(const GoalieShotOptions& o) {
   return res;
 }
 
+Result<GoalieShotResult> run_back_passes(const GoalieShotOptions& o) {
+  GoalieShotResult res;
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  rcss::ServerParam sp;
+  for (int s = 0; s < o.shots; ++s) {
+    const Vector2D from = Vector2D{-52.5, 0.0} + Vector2D::polar(uniform(12.0, 25.0), uniform(-50.0, 50.0));
+    const Vector2D keeper{-50.0 + uniform(-1.0, 1.0), uniform(-3.0, 3.0)};
+    const double speed = uniform(1.2, 2.2);
+
+    sim::EngineOptions eo;
+    eo.seed = o.seed * 104729 + static_cast<std::uint64_t>(s);
+    sim::Engine eng(sp, eo);
+    eng.set_team_name(Side::Left, "Keep");
+    eng.set_team_name(Side::Right, "Other");
+    if (auto r = eng.add_player(Side::Left, true, 1); !r.ok()) return r.error();
+    if (auto r = eng.add_player(Side::Left, false, 4); !r.ok()) return r.error();
+    if (auto r = eng.add_player(Side::Right, false, 9); !r.ok()) return r.error();
+    (void)eng.place_player(Side::Left, 1, keeper, 0.0);
+    const Vector2D dir = (keeper - from).with_length(1.0);
+    const Vector2D passer = from - dir * 0.7;
+    (void)eng.place_player(Side::Left, 4, passer, dir.dir_deg());
+    (void)eng.place_player(Side::Right, 9, {0.0, 20.0}, 180.0);  // far away: nobody of theirs touches it
+    eng.place_ball(from);
+    eng.change_play_mode(rcss::PlayMode::PlayOn);
+
+    agent::DecisionOptions dopt;
+    dopt.goalie = o.goalie;
+    SeeingTeam ours(eo.seed + 1);
+    ours.add(std::make_unique<SeeingPlayer>(sp, Side::Left, 1, true, "Keep", rcss::PlayMode::PlayOn,
+                                            std::make_unique<agent::Decision>(
+                                                std::make_unique<agent::StaticFormation>(), dopt)));
+    std::vector<sim::RefereeMessage> referee;
+    eng.take_referee_messages(referee);
+    ours.sense(eng, referee);
+    bool back_pass = false;
+    for (int t = 0; t < o.settle_cycles + 40; ++t) {
+      if (t < o.settle_cycles) {
+        eng.place_ball(from);
+        (void)eng.place_player(Side::Left, 4, passer, dir.dir_deg());
+      } else if (t == o.settle_cycles) {
+        eng.queue(Side::Left, 4, sim::cmd::Kick{100.0, 0.0});  // the teammate's deliberate kick
+      }
+      ours.act(eng);
+      eng.step();
+      if (t == o.settle_cycles) eng.place_ball(eng.ball().pos, dir * speed);
+      eng.take_referee_messages(referee);
+      for (const auto& m : referee) back_pass = back_pass || m.text == "back_pass_l";
+      ours.sense(eng, referee);
+      if (back_pass) break;
+      const rcss::PlayMode pm = eng.play_mode();
+      if (pm != rcss::PlayMode::PlayOn && pm != rcss::PlayMode::Back_Pass_Left) break;
+    }
+    ++res.shots;
+    if (back_pass) ++res.back_passes;
+    if (eng.score(Side::Right) > 0) ++res.goals;
+    if (eng.ball_catcher()) ++res.caught;
+  }
+  return res;
+}
+
 }  // namespace fs::scenario

@@ -33,5 +33,22 @@ TEST(GoalieShots, TheGoalieSavesMoreShotsThanThePreviousOneWithoutBackPasses) {
   EXPECT_GE(now->saved_share(), 0.5);
 }
 
+// A teammate's back pass: the previous goalie catches it (back_pass_l on the engine's referee, rcssserver's
+// CatchRef rule), the new one clears it and never gives one away.
+TEST(GoalieShots, TheGoalieDoesNotCatchATeammatesBackPass) {
+  GoalieShotOptions o;
+  o.shots = 40;
+  o.seed = 5;
+  auto now = run_back_passes(o);
+  ASSERT_TRUE(now.ok()) << now.error().message;
+  o.goalie.legacy = true;
+  auto before = run_back_passes(o);
+  ASSERT_TRUE(before.ok()) << before.error().message;
+  std::printf("back passes (40 passes from a teammate, seed 5): %d back_pass calls (own goals %d) vs previous "
+              "goalie %d (own goals %d)\n", now->back_passes, now->goals, before->back_passes, before->goals);
+  EXPECT_EQ(now->back_passes, 0);
+  EXPECT_GT(before->back_passes, 10);
+}
+
 }  // namespace
 }  // namespace fs::scenario

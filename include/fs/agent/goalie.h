@@ -31,7 +31,10 @@ const char* to_string(Toucher t);
 class BallTouchTracker {
  public:
   struct Options {
-    double touch_radius = 1.35;  ///< kickable area (1.085) + observation noise (m)
+    double touch_radius = 1.35;  ///< kickable area (1.085) + observation noise (m) ...
+    /// ... + this x the distance from us to the ball: rcssserver quantises seen distances in log steps of 0.1
+    /// (about +-5 %), so a teammate at the ball 20 m away can be seen 1 m off it.
+    double touch_radius_per_m = 0.06;
     int max_player_age = 1;      ///< players seen at most this many cycles ago count
   };
   BallTouchTracker() = default;

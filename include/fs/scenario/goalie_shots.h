@@ -32,4 +32,10 @@ struct GoalieShotResult {
 /// Runs the shots. Errors: engine set-up errors.
 Result<GoalieShotResult> run_goalie_shots(const GoalieShotOptions& options);
 
+/// Back passes: our defender 4 (scripted on the engine's truth) stands 12..25 m in front of our goal with the
+/// ball and kicks it back toward the goalie at 1.2..2.2 m/cycle; the goalie (see-based fs_agent) acts for 40
+/// cycles. Counts the referee's back_pass_l calls (a catch or a failed catch after a teammate's kick) and the
+/// goals (own goals through the goalie). `options.shots` = number of passes, `options.goalie` as above.
+Result<GoalieShotResult> run_back_passes(const GoalieShotOptions& options);
+
 }  // namespace fs::scenario
