@@ -2,7 +2,8 @@
 """Stamina figures of one team from an rcssserver game log (.rcg, ULG6 text): per role group (goalie 1,
 defenders 2-5, midfielders 6-9, forwards 10-11, by unum) the mean and minimum stamina, the share of play_on
 cycles at or below recover_dec_thr x stamina_max (2400: recovery is then lost for the rest of the half),
-the lowest recovery of each half (the server restores it at half time), capacity left at the end, and the sprint share: play_on cycles with a dash
+the lowest recovery (one value per half, separated at before_kick_off; rcssserver 19's logs go from
+the first half's end straight to the second kick-off, so there it is one value for the match), capacity left at the end, and the sprint share: play_on cycles with a dash
 of power >= 90. The dash power is rebuilt from the show lines' (s STAMINA EFFORT RECOVERY CAPACITY): a cycle's
 regeneration is what the capacity lost, so power = stamina drop + capacity drop (forward dashes; a backward
 dash costs twice its power and counts as one of twice the power).
@@ -73,7 +74,7 @@ def main():
         if st[u]["last_rec"] is not None:
             half_rec[u].append(st[u]["last_rec"])
     print(f"side {a.side}: stamina per role group over the play_on cycles ({a.rcg})")
-    print("group        players  mean stamina  min stamina  <=%d share  sprint share  mean dash  lowest recovery/half   capacity left" % a.threshold)
+    print("group        players  mean stamina  min stamina  <=%d share  sprint share  mean dash  lowest recovery        capacity left" % a.threshold)
     for name, us in GROUPS:
         ds = [st[u] for u in us if st[u]["n"] > 0]
         if not ds:
