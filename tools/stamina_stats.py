@@ -5,8 +5,8 @@ cycles at or below recover_dec_thr x stamina_max (2400: recovery is then lost fo
 the lowest recovery (one value per half, separated at before_kick_off; rcssserver 19's logs go from
 the first half's end straight to the second kick-off, so there it is one value for the match), capacity left at the end, and the sprint share: play_on cycles with a dash
 of power >= 90. The dash power is rebuilt from the show lines' (s STAMINA EFFORT RECOVERY CAPACITY): a cycle's
-regeneration is what the capacity lost, so power = stamina drop + capacity drop (forward dashes; a backward
-dash costs twice its power and counts as one of twice the power).
+regeneration is what the capacity lost, so power = stamina drop + capacity drop (rcssserver 19 charges a
+positive dash power whatever its direction).
 
   tools/stamina_stats.py GAME.rcg [--side l|r] [--threshold 2400]
 """

@@ -136,10 +136,9 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
 
   CycleCommands cmds;
   cmds.body = decide_body(wm, target);
-  // v19 dash cost: forward power, backward twice (rcssserver leg model); for the capacity estimate.
-  last_dash_cost_ = cmds.body.kind == BodyCommand::Kind::Dash
-                        ? std::clamp(cmds.body.a, 0.0, 100.0) * (std::abs(cmds.body.b) > 90.0 ? 2.0 : 1.0)
-                        : 0.0;
+  // v19 dash cost (rcssserver Player::dash, leg model): half the power per leg for a positive power whatever
+  // the direction; for the capacity estimate.
+  last_dash_cost_ = cmds.body.kind == BodyCommand::Kind::Dash ? std::clamp(cmds.body.a, 0.0, 100.0) : 0.0;
   // The goalie's back-pass bookkeeping: its own kicks and tackles touch the ball too.
   if (wm.is_goalie() && (cmds.body.kind == BodyCommand::Kind::Kick || cmds.body.kind == BodyCommand::Kind::Tackle))
     goalie_.note_own_touch();
