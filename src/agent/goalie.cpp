@@ -245,7 +245,6 @@ std::optional<BodyCommand> Goalie::restart(const world::WorldModel& wm) {
   }
   // Pick the kick: a free teammate 12..45 m away, forward of us, whose lane no opponent cuts; else a long
   // kick to the wing with fewer opponents.
-  const auto& sp = wm.server_param();
   std::optional<Vector2D> kick_target;
   double best = -1e9;
   for (int u = 2; u <= 11; ++u) {
@@ -296,7 +295,6 @@ std::optional<BodyCommand> Goalie::restart(const world::WorldModel& wm) {
   target_ = aim;
   holding_ = false;
   restart_done_cycle_ = wm.cycle();
-  (void)sp;
   return kick_to_point(wm, aim, end_speed, 0.0).command;
 }
 
