@@ -428,6 +428,12 @@ std::optional<BodyCommand> Goalie::decide(const world::WorldModel& wm, StaminaPo
   const int ref_step = std::clamp(std::min(opp_cycle, mate_cycle), 0, 10);
   const Vector2D ref = predict_ball(ball, bvel, sp.ball_decay, ref_step);
   target_ = goalie_position(ref, options_.position);
+  // An opponent on the ball close in front of goal: come out toward him (narrow the angle), helios-style.
+  if (options_.rush_dist > 0.0 && opp_cycle <= 1 && in_our_penalty_area(ball) &&
+      ball.dist(Vector2D{-52.5, 0.0}) < options_.rush_dist) {
+    const Vector2D out = ball + (Vector2D{-52.5, 0.0} - ball).with_length(options_.rush_keep);
+    if (out.x > target_.x) target_ = out;
+  }
   action_ = GoalieAction::Position;
   DashNeed need = DashNeed::Cruise;
   if (std::abs(self.pos->x - target_.x) > 3.0 || ref.x < -25.0) need = DashNeed::Hurry;

@@ -215,3 +215,27 @@ TEST(Goalie, AfterACatchMovesInsideTheAreaThenKicksOnceBeforeTheDropBallTime) {
 
 }  // namespace
 }  // namespace fs::agent
+
+namespace fs::agent {
+namespace {
+
+TEST(Goalie, ComesOutTowardAnOpponentOnTheBallCloseInFront) {
+  // Opponent 9 holds the ball 10 m in front of goal: the goalie heads 3 m in front of the ball on its line to the
+  // goal centre, not to its line at x = -49.5. With the ball 20 m out it stays on its line.
+  for (const double bx : {-42.5, -32.5}) {
+    Decision d(std::make_unique<StaticFormation>());
+    auto wm = goalie_world();
+    gstep(wm, rcss::PlayMode::PlayOn, {bx, 2.0}, {},
+          {gplayer(world::SideId::Left, 1, {-49.5, 0.0}, 90.0), gplayer(world::SideId::Right, 9, {bx + 0.6, 2.0})});
+    d.decide(wm);
+    EXPECT_EQ(d.goalie().action() == GoalieAction::Position || d.goalie().action() == GoalieAction::Wait, true);
+    if (bx > -40.0) {
+      EXPECT_NEAR(d.goalie().target().x, -49.5, 1e-9);
+    } else {
+      EXPECT_NEAR(d.goalie().target().x, bx - 3.0 * 10.0 / std::hypot(10.0, 2.0), 1e-6);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fs::agent

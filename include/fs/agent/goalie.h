@@ -91,6 +91,8 @@ struct GoalieOptions {
   int restart_first_move = 2;     ///< cycles after a catch before the (move) to the restart spot
   int restart_kick_after = 25;    ///< cycles after the catch before the restart kick (< drop_ball_time 100)
   int restart_kick_latest = 80;   ///< kick at the latest this many cycles after the catch
+  double rush_dist = 13.0;         ///< an opponent on the ball this close to the goal centre: come out (m; 0 = off)
+  double rush_keep = 3.0;          ///< ... to this far in front of the ball on its line to the goal centre (m)
   double narrow_view_dist = 35.0;  ///< narrow view while the ball is this close in our third (m; 0 = never)
   bool legacy = false;            ///< the previous goalie (catch if close and vel.x <= 0.05; field-player moves)
 };
