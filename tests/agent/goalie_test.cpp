@@ -105,7 +105,10 @@ TEST(BallTouchTracker, NearestSideIsTheLastToucherAndModeChangesReset) {
   // Our own kick, then (no opponent since): a catch would be a back pass unless an opponent played it before.
   tr.note_own_touch();
   EXPECT_EQ(tr.last(), Toucher::Self);
-  EXPECT_TRUE(tr.catch_allowed());  // self after an opponent: allowed (CatchRef)
+  EXPECT_EQ(tr.before_last(), Toucher::Opponent);
+  // The server would exempt the goalie's own kick after an opponent's, unless both teams touched the ball in
+  // one cycle before (then it is a back pass): the goalie never catches after its own kick.
+  EXPECT_FALSE(tr.catch_allowed());
   gstep(wm, rcss::PlayMode::KickIn_Left, {-30.0, 34.0}, {}, opp_at_ball);
   tr.update(wm);
   EXPECT_EQ(tr.last(), Toucher::Nobody);

@@ -47,11 +47,11 @@ class BallTouchTracker {
 
   Toucher last() const { return last_; }
   Toucher before_last() const { return before_last_; }
-  /// True if a catch now would not be a back pass by this estimate.
-  bool catch_allowed() const {
-    return last_ == Toucher::Nobody || last_ == Toucher::Opponent ||
-           (last_ == Toucher::Self && before_last_ == Toucher::Opponent);
-  }
+  /// True if a catch now would not be a back pass by this estimate. The server also exempts the goalie's own
+  /// kick after an opponent's, but it forgets the opponent when both teams touched the ball in one cycle (then
+  /// the goalie's kick and catch are a back pass: seen against helios-base), so the goalie never catches a
+  /// ball it played itself.
+  bool catch_allowed() const { return last_ == Toucher::Nobody || last_ == Toucher::Opponent; }
 
  private:
   void set(Toucher t);
