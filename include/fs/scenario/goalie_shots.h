@@ -1,0 +1,41 @@
+#pragma once
+/// @file
+/// Goalie shot scenarios on the in-process engine (fs_sim, rcssserver 19 physics and referee): our goalie is
+/// an fs_agent player perceiving through its own see/sense_body (seeing_player.h); an opponent holds the ball
+/// still at a random point 10..30 m from our goal for `settle_cycles` (the goalie takes position), then the ball
+/// is shot at 2.0..3.0 m/cycle toward a random point of the goal mouth (posts +-0.3 m inside). A shot is saved
+/// when it does not end in our goal: caught, cleared, deflected wide or stopped.
+
+#include <cstdint>
+
+#include "fs/agent/decision.h"
+#include "fs/common/result.h"
+
+namespace fs::scenario {
+
+struct GoalieShotOptions {
+  std::uint64_t seed = 1;
+  int shots = 200;           ///< number of shots (each on a fresh engine)
+  int settle_cycles = 20;    ///< cycles the ball is held before the shot (goalie positioning)
+  int max_cycles = 60;       ///< cycles after the shot before it is judged
+  agent::GoalieOptions goalie;  ///< goalie.legacy = the previous goalie
+};
+
+struct GoalieShotResult {
+  int shots = 0;
+  int goals = 0;
+  int caught = 0;       ///< the goalie holds the ball (our free kick)
+  int back_passes = 0;  ///< must stay 0: nobody of ours kicked before
+  double saved_share() const { return shots > 0 ? 1.0 - static_cast<double>(goals) / shots : 0.0; }
+};
+
+/// Runs the shots. Errors: engine set-up errors.
+Result<GoalieShotResult> run_goalie_shots(const GoalieShotOptions& options);
+
+/// Back passes: our defender 4 (scripted on the engine's truth) stands 12..25 m in front of our goal with the
+/// ball and kicks it back toward the goalie at 1.2..2.2 m/cycle; the goalie (see-based fs_agent) acts for 40
+/// cycles. Counts the referee's back_pass_l calls (a catch or a failed catch after a teammate's kick) and the
+/// goals (own goals through the goalie). `options.shots` = number of passes, `options.goalie` as above.
+Result<GoalieShotResult> run_back_passes(const GoalieShotOptions& options);
+
+}  // namespace fs::scenario
