@@ -226,7 +226,7 @@ def run_dask(opts, a, root, label, seeds, report):
         client = distributed.Client(a.scheduler)
     else:
         cluster = distributed.LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
-                                           host="127.0.0.1", dashboard_address=None)
+                                           host="127.0.0.1", dashboard_address="127.0.0.1:0")
         client = distributed.Client(cluster)
     project_dir = a.project_dir or root
     stop_name = f"fs-series-stop-{os.getpid()}-{time.time_ns()}"
