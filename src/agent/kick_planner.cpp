@@ -5,13 +5,6 @@
 
 namespace fs::agent {
 
-double kick_rate(const rcss::ServerParam& sp, const world::PlayerTypeParams& t, Vector2D ball_rel, double body) {
-  const double ang = std::abs(normalize_deg(ball_rel.dir_deg() - body));
-  const double gap = std::max(0.0, ball_rel.length() - t.player_size - sp.ball_size);
-  const double eff = 1.0 - 0.25 * ang / 180.0 - 0.25 * gap / t.kickable_margin;
-  return t.kick_power_rate * std::max(eff, 0.0);
-}
-
 double first_speed_for(const rcss::ServerParam& sp, double dist, double end_speed) {
   return std::min(sp.ball_speed_max, dist * (1.0 - sp.ball_decay) + end_speed);
 }

@@ -6,13 +6,13 @@
 /// to the ball's current velocity, capped at ball_accel_max and ball_speed_max.
 
 #include "fs/agent/body_command.h"
+#include "fs/world/kick_model.h"
 #include "fs/world/world_model.h"
 
 namespace fs::agent {
 
-/// Effective kick power rate for a ball at `ball_rel` (relative position to the kicker, own frame) with the
-/// kicker's body at `body` deg.
-double kick_rate(const rcss::ServerParam& sp, const world::PlayerTypeParams& t, Vector2D ball_rel, double body);
+/// Effective kick power rate: the world model's kick model (one formula for the skills and the ball estimate).
+using world::kick_rate;
 
 /// Initial ball speed that lets the ball cover `dist` and still move at `end_speed` when it gets there
 /// (geometric decay: dist = (v0 - v_end) / (1 - decay)); capped at ball_speed_max.
