@@ -133,13 +133,14 @@ fi
 [ -f "$out/match.rcg" ] || { echo "match.sh: no game log $out/match.rcg (see $out/server.log)" >&2; exit 1; }
 "$bin/fs_stats" --json "$out/match.rcg" >"$out/stats.json.tmp" && mv "$out/stats.json.tmp" "$out/stats.json"
 result=$("$bin/fs_stats" "$out/match.rcg")
-# Our players leave 1 s after time_over: give each of our teams 5 s to end, so its logs are complete and a
+# Our players leave 1 s after time_over, our coach at kick-off (or 5 s after a game it joined too late for):
+# give each of our teams 8 s to end, so its logs are complete and a
 # player that failed (exit code != 0) fails the match. Another team's script is only stopped.
 team_status() {  # PID KIND -> sets st to the team's exit status, "running", or "-" for another team
   local i
   st=-
   [[ "$2" == team:* ]] && return 0
-  for i in $(seq 50); do kill -0 "$1" 2>/dev/null || break; sleep 0.1; done
+  for i in $(seq 80); do kill -0 "$1" 2>/dev/null || break; sleep 0.1; done
   st=running
   if ! kill -0 "$1" 2>/dev/null; then st=0; wait "$1" || st=$?; fi
 }

@@ -84,7 +84,7 @@ CoachExit CoachAgent::run() {
   if (!connected_) return {2, "no reply to init after " + std::to_string(options_.init_attempts) + " attempts"};
   log("connected");
 
-  std::int64_t last_recv = clock_.now_ms(), last_send = -1, time_over_at = -1;
+  std::int64_t last_recv = clock_.now_ms(), last_send = -1;
   for (;;) {
     const auto msg = transport_.receive(options_.poll_ms);
     const std::int64_t now = clock_.now_ms();
@@ -110,15 +110,21 @@ CoachExit CoachAgent::run() {
       send_changes();
       last_send = now;
     }
-    if (time_over_) {
-      if (time_over_at < 0) time_over_at = now;
-      if (now - time_over_at > 1000) {
-        log("types confirmed for " + std::to_string(confirmed()) + " players");
-        return {0, "game over (time_over)"};
-      }
+    // The coach's work ends with the types: once all are confirmed, or at kick-off (later changes would be
+    // substitutions), it leaves; it has nothing to do during the game.
+    const bool done = chosen_ready_ && (confirmed() == 10 || kicked_off_);
+    if (done || (!options_.change_types && kicked_off_) || time_over_) {
+      log("types confirmed for " + std::to_string(confirmed()) + " players");
+      (void)transport_.send("(bye)");
+      return {0, time_over_ ? "game over (time_over)" : "player types given"};
     }
-    if (now - last_recv > options_.server_timeout_ms)
-      return {2, "server gone: no message for " + std::to_string((now - last_recv) / 1000) + " s"};
+    if (now - last_recv > options_.server_timeout_ms) {
+      const std::string gone = "server gone: no message for " + std::to_string((now - last_recv) / 1000) + " s";
+      if (last_send < 0) return {2, gone};
+      // It connected and asked for the types, but the game ended (or went quiet) before it heard kick-off.
+      log("types confirmed for " + std::to_string(confirmed()) + " players");
+      return {0, gone + " after the type changes"};
+    }
   }
 }
 

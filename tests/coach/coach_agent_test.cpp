@@ -81,7 +81,8 @@ TEST(CoachAgent, GivesTenFieldPlayersTheirTypesBeforeKickOff) {
   ManualClock clock;
   FakeTransport t(clock);
   t.on_init = handshake();
-  t.on_init.insert(t.on_init.end(), {"(think)", "@wait 100", "(hear 1 referee kick_off_l)", "(hear 6000 referee time_over)"});
+  t.on_init.insert(t.on_init.begin() + 1, "(think)");
+  t.on_init.insert(t.on_init.end(), {"@wait 100", "(hear 1 referee kick_off_l)", "(hear 6000 referee time_over)"});
   CoachAgent coach(team_fs(), t, clock);
   const auto e = coach.run();
   EXPECT_EQ(e.code, 0) << e.reason;
@@ -90,6 +91,8 @@ TEST(CoachAgent, GivesTenFieldPlayersTheirTypesBeforeKickOff) {
   EXPECT_EQ(changes_sent(t), 10);  // confirmed at once: nothing resent
   EXPECT_EQ(coach.chosen()[1], 0);
   EXPECT_NE(std::find(t.sent.begin(), t.sent.end(), "(done)"), t.sent.end());  // answered (think)
+  EXPECT_EQ(t.sent.back(), "(bye)");  // left once all ten were confirmed, before kick-off
+  EXPECT_EQ(e.reason, "player types given");
 }
 
 // Players that are not connected yet are refused (a warning): the coach asks again until kick-off, then stops.
@@ -105,7 +108,8 @@ TEST(CoachAgent, ResendsUnconfirmedChangesUntilKickOff) {
   EXPECT_EQ(coach.confirmed(), 0);
   const int sent = changes_sent(t);
   EXPECT_GE(sent, 20);   // at least twice within the 1.2 s before kick-off (every 500 ms)
-  EXPECT_LE(sent, 40);   // and not after it
+  EXPECT_LE(sent, 40);   // and not after it: at kick-off it leaves
+  EXPECT_EQ(t.sent.back(), "(bye)");
 }
 
 TEST(CoachAgent, RefusedInitIsAnError) {
@@ -116,6 +120,18 @@ TEST(CoachAgent, RefusedInitIsAnError) {
   const auto e = coach.run();
   EXPECT_EQ(e.code, 1);
   EXPECT_NE(e.reason.find("no_more_team"), std::string::npos) << e.reason;
+}
+
+// Asked for the types, then the server went quiet (a short game over before the coach heard kick-off): done.
+TEST(CoachAgent, SilenceAfterTheChangesIsNoFailure) {
+  ManualClock clock;
+  FakeTransport t(clock);
+  t.confirm = false;
+  t.on_init = handshake();
+  CoachAgent coach(team_fs(), t, clock);
+  const auto e = coach.run();
+  EXPECT_EQ(e.code, 0) << e.reason;
+  EXPECT_GT(changes_sent(t), 0);
 }
 
 TEST(CoachAgent, SilentServerEndsTheCoach) {

@@ -33,7 +33,8 @@ c = distributed.Client(sys.argv[1])
 c.wait_for_workers(2, timeout=60)
 c.close()
 PY
-common=(--left learned --right static -n 4 --half-time 5)
+# Half times of 30 s (300 cycles): long enough that a late-starting player still finds the game running.
+common=(--left learned --right static -n 4 --half-time 30)
 if ! "$py" "$root/tools/series.py" "${common[@]}" --scheduler "$address" --out "$tmp/dask" >"$tmp/dask.txt" 2>&1; then
   echo "FAIL: the Dask series failed"; cat "$tmp/dask.txt"; tail -20 "$tmp/w1.log" "$tmp/w2.log"; exit 1
 fi

@@ -4,7 +4,7 @@
 /// `(init TEAM (version V))`, learns the game's player types from the server's parameter messages and, before
 /// kick-off, gives each player its type (`change_player_type`, choose_types()); it resends changes the server
 /// has not confirmed until kick-off (players may still be connecting), answers `(think)` with `(done)` in synch
-/// mode, and ends after time_over or when the server goes silent.
+/// mode, and leaves (`(bye)`) once all types are confirmed or at kick-off: it has nothing to do during the game.
 
 #include <array>
 #include <cstdint>
@@ -28,12 +28,12 @@ struct CoachOptions {
   int init_timeout_ms = 2000;
   int poll_ms = 20;
   int retry_ms = 500;         ///< resend unconfirmed type changes this often, until kick-off
-  int server_timeout_ms = 10000;
+  int server_timeout_ms = 5000;
   bool log_messages = false;  ///< log the start of every datagram received (protocol debugging)
 };
 
 struct CoachExit {
-  int code = 0;               ///< 0 game over, 1 refused, 2 no server / server gone
+  int code = 0;               ///< 0 types given (or asked for), 1 refused, 2 no server / gone before asking
   std::string reason;
 };
 
