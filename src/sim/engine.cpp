@@ -9,23 +9,6 @@
 
 namespace fs::sim {
 
-namespace {
-
-bool is_stoppage_mode(PlayMode pm) {
-  switch (pm) {
-    case PlayMode::AfterGoal_Left: case PlayMode::AfterGoal_Right: case PlayMode::OffSide_Left:
-    case PlayMode::OffSide_Right: case PlayMode::Illegal_Defense_Left: case PlayMode::Illegal_Defense_Right:
-    case PlayMode::Foul_Charge_Left: case PlayMode::Foul_Charge_Right: case PlayMode::Foul_Push_Left:
-    case PlayMode::Foul_Push_Right: case PlayMode::Back_Pass_Left: case PlayMode::Back_Pass_Right:
-    case PlayMode::Free_Kick_Fault_Left: case PlayMode::Free_Kick_Fault_Right: case PlayMode::CatchFault_Left:
-    case PlayMode::CatchFault_Right:
-      return true;
-    default:
-      return false;
-  }
-}
-}  // namespace
-
 void Engine::red_card(PlayerState& p) {
   // rcssserver Player::redCard / discard: the player leaves the field
   p.card = 2;
@@ -332,7 +315,7 @@ void Engine::step() {
     for (PlayerState& p : players_) { p.vel = {}; p.accel = {}; }  // Player::turnImpl
     ++stoppage_time_;
     referee_->analyse();
-  } else if (is_stoppage_mode(pm_)) {
+  } else if (is_stoppage(pm_)) {
     const PlayMode before = pm_;
     catcher_ = -1;
     inc_movable_objects();

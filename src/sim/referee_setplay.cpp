@@ -24,19 +24,6 @@ bool is_free_kick(PlayMode pm) {
   }
 }
 bool is_goal_kick(PlayMode pm) { return pm == PlayMode::GoalKick_Left || pm == PlayMode::GoalKick_Right; }
-bool is_stoppage(PlayMode pm) {
-  switch (pm) {
-    case PlayMode::AfterGoal_Left: case PlayMode::AfterGoal_Right: case PlayMode::OffSide_Left:
-    case PlayMode::OffSide_Right: case PlayMode::Illegal_Defense_Left: case PlayMode::Illegal_Defense_Right:
-    case PlayMode::Foul_Charge_Left: case PlayMode::Foul_Charge_Right: case PlayMode::Foul_Push_Left:
-    case PlayMode::Foul_Push_Right: case PlayMode::Back_Pass_Left: case PlayMode::Back_Pass_Right:
-    case PlayMode::Free_Kick_Fault_Left: case PlayMode::Free_Kick_Fault_Right: case PlayMode::CatchFault_Left:
-    case PlayMode::CatchFault_Right:
-      return true;
-    default:
-      return false;
-  }
-}
 /// RArea::nearestEdge of the axis-aligned rectangle [l,r] x [t,b].
 Vector2D nearest_edge(const Vector2D& p, double l, double r, double t, double b) {
   if (std::min(std::fabs(p.x - l), std::fabs(p.x - r)) < std::min(std::fabs(p.y - t), std::fabs(p.y - b)))

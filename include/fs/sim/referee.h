@@ -13,6 +13,23 @@ namespace fs::sim {
 
 class Engine;
 
+/// The modes in which rcssserver holds the game (the ball still moves, the clock does not) until the referee
+/// awards the restart: after a goal, offside, illegal defense, fouls, back pass, free kick and catch faults
+/// (src/stadium.cpp Stadium::step, src/referee.cpp). The engine's step and the set-play rules share this list.
+inline bool is_stoppage(PlayMode pm) {
+  switch (pm) {
+    case PlayMode::AfterGoal_Left: case PlayMode::AfterGoal_Right: case PlayMode::OffSide_Left:
+    case PlayMode::OffSide_Right: case PlayMode::Illegal_Defense_Left: case PlayMode::Illegal_Defense_Right:
+    case PlayMode::Foul_Charge_Left: case PlayMode::Foul_Charge_Right: case PlayMode::Foul_Push_Left:
+    case PlayMode::Foul_Push_Right: case PlayMode::Back_Pass_Left: case PlayMode::Back_Pass_Right:
+    case PlayMode::Free_Kick_Fault_Left: case PlayMode::Free_Kick_Fault_Right: case PlayMode::CatchFault_Left:
+    case PlayMode::CatchFault_Right:
+      return true;
+    default:
+      return false;
+  }
+}
+
 class Referee {
  public:
   explicit Referee(Engine& engine) : e_(engine) {}
