@@ -1,5 +1,7 @@
 #include "fs/rcss/fullstate.h"
 
+#include <tuple>
+
 #include "parse_util.h"
 
 namespace fs::rcss {
@@ -9,6 +11,7 @@ using detail::error_at;
 using detail::excerpt;
 using detail::get_double;
 using detail::get_int;
+using detail::get_numbers;
 
 Result<FullState::Player> parse_fullstate_player(const sexp::Value& obj) {
   FullState::Player p;
@@ -40,22 +43,17 @@ Result<FullState::Player> parse_fullstate_player(const sexp::Value& obj) {
   bool have_stamina = false;
   for (; v.valid(); v = v.next()) {
     if (v.is_list() && v.first().is("focus_point")) {
-      if (v.size() != 3) return error_at(v, "fullstate: expected (focus_point DIST DIR)");
       double d = 0, a = 0;
-      FS_RCSS_TRY(d, get_double(v[1], "focus_point dist"));
-      FS_RCSS_TRY(a, get_double(v[2], "focus_point dir"));
+      if (auto st = get_numbers<double>(v, {&d, &a}, nullptr, "focus_point", "fullstate: expected (focus_point DIST DIR)");
+          !st)
+        return st.error();
       p.focus_point_dist = d;
       p.focus_point_dir = a;
     } else if (v.is_list() && v.first().is("stamina")) {
-      if (v.size() != 4 && v.size() != 5) return error_at(v, "fullstate: expected (stamina S E R [C])");
-      FS_RCSS_TRY(p.stamina, get_double(v[1], "stamina"));
-      FS_RCSS_TRY(p.effort, get_double(v[2], "effort"));
-      FS_RCSS_TRY(p.recovery, get_double(v[3], "recovery"));
-      if (v.size() == 5) {
-        double c = 0;
-        FS_RCSS_TRY(c, get_double(v[4], "stamina capacity"));
-        p.stamina_capacity = c;
-      }
+      if (auto st = get_numbers<double>(v, {&p.stamina, &p.effort, &p.recovery}, &p.stamina_capacity, "stamina",
+                                        "fullstate: expected (stamina S E R [C])");
+          !st)
+        return st.error();
       have_stamina = true;
     } else if (v.is_atom() && v.text().size() == 1) {
       switch (v.text()[0]) {
@@ -94,22 +92,14 @@ Result<FullState> FullState::from_sexp(const sexp::Value& list) {
       f.play_mode = std::string(s[1].text());
       have_mode = true;
     } else if (head.is("vmode")) {
-      if (s.size() != 3) return error_at(s, "fullstate: expected (vmode QUALITY WIDTH)");
-      auto q = view_quality_from_string(s[1].text());
-      auto w = view_width_from_string(s[2].text());
-      if (!q || !w) return error_at(s, "fullstate: bad vmode '" + excerpt(s) + "'");
-      f.view_quality = *q;
-      f.view_width = *w;
+      FS_RCSS_TRY(std::tie(f.view_quality, f.view_width), detail::parse_view_mode(s, "fullstate"));
     } else if (head.is("count")) {
-      if (s.size() != 9 && s.size() != 10) return error_at(s, "fullstate: expected 8 or 9 counters");
-      int* c[] = {&f.count.kick, &f.count.dash, &f.count.turn, &f.count.catch_count,
-                  &f.count.move, &f.count.turn_neck, &f.count.change_view, &f.count.say};
-      for (int i = 0; i < 8; ++i) FS_RCSS_TRY(*c[i], get_int(s[i + 1], "fullstate count"));
-      if (s.size() == 10) {
-        int cf = 0;
-        FS_RCSS_TRY(cf, get_int(s[9], "fullstate count change_focus"));
-        f.count.change_focus = cf;
-      }
+      Counts& c = f.count;
+      if (auto st = get_numbers<int>(s, {&c.kick, &c.dash, &c.turn, &c.catch_count, &c.move, &c.turn_neck,
+                                         &c.change_view, &c.say},
+                                     &c.change_focus, "fullstate count", "fullstate: expected 8 or 9 counters");
+          !st)
+        return st.error();
     } else if (head.is("arm")) {
       FS_RCSS_TRY(f.arm, detail::parse_arm<Arm>(s));
     } else if (head.is("score")) {
@@ -157,18 +147,7 @@ std::string FullState::to_string() const {
     append_int(out, *count.change_focus);
   }
   out.push_back(')');
-  if (arm) {
-    out += " (arm (movable ";
-    append_int(out, arm->movable);
-    out += ") (expires ";
-    append_int(out, arm->expires);
-    out += ") (target ";
-    append_number(out, arm->target_dist);
-    sp(out, arm->target_dir);
-    out += ") (count ";
-    append_int(out, arm->count);
-    out += "))";
-  }
+  if (arm) detail::append_arm(out, *arm);
   out += " (score ";
   append_int(out, score_our);
   out.push_back(' ');
@@ -193,12 +172,7 @@ std::string FullState::to_string() const {
       sp(out, *p.arm_dist);
       sp(out, *p.arm_dir);
     }
-    if (p.focus_point_dist && p.focus_point_dir) {
-      out += " (focus_point ";
-      append_number(out, *p.focus_point_dist);
-      sp(out, *p.focus_point_dir);
-      out.push_back(')');
-    }
+    detail::append_focus_point(out, p.focus_point_dist, p.focus_point_dir);
     out += " (stamina ";
     append_number(out, p.stamina);
     sp(out, p.effort);

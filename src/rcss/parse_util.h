@@ -1,11 +1,16 @@
 #pragma once
 // Internal helpers shared by the typed message parsers (not installed API).
 
+#include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 
 #include "fs/common/result.h"
 #include "fs/rcss/sexp.h"
+#include "fs/rcss/types.h"
 #include "fs/rcss/wire_format.h"
 
 namespace fs::rcss::detail {
@@ -95,6 +100,60 @@ Result<Arm> parse_arm(const sexp::Value& s) {
   FS_RCSS_TRY(a.target_dir, get_double(t[2], "arm target dir"));
   FS_RCSS_TRY(a.count, sub_int(s, "count"));
   return a;
+}
+
+/// `(HEAD N1 ... Nk [N])`: the k numbers after the head (T = int or double) into `out`, then a (k+1)-th into
+/// `opt` when the section has one and `opt` is not null; any other length is the error `message`. Shared by
+/// sense_body's and fullstate's stamina, count and focus_point sections; `what` names the numbers in errors.
+template <class T>
+Status get_numbers(const sexp::Value& s, std::initializer_list<T*> out, std::optional<T>* opt,
+                   std::string_view what, std::string message) {
+  static_assert(std::is_same_v<T, int> || std::is_same_v<T, double>);
+  const std::size_t k = out.size();
+  if (s.size() != k + 1 && (!opt || s.size() != k + 2)) return error_at(s, std::move(message));
+  auto get = [&](std::size_t i) -> Result<T> {
+    if constexpr (std::is_same_v<T, int>) return get_int(s[i], what);
+    else return get_double(s[i], what);
+  };
+  std::size_t i = 1;
+  for (T* to : out) FS_RCSS_TRY(*to, get(i++));
+  if (s.size() == k + 2) FS_RCSS_TRY(*opt, get(k + 1));
+  return ok_status();
+}
+
+/// `(HEAD QUALITY WIDTH)`: sense_body's view_mode and fullstate's vmode.
+inline Result<std::pair<ViewQuality, ViewWidth>> parse_view_mode(const sexp::Value& s, std::string_view what) {
+  if (s.size() != 3) return error_at(s, std::string(what) + ": expected (" + std::string(s.first().text()) + " QUALITY WIDTH)");
+  auto q = view_quality_from_string(s[1].text());
+  auto w = view_width_from_string(s[2].text());
+  if (!q || !w) return error_at(s, std::string(what) + ": unknown view mode '" + excerpt(s) + "'");
+  return std::pair{*q, *w};
+}
+
+/// ` (arm (movable N) (expires N) (target DIST DIR) (count N))`, the form parse_arm reads.
+template <class Arm>
+void append_arm(std::string& out, const Arm& arm) {
+  out += " (arm (movable ";
+  append_int(out, arm.movable);
+  out += ") (expires ";
+  append_int(out, arm.expires);
+  out += ") (target ";
+  append_number(out, arm.target_dist);
+  out.push_back(' ');
+  append_number(out, arm.target_dir);
+  out += ") (count ";
+  append_int(out, arm.count);
+  out += "))";
+}
+
+/// ` (focus_point DIST DIR)` when both are known (v18+).
+inline void append_focus_point(std::string& out, const std::optional<double>& dist, const std::optional<double>& dir) {
+  if (!dist || !dir) return;
+  out += " (focus_point ";
+  append_number(out, *dist);
+  out.push_back(' ');
+  append_number(out, *dir);
+  out.push_back(')');
 }
 
 inline void append_opt(std::string& out, const std::optional<double>& v) {

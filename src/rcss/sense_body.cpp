@@ -1,5 +1,7 @@
 #include "fs/rcss/sense_body.h"
 
+#include <tuple>
+
 #include "parse_util.h"
 
 namespace fs::rcss {
@@ -9,6 +11,7 @@ using detail::error_at;
 using detail::excerpt;
 using detail::get_double;
 using detail::get_int;
+using detail::get_numbers;
 using detail::find_sub;
 using detail::sub_int;
 
@@ -16,6 +19,23 @@ using detail::sub_int;
 Result<int> int_section(const sexp::Value& s) {
   if (s.size() != 2) return error_at(s, "sense_body: expected (" + std::string(s.first().text()) + " N)");
   return get_int(s[1], s.first().text());
+}
+
+// The command counters `(NAME N)`, in the order the server sends them.
+struct CountSection {
+  std::string_view name;
+  int SenseBody::*member;
+};
+constexpr CountSection kCountSections[] = {
+    {"kick", &SenseBody::kick},           {"dash", &SenseBody::dash},   {"turn", &SenseBody::turn},
+    {"say", &SenseBody::say},             {"turn_neck", &SenseBody::turn_neck},
+    {"catch", &SenseBody::catch_count},   {"move", &SenseBody::move},
+    {"change_view", &SenseBody::change_view}};
+
+const CountSection* count_section(std::string_view name) {
+  for (const CountSection& c : kCountSections)
+    if (c.name == name) return &c;
+  return nullptr;
 }
 
 Result<SenseBody::Focus> parse_focus(const sexp::Value& s) {
@@ -79,48 +99,25 @@ Result<SenseBody> SenseBody::from_sexp(const sexp::Value& list) {
     if (!s.is_list() || !s.first().is_atom()) return error_at(s, "sense_body: expected a (name ...) section");
     const std::string_view name = s.first().text();
     if (name == "view_mode") {
-      if (s.size() != 3) return error_at(s, "view_mode: expected QUALITY WIDTH");
-      auto q = view_quality_from_string(s[1].text());
-      auto w = view_width_from_string(s[2].text());
-      if (!q || !w) return error_at(s, "view_mode: unknown value '" + excerpt(s) + "'");
-      b.view_quality = *q;
-      b.view_width = *w;
+      FS_RCSS_TRY(std::tie(b.view_quality, b.view_width), detail::parse_view_mode(s, "sense_body"));
       have_view = true;
     } else if (name == "stamina") {
-      if (s.size() != 3 && s.size() != 4) return error_at(s, "stamina: expected STAMINA EFFORT [CAPACITY]");
-      FS_RCSS_TRY(b.stamina, get_double(s[1], "stamina"));
-      FS_RCSS_TRY(b.effort, get_double(s[2], "effort"));
-      if (s.size() == 4) {
-        double cap = 0;
-        FS_RCSS_TRY(cap, get_double(s[3], "stamina capacity"));
-        b.stamina_capacity = cap;
-      }
+      if (auto st = get_numbers<double>(s, {&b.stamina, &b.effort}, &b.stamina_capacity, "stamina",
+                                        "stamina: expected STAMINA EFFORT [CAPACITY]");
+          !st)
+        return st.error();
       have_stamina = true;
     } else if (name == "speed") {
-      if (s.size() != 3) return error_at(s, "speed: expected AMOUNT DIR");
-      FS_RCSS_TRY(b.speed_amount, get_double(s[1], "speed amount"));
-      FS_RCSS_TRY(b.speed_dir, get_double(s[2], "speed dir"));
+      if (auto st = get_numbers<double>(s, {&b.speed_amount, &b.speed_dir}, nullptr, "speed", "speed: expected AMOUNT DIR");
+          !st)
+        return st.error();
       have_speed = true;
     } else if (name == "head_angle") {
-      if (s.size() != 2) return error_at(s, "head_angle: expected ANGLE");
-      FS_RCSS_TRY(b.head_angle, get_double(s[1], "head_angle"));
+      if (auto st = get_numbers<double>(s, {&b.head_angle}, nullptr, "head_angle", "head_angle: expected ANGLE"); !st)
+        return st.error();
       have_head = true;
-    } else if (name == "kick") {
-      FS_RCSS_TRY(b.kick, int_section(s));
-    } else if (name == "dash") {
-      FS_RCSS_TRY(b.dash, int_section(s));
-    } else if (name == "turn") {
-      FS_RCSS_TRY(b.turn, int_section(s));
-    } else if (name == "say") {
-      FS_RCSS_TRY(b.say, int_section(s));
-    } else if (name == "turn_neck") {
-      FS_RCSS_TRY(b.turn_neck, int_section(s));
-    } else if (name == "catch") {
-      FS_RCSS_TRY(b.catch_count, int_section(s));
-    } else if (name == "move") {
-      FS_RCSS_TRY(b.move, int_section(s));
-    } else if (name == "change_view") {
-      FS_RCSS_TRY(b.change_view, int_section(s));
+    } else if (const CountSection* c = count_section(name)) {
+      FS_RCSS_TRY(b.*(c->member), int_section(s));
     } else if (name == "change_focus") {
       int n = 0;
       FS_RCSS_TRY(n, int_section(s));
@@ -147,10 +144,9 @@ Result<SenseBody> SenseBody::from_sexp(const sexp::Value& list) {
       FS_RCSS_TRY(f, parse_foul(s));
       b.foul = f;
     } else if (name == "focus_point") {
-      if (s.size() != 3) return error_at(s, "focus_point: expected DIST DIR");
       double d = 0, a = 0;
-      FS_RCSS_TRY(d, get_double(s[1], "focus_point dist"));
-      FS_RCSS_TRY(a, get_double(s[2], "focus_point dir"));
+      if (auto st = get_numbers<double>(s, {&d, &a}, nullptr, "focus_point", "focus_point: expected DIST DIR"); !st)
+        return st.error();
       b.focus_point_dist = d;
       b.focus_point_dir = a;
     }
@@ -184,28 +180,9 @@ std::string SenseBody::to_string() const {
   out += ") (head_angle ";
   append_number(out, head_angle);
   out.push_back(')');
-  section(out, "kick", kick);
-  section(out, "dash", dash);
-  section(out, "turn", turn);
-  section(out, "say", say);
-  section(out, "turn_neck", turn_neck);
-  section(out, "catch", catch_count);
-  section(out, "move", move);
-  section(out, "change_view", change_view);
+  for (const CountSection& c : kCountSections) section(out, c.name, this->*(c.member));
   if (change_focus) section(out, "change_focus", *change_focus);
-  if (arm) {
-    out += " (arm (movable ";
-    append_int(out, arm->movable);
-    out += ") (expires ";
-    append_int(out, arm->expires);
-    out += ") (target ";
-    append_number(out, arm->target_dist);
-    out.push_back(' ');
-    append_number(out, arm->target_dir);
-    out += ") (count ";
-    append_int(out, arm->count);
-    out += "))";
-  }
+  if (arm) detail::append_arm(out, *arm);
   if (focus) {
     out += " (focus (target ";
     if (focus->side == Side::Neutral) {
@@ -241,13 +218,7 @@ std::string SenseBody::to_string() const {
     out += rcss::to_string(foul->card);
     out += "))";
   }
-  if (focus_point_dist && focus_point_dir) {
-    out += " (focus_point ";
-    append_number(out, *focus_point_dist);
-    out.push_back(' ');
-    append_number(out, *focus_point_dir);
-    out.push_back(')');
-  }
+  detail::append_focus_point(out, focus_point_dist, focus_point_dir);
   out.push_back(')');
   return out;
 }
