@@ -5,6 +5,7 @@
 #include <limits>
 #include <set>
 
+#include "fs/common/csv.h"
 #include "fs/learn/atomic_file.h"
 
 namespace fs::learn {
@@ -16,18 +17,6 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
   return s;
-}
-
-std::vector<std::string_view> split_commas(std::string_view line) {
-  std::vector<std::string_view> out;
-  size_t start = 0;
-  for (;;) {
-    const size_t comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return out;
 }
 
 // Strict number: the whole cell must parse and be finite ("nan", "inf", "1e999" are errors).
@@ -88,7 +77,11 @@ Result<SnapshotTable> SnapshotTable::parse_csv(std::string_view text, const std:
     ++line_no;
     const std::string where = source + ":" + std::to_string(line_no) + ": ";
     if (line.empty() || line.front() == '#') continue;
-    const auto cells = split_commas(line);
+    auto split = csv::split_line(line);
+    if (!split) return Error{where + split.error().message};
+    std::vector<std::string_view> cells;
+    cells.reserve(split->size());
+    for (const std::string& c : *split) cells.push_back(trim(c));
     if (!have_header) {
       std::set<std::string_view> seen;
       for (size_t i = 0; i < cells.size(); ++i) {

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "fs/common/csv.h"
+
 namespace fs::viz {
 namespace {
 std::string_view trim(std::string_view s) {
@@ -11,38 +13,6 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 }  // namespace
-
-Result<std::vector<std::string>> split_csv_line(std::string_view line) {
-  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-  std::vector<std::string> cells;
-  std::string cell;
-  bool in_quotes = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (in_quotes) {
-      if (c == '"') {
-        if (i + 1 < line.size() && line[i + 1] == '"') {
-          cell += '"';
-          ++i;
-        } else {
-          in_quotes = false;
-        }
-      } else {
-        cell += c;
-      }
-    } else if (c == '"') {
-      in_quotes = true;
-    } else if (c == ',') {
-      cells.push_back(std::move(cell));
-      cell.clear();
-    } else {
-      cell += c;
-    }
-  }
-  if (in_quotes) return Error{"unterminated quoted cell"};
-  cells.push_back(std::move(cell));
-  return cells;
-}
 
 Status read_csv_rows(std::string_view text, CsvColumns& columns, const std::function<Status()>& on_header,
                      const std::function<Status(const std::vector<std::string>& cells)>& on_row) {
@@ -56,7 +26,7 @@ Status read_csv_rows(std::string_view text, CsvColumns& columns, const std::func
     ++line_no;
     if (line.empty() || line == "\r") continue;
     auto where = [&](const Error& e) { return Error{"line " + std::to_string(line_no) + ": " + e.message}; };
-    auto cells = split_csv_line(line);
+    auto cells = csv::split_line(line);
     if (!cells) return where(cells.error());
     if (columns.empty()) {
       for (std::size_t i = 0; i < cells->size(); ++i) columns[(*cells)[i]] = i;

@@ -81,6 +81,17 @@ TEST(SnapshotTable, BadDataGivesErrorsWithLineNumbers) {
   expect_error("ball_x,ball_y\n", "no data rows");
   expect_error("a,b\n1,2\n", "missing required column 'ball_x'");
   expect_error("ball_x,ball_y\n1,abc\n", "'abc'");
+  expect_error("ball_x,ball_y\n1,\"2\n", "bad.csv:2: unterminated quoted cell");
+}
+
+// Cells are split as the viewer's CSVs are (fs/common/csv.h): a quoted cell may hold a comma; blanks around
+// cells are trimmed.
+TEST(SnapshotTable, QuotedCellsAreOneCell) {
+  auto t = SnapshotTable::parse_csv("ball_x, \"ball_y\",context\n1, 2 ,\"set, play\"\n", "q.csv");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  EXPECT_EQ(t->column("ball_y"), 1);
+  EXPECT_EQ(t->at(0, 1), 2.0);
+  EXPECT_EQ(t->contexts()[0], "set, play");
 }
 
 TEST(SnapshotTable, SaveIsAtomicAndLoadNamesMissingFile) {

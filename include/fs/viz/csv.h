@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Minimal CSV line splitting for the viewer's inputs (RFC 4180 quoting: "a,b" and "" inside quotes).
+/// The viewer's CSV inputs: rows with a header, cells split by fs/common/csv.h (RFC 4180 quoting).
 
 #include <functional>
 #include <map>
@@ -11,9 +11,6 @@
 #include "fs/common/result.h"
 
 namespace fs::viz {
-
-/// Splits one CSV line into cells; a trailing '\r' is dropped. Error on an unterminated quote.
-Result<std::vector<std::string>> split_csv_line(std::string_view line);
 
 /// A CSV header: column index by name.
 using CsvColumns = std::map<std::string, std::size_t>;
