@@ -61,8 +61,8 @@ void BM_Train11Nets955(benchmark::State& state) {
 }
 BENCHMARK(BM_Train11Nets955)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
-// The Gram kernel (gram_lower_train: AVX-512 unless FS_LEARN_NO_AVX512 is set) on M's shape for 668 samples and a
-// 2-36-2 net: 672 x (36 * 4 + 1 + 2) floats, columns padded to 12 (the padding skipped, as LmTrainer calls it).
+// The Gram kernel (gram_lower) on M's shape for 668 samples and a 2-36-2 net: 672 x (36 * 4 + 1 + 2) floats,
+// columns padded to 12.
 void BM_GramLower672x147(benchmark::State& state) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<float> u(-1, 1);
@@ -72,19 +72,18 @@ void BM_GramLower672x147(benchmark::State& state) {
     for (int r = 0; r < 668; ++r) m(r, c) = u(rng);
   Eigen::MatrixXf g(cols, cols);
   for (auto _ : state) {
-    fs::learn::simd::gram_lower_train(m, g, 147);
+    fs::learn::simd::gram_lower(m, g);
     benchmark::DoNotOptimize(g.data());
   }
   state.counters["GFLOP/s"] = benchmark::Counter(668.0 * 147 * 148, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_GramLower672x147);
 
-// The float path's step kernels on a 2-36-2 net's shapes, Arg 0 = AVX-512 off, 1 = the default (AVX-512 where the
-// CPU has it), timed apart (wall clock, us per iteration): cholesky_us = the trainer's 108 x 108 upper Cholesky of S
-// (cholesky_upper, AVX2 on both), lower_cholesky_us = cholesky_lower for comparison (the AVX-512 broadcast form,
-// Eigen's LLT with Arg 0), y_and_s_us = Y U^-1 (112 x 37) and the S update as the trainer calls them.
+// The float path's step kernels on a 2-36-2 net's shapes, Arg 0 = the portable kernels, 1 = the default (AVX2 where
+// the CPU has it), timed apart (wall clock, us per iteration): cholesky_us = the trainer's 108 x 108 upper Cholesky
+// of S (cholesky_upper), y_and_s_us = Y U^-1 (112 x 37) and the S update as the trainer calls them.
 void BM_SchurStepKernels(benchmark::State& state) {
-  fs::learn::simd::set_avx512(state.range(0) ? fs::learn::simd::Avx512::kDefault : fs::learn::simd::Avx512::kOff);
+  fs::learn::simd::force_portable(state.range(0) == 0);
   std::mt19937 rng(4);
   std::normal_distribution<double> nd;
   const int m = 108, k = 37, nh = 36;
@@ -99,27 +98,20 @@ void BM_SchurStepKernels(benchmark::State& state) {
   w.topRows(m).setOnes();
   Eigen::MatrixXd a(m, m), y(112, k), s(m, m);
   double chol_s = 0, schur_s = 0;
-  Eigen::MatrixXd lo(m, m);
-  double lower_s = 0;
   for (auto _ : state) {
-    auto tl = std::chrono::steady_clock::now();
-    lo = spd;
-    benchmark::DoNotOptimize(fs::learn::simd::cholesky_lower(lo));
     auto t0 = std::chrono::steady_clock::now();
-    lower_s += std::chrono::duration<double>(t0 - tl).count();
     a = spd;
     benchmark::DoNotOptimize(fs::learn::simd::cholesky_upper(a));
     auto t1 = std::chrono::steady_clock::now();
     y = y0;
-    fs::learn::simd::solve_right_upper_train(u, y);
-    fs::learn::simd::schur_update_upper_train(spd, y, w, nh, s);
+    fs::learn::simd::solve_right_upper(u, y);
+    fs::learn::simd::schur_update_upper(spd, y, w, nh, s);
     benchmark::DoNotOptimize(s.data());
     auto t2 = std::chrono::steady_clock::now();
     chol_s += std::chrono::duration<double>(t1 - t0).count();
     schur_s += std::chrono::duration<double>(t2 - t1).count();
   }
-  fs::learn::simd::set_avx512(fs::learn::simd::Avx512::kDefault);
-  state.counters["lower_cholesky_us"] = benchmark::Counter(lower_s * 1e6, benchmark::Counter::kAvgIterations);
+  fs::learn::simd::force_portable(false);
   state.counters["cholesky_us"] = benchmark::Counter(chol_s * 1e6, benchmark::Counter::kAvgIterations);
   state.counters["y_and_s_us"] = benchmark::Counter(schur_s * 1e6, benchmark::Counter::kAvgIterations);
 }

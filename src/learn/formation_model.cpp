@@ -50,77 +50,31 @@ int units_of(const AgentWeights& aw) {
 }
 
 // The plan of `weights`: agents in plan_order, agent u reading agent_ins[u - 1] and writing out_slot[u - 1]
-// (shapes checked by the caller). L = kInferLanes: consecutive agents with the same inputs share a group, its
-// units packed without padding between nets. L = kInferLanesWide: consecutive agents of the same `depth` share a
-// group (at most 8; lane l reads its own net's inputs, zero weights for inputs a net lacks), the nets side by
-// side across the lanes, wide_slices(n) + wide_extra(n) lanes each (simd_infer.h); their out slots must be
-// consecutive pairs.
+// (shapes checked by the caller). Consecutive agents with the same inputs share a group, its units packed without
+// padding between nets.
 simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<int>& plan_order,
                              const std::array<std::vector<int>, kNumAgents>& agent_ins,
-                             const std::array<int, kNumAgents>& out_slot, const std::array<int, kNumAgents>& depth,
-                             int L) {
+                             const std::array<int, kNumAgents>& out_slot) {
+  constexpr int L = simd::kInferLanes;
   simd::InferPlan p;
-  p.lanes = L;
-  const bool wide = L == simd::kInferLanesWide;
-  int prev_out = -1, prev_end = -1;  // wide: the slots the group before wrote
   for (size_t first = 0; first < plan_order.size();) {
     const int u0 = plan_order[first];
     const std::vector<int>& ins = agent_ins[u0 - 1];
     size_t last = first + 1;
-    if (wide) {
-      // More than 8 nets would get 1 lane each with lanes left idle (the ball scheme's 11 nets: 36 blocks);
-      // 8 nets x 2 lanes and the rest in the next group take 18 + 8 blocks (measured: docs/modules/learn.md).
-      while (last < plan_order.size() && last - first < static_cast<size_t>(simd::kMaxWideNets) &&
-             depth[plan_order[last] - 1] == depth[u0 - 1])
-        ++last;
-    } else {
-      while (last < plan_order.size() && agent_ins[plan_order[last] - 1] == ins) ++last;
-    }
-    // wide: the group's largest input count (a net with fewer has zero weights for the rest)
-    size_t max_in = ins.size();
-    for (size_t k = first; k < last; ++k) max_in = std::max(max_in, agent_ins[plan_order[k] - 1].size());
-    const int n_in = static_cast<int>(max_in), stride = (n_in + 3) * L;
+    while (last < plan_order.size() && agent_ins[plan_order[last] - 1] == ins) ++last;
+    const int n_in = static_cast<int>(ins.size()), stride = (n_in + 3) * L;
     simd::InferGroup g{};
     g.n_in = n_in;
     g.in_off = static_cast<int>(p.inputs.size());
     g.w_off = static_cast<int>(p.weights.size());
     g.net0 = static_cast<int>(p.nets.size());
     g.n_nets = static_cast<int>(last - first);
-    // Per net: its first unit's position (unit index in the group's stream; wide: block 0, its lane slice).
+    p.inputs.insert(p.inputs.end(), ins.begin(), ins.end());
+    // Per net: its first unit's position (unit index in the group's stream).
     std::vector<int> unit_first;
-    const int slices = wide ? simd::wide_slices(g.n_nets) + simd::wide_extra(g.n_nets) : 0;
-    if (wide) {
-      // lane l reads the inputs of the net it belongs to (padding lanes: the first net's; their weights are 0)
-      std::array<int, simd::kInferLanesWide> lane_net{};
-      for (int n = 0; n < g.n_nets; ++n)
-        for (int q = 0; q < slices; ++q) lane_net[simd::wide_lane(g.n_nets, n, q)] = n;
-      for (int i = 0; i < n_in; ++i) {
-        // a net without input i reads that of the first net that has it (any slot would do: zero weights)
-        int fill = -1;
-        for (size_t k = first; k < last && fill < 0; ++k)
-          if (agent_ins[plan_order[k] - 1].size() > static_cast<size_t>(i)) fill = agent_ins[plan_order[k] - 1][i];
-        bool prev = true;
-        for (int l = 0; l < L; ++l) {
-          const std::vector<int>& net_ins = agent_ins[plan_order[first + lane_net[l]] - 1];
-          const int slot = static_cast<size_t>(i) < net_ins.size() ? net_ins[i] : fill;
-          if (slot != fill) g.varying |= std::uint64_t{1} << i;
-          prev = prev && slot >= prev_out && slot < prev_end;
-          p.inputs.push_back(slot);
-        }
-        if (prev) g.from_prev |= std::uint64_t{1} << i;
-      }
-      prev_out = out_slot[u0 - 1];
-      prev_end = prev_out + 2 * g.n_nets;
-    } else {
-      p.inputs.insert(p.inputs.end(), ins.begin(), ins.end());
-    }
     int unit_end = 0;
     for (size_t k = first; k < last; ++k) {
       const int units = units_of(weights.agents[plan_order[k] - 1]);
-      if (slices > 0) {
-        g.n_blocks = std::max(g.n_blocks, (units + slices - 1) / slices);
-        continue;
-      }
       // a block holds the end of at most one net, so a net that would begin and end inside one block begins at
       // the next
       if (unit_end % L != 0 && units <= L - unit_end % L) unit_end += L - unit_end % L;
@@ -128,38 +82,21 @@ simd::InferPlan compile_plan(const FormationWeights& weights, const std::vector<
       unit_end += units;
       g.n_blocks = (unit_end + L - 1) / L;
     }
-    const size_t bias_off = static_cast<size_t>(g.w_off) + static_cast<size_t>(g.n_blocks) * stride;
-    p.weights.resize(bias_off + (wide ? simd::kInferLanesWide : 0), 0.0f);
+    p.weights.resize(static_cast<size_t>(g.w_off) + static_cast<size_t>(g.n_blocks) * stride, 0.0f);
     for (size_t k = first; k < last; ++k) {
       const int u = plan_order[k], n = static_cast<int>(k - first);
       const AgentWeights& aw = weights.agents[u - 1];
       simd::InferNet net{};
       net.out_slot = out_slot[u - 1];
-      std::array<float, 2> b2;
-      if (slices > 0) {  // unit h: block h / slices, lane wide_lane(n_nets, n, h % slices)
-        net.end_block = g.n_blocks - 1;
-        net.split = L;
-        const int net_in = static_cast<int>(agent_ins[u - 1].size());
-        b2 = fold_agent(aw, net_in, [&](int row, int h) -> float& {
-          const int r = row < net_in ? row : row - net_in + n_in;  // b1, w2_0, w2_1 after the group's inputs
-          return p.weights[g.w_off + (h / slices) * stride + r * L + simd::wide_lane(g.n_nets, n, h % slices)];
-        });
-      } else {
-        const int end = unit_first[n] + units_of(aw);
-        net.end_block = (end - 1) / L;
-        net.split = (end - 1) % L + 1;
-        b2 = fold_agent(aw, n_in, [&](int row, int h) -> float& {
-          const int unit = unit_first[n] + h;
-          return p.weights[g.w_off + (unit / L) * stride + row * L + unit % L];
-        });
-      }
+      const int end = unit_first[n] + units_of(aw);
+      net.end_block = (end - 1) / L;
+      net.split = (end - 1) % L + 1;
+      const std::array<float, 2> b2 = fold_agent(aw, n_in, [&](int row, int h) -> float& {
+        const int unit = unit_first[n] + h;
+        return p.weights[g.w_off + (unit / L) * stride + row * L + unit % L];
+      });
       net.b2[0] = b2[0];
       net.b2[1] = b2[1];
-      if (wide) {
-        FS_DEMAND(net.out_slot == out_slot[u0 - 1] + 2 * n);
-        p.weights[bias_off + 2 * n] = b2[0];
-        p.weights[bias_off + 2 * n + 1] = b2[1];
-      }
       p.nets.push_back(net);
     }
     p.groups.push_back(g);
@@ -233,20 +170,6 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
     return order;
   };
   const std::vector<int> plan_order = order_by(depth);
-  // The 16-lane plan groups by depth, with the agents no other agent reads as late as possible, where they fill
-  // lanes of a later group (modular: the goalie joins the 7 followers, 8 x 2 lanes, and the 3 leaders take 5 lanes
-  // each, 8 blocks instead of 9).
-  std::array<int, kNumAgents> wide_depth = depth;
-  {
-    std::array<bool, kNumAgents> read{};
-    for (const int u : m.order_)
-      for (const auto& s : weights.agents[u - 1].inputs)
-        if (s.is_agent()) read[s.agent - 1] = true;
-    const int deepest = *std::max_element(depth.begin(), depth.end());
-    for (int u = 1; u <= kNumAgents; ++u)
-      if (!read[u - 1]) wide_depth[u - 1] = deepest;
-  }
-  const std::vector<int> wide_order = order_by(wide_depth);
   for (const int u : plan_order)
     for (const Mlp& mlp : weights.agents[u - 1].nets)
       // (validate() checked that the net's inputs match its sources: mlp.inputs() == agent_ins[u - 1].size())
@@ -254,15 +177,13 @@ Result<FormationModel> FormationModel::create(const FormationWeights& weights) {
         return Error{"agent " + std::to_string(u) + ": net " + std::to_string(mlp.inputs()) + "-" +
                      std::to_string(mlp.hidden()) + "-2 exceeds the inference limits (" + std::to_string(kMaxInputs) +
                      " inputs, " + std::to_string(kMaxHidden) + " hidden)"};
-  // The agents' slots in the 16-lane plan's order, so that the nets of its groups write consecutive slots.
-  for (size_t k = 0; k < wide_order.size(); ++k) m.plan_pos_[wide_order[k] - 1] = static_cast<int>(k);
+  // The agents' slots in plan order.
+  for (size_t k = 0; k < plan_order.size(); ++k) m.plan_pos_[plan_order[k] - 1] = static_cast<int>(k);
   for (int u = 1; u <= kNumAgents; ++u) agent_ins[u - 1] = input_slots(u);
   std::array<int, kNumAgents> out_slot{};
   for (int u = 1; u <= kNumAgents; ++u) out_slot[u - 1] = m.agent_slot(u);
-  m.plan_ = compile_plan(weights, plan_order, agent_ins, out_slot, depth, simd::kInferLanes);
-  m.plan_wide_ = compile_plan(weights, wide_order, agent_ins, out_slot, wide_depth, simd::kInferLanesWide);
+  m.plan_ = compile_plan(weights, plan_order, agent_ins, out_slot);
   for (size_t k = 0; k < plan_order.size(); ++k) m.steps_through_[plan_order[k] - 1] = static_cast<int>(k) + 1;
-  for (size_t k = 0; k < wide_order.size(); ++k) m.steps_through_wide_[wide_order[k] - 1] = static_cast<int>(k) + 1;
   return m;
 }
 
@@ -274,17 +195,17 @@ Result<FormationModel> FormationModel::load(const std::string& path) {
   return m;
 }
 
-void FormationModel::run(const FormationFeatures& f, float* slots, int n_nets, int n_wide) const {
+void FormationModel::run(const FormationFeatures& f, float* slots, int n_nets) const {
   slots[0] = static_cast<float>(f.ball.x);
   slots[1] = static_cast<float>(f.ball.y);
   for (size_t i = 0; i < extra_.size(); ++i) slots[2 + i] = static_cast<float>(f.extra[i]);
-  simd::run_plans(plan_, n_nets, plan_wide_, n_wide, slots);
+  simd::run_plan(plan_, n_nets, slots);
 }
 
 Targets FormationModel::targets(const FormationFeatures& f) const {
   FS_DEMAND(f.extra.size() >= extra_.size());
   float slots[2 + kMaxInputs + 2 * kNumAgents];
-  run(f, slots, static_cast<int>(plan_.nets.size()), static_cast<int>(plan_wide_.nets.size()));
+  run(f, slots, static_cast<int>(plan_.nets.size()));
   return targets_from(slots, std::make_index_sequence<kNumAgents>{});
 }
 
@@ -299,7 +220,7 @@ Vector2D FormationModel::target(int unum, const FormationFeatures& f) const {
   FS_DEMAND(unum >= 1 && unum <= kNumAgents);
   FS_DEMAND(f.extra.size() >= extra_.size());
   float slots[2 + kMaxInputs + 2 * kNumAgents];
-  run(f, slots, steps_through_[unum - 1], steps_through_wide_[unum - 1]);
+  run(f, slots, steps_through_[unum - 1]);
   return {slots[agent_slot(unum)], slots[agent_slot(unum) + 1]};
 }
 

@@ -245,7 +245,7 @@ void LmTrainer::normal_equations(const Eigen::VectorXd& w) {
   if (float_path_) {
     // The forward pass at w wrote A and E; E's columns make the gradient a by-product of the Gram matrix.
     simd::hidden_columns(mf_, {xtf_.data(), xtf_.rows(), static_cast<int>(n_), ni_, nh_, act_ == Activation::kLogistic});
-    simd::gram_lower_train(mf_, gf_, m_cols() + no_);  // M's padding columns skipped
+    simd::gram_lower(mf_, gf_);
     gradient_from_gram(w);
     schur_blocks(w);
     return;
@@ -298,7 +298,6 @@ void LmTrainer::schur_blocks(const Eigen::VectorXd& w) {
   const Eigen::Index ldg = gf_.rows();
   simd::transposed_to_double(gf_.data(), ldg, nhid, nhid, true, bb_.data(), bb_.rows());
   simd::transposed_to_double(gf_.data() + nhid, ldg, nhid, nh_ + 1, false, ba_.data(), ba_.rows());
-  bat_ = gf_.block(nhid, 0, nh_ + 1, nhid).cast<double>();  // B'A's transpose, for the step's C_o' x
   simd::transposed_to_double(gf_.data() + nhid + nhid * ldg, ldg, nh_ + 1, nh_ + 1, true, kaa_.data(), kaa_.rows());
 }
 
@@ -311,8 +310,8 @@ bool LmTrainer::solve_step_schur(double damping) {
   if (!simd::cholesky_upper(ku_)) return false;
   // Y = B'A U^-1, S = WW .* (B'B - Y Y') + d I (upper triangles)
   xk_ = ba_;
-  simd::solve_right_upper_train(ku_, xk_);
-  simd::schur_update_upper_train(bb_, xk_, wwx_, nh_, sc_);
+  simd::solve_right_upper(ku_, xk_);
+  simd::schur_update_upper(bb_, xk_, wwx_, nh_, sc_);
   sc_.diagonal().array() += damping;
   if (!simd::cholesky_upper(sc_)) return false;
   // Right-hand side -g = [rh; ro]: z_o = K^-1 ro_o, S x = rh - sum_o C_o z_o, y_o = K^-1 (ro_o - C_o' x).
@@ -323,7 +322,9 @@ bool LmTrainer::solve_step_schur(double damping) {
     auto z = dw_.head(nh_ + 1);
     z = ro_.col(o);
     cholesky_solve(ku_, z);
-    simd::gemv_cols_train(ba_, nhid, z.data(), tmp_.data());
+    // B'A z (the expression and so the rounding the float path has always used)
+    Eigen::Map<Eigen::VectorXd>(tmp_.data(), nhid).noalias() =
+        ba_.topRows(nhid) * Eigen::Map<const Eigen::VectorXd>(z.data(), ba_.cols());
     for (int q0 = 0; q0 < nhid; q0 += nh_)  // parameter q = h + H i
       for (int h = 0; h < nh_; ++h) rh_[q0 + h] -= w2(o, h) * tmp_[q0 + h];
   }
@@ -331,7 +332,8 @@ bool LmTrainer::solve_step_schur(double damping) {
   for (int o = 0; o < no_; ++o) {
     for (int q0 = 0; q0 < nhid; q0 += nh_)
       for (int h = 0; h < nh_; ++h) tmp_[q0 + h] = w2(o, h) * rh_[q0 + h];
-    simd::gemv_rows_sub_train(ba_, bat_, nhid, tmp_.data(), ro_.col(o).data());
+    Eigen::Map<Eigen::VectorXd>(ro_.col(o).data(), ba_.cols()).noalias() -=
+        ba_.topRows(nhid).transpose() * Eigen::Map<const Eigen::VectorXd>(tmp_.data(), nhid);
   }
   cholesky_solve(ku_, ro_);
   dw_.head(nhid) = rh_;

@@ -1,12 +1,10 @@
 #include <Eigen/Core>
-#include <atomic>
 
 #include "fs/learn/simd_infer.h"
 #include "fs/learn/simd_kernels.h"
-#include "fs/learn/simd_train_kernels.h"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-// GCC 12 warns about the _mm512_undefined_*() inside some AVX-512 intrinsics (a false positive, GCC PR 105593).
+// GCC 12 may warn about the _mm*_undefined_*() inside some intrinsics (a false positive, GCC PR 105593).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
@@ -230,201 +228,6 @@ FS_AVX2 void run_plan_avx2(const InferGroup* groups, int n_groups, const InferNe
   }
 }
 
-
-// ---- AVX-512: 16-lane blocks (plans built with kInferLanesWide) ----
-#define FS_AVX512 __attribute__((target("avx2,fma,avx512f,avx512dq,avx512vl")))
-constexpr int kW = kInferLanesWide;
-
-// The tanh constants in registers (32 zmm registers hold them and two blocks' values without spilling).
-struct Tanh16 {
-  __m512 hi, one, a[7], b[4];
-};
-FS_AVX512 inline Tanh16 tanh16_consts() {
-  Tanh16 k;
-  k.hi = _mm512_set1_ps(kClamp);
-  k.one = _mm512_set1_ps(1.0f);
-  for (int i = 0; i < 7; ++i) k.a[i] = _mm512_set1_ps(kAlpha[i]);
-  for (int i = 0; i < 4; ++i) k.b[i] = _mm512_set1_ps(kBeta[i]);
-  return k;
-}
-
-// tanh(x) = c P(y) / Q(y), c = x clamped to +-kClamp by one vrangeps (the operand of smaller magnitude, with
-// x's sign), y = c^2, P and Q by Horner's scheme (the stream is bound by the FP ports, not the chain: fewest
-// operations), and 1/Q as vrcp14ps (rel. error < 2^-14) refined by one Newton step, r = r0 + r0 (1 - Q r0)
-// (positive, so tanh = (c P) r keeps the sign of -0). vdivps zmm is 3 uops and ~10 cycles per vector on the one
-// divider (llvm-mca, skylake-avx512), about a whole block's port time. In three stages, so that the kernel can
-// interleave two blocks stage by stage: tanh16_start (c, y), tanh16_ratio (c P, Q), tanh16_finish.
-struct Tanh16Clamped {
-  __m512 c, y;
-};
-struct Tanh16Ratio {
-  __m512 cp, q;
-};
-FS_AVX512 inline Tanh16Clamped tanh16_start(__m512 x, const Tanh16& k) {
-  const __m512 c = _mm512_range_ps(x, k.hi, 0x02);  // imm 0b0010: min |.|, sign of the first operand
-  return {c, _mm512_mul_ps(c, c)};
-}
-FS_AVX512 inline Tanh16Ratio tanh16_ratio(Tanh16Clamped s, const Tanh16& k) {
-  const __m512 y = s.y;
-  __m512 p = _mm512_fmadd_ps(y, k.a[0], k.a[1]);
-  for (int i = 2; i < 7; ++i) p = _mm512_fmadd_ps(p, y, k.a[i]);
-  __m512 q = _mm512_fmadd_ps(y, k.b[0], k.b[1]);
-  q = _mm512_fmadd_ps(q, y, k.b[2]);
-  q = _mm512_fmadd_ps(q, y, k.b[3]);
-  return {_mm512_mul_ps(s.c, p), q};
-}
-FS_AVX512 inline __m512 tanh16_finish(Tanh16Ratio s, const Tanh16& k) {
-  const __m512 r0 = _mm512_rcp14_ps(s.q);
-  const __m512 r = _mm512_fmadd_ps(r0, _mm512_fnmadd_ps(s.q, r0, k.one), r0);
-  return _mm512_mul_ps(s.cp, r);
-}
-FS_AVX512 inline __m512 tanh16(__m512 x, const Tanh16& k) {
-  return tanh16_finish(tanh16_ratio(tanh16_start(x, k), k), k);
-}
-
-// Stage 1 of a block: pre-activation, clamped x and y (xb: the inputs per lane).
-template <int NI>
-FS_AVX512 inline Tanh16Clamped block16_start(const float* w, int ni, const __m512* xb, const Tanh16& k) {
-  __m512 z = _mm512_loadu_ps(w + ni * kW);
-  for (int i = 0; i < ni; ++i) z = _mm512_fmadd_ps(_mm512_loadu_ps(w + i * kW), xb[i], z);
-  return tanh16_start(z, k);
-}
-
-// Index vectors of the lane reduction (reduce_nets16).
-struct alignas(64) LaneIndex {
-  int v[kW];
-};
-constexpr LaneIndex pair_index(int second) {  // lane l: o0[l & ~1] (+ second) for even l, o1[..] for odd l
-  LaneIndex x{};
-  for (int l = 0; l < kW; ++l) x.v[l] = (l % 2 == 0 ? l : kW + l - 1) + second;
-  return x;
-}
-constexpr LaneIndex halve_index(int second) {  // lane L: v[2 L - (L & 1)] (+ 2 for the second)
-  LaneIndex x{};
-  for (int l = 0; l < kW; ++l) x.v[l] = (2 * l - (l & 1) + 2 * second) % kW;
-  return x;
-}
-constexpr LaneIndex kPairA = pair_index(0), kPairB = pair_index(1), kHalveA = halve_index(0),
-                    kHalveB = halve_index(1);
-// Groups of n nets with an extra lane each (wide_extra(n)): lane k S takes net k's extra lane n S + k.
-struct ExtraLanes {
-  LaneIndex from[kMaxWideNets + 1];
-  unsigned short to[kMaxWideNets + 1];  // the lanes k S
-};
-constexpr ExtraLanes make_extra_lanes() {
-  ExtraLanes e{};
-  for (int n = 1; n <= kMaxWideNets; ++n) {
-    for (int l = 0; l < kW; ++l) e.from[n].v[l] = l;
-    if (!wide_extra(n)) continue;
-    for (int k = 0; k < n; ++k) {
-      e.from[n].v[wide_lane(n, k, 0)] = wide_lane(n, k, wide_slices(n));
-      e.to[n] = static_cast<unsigned short>(e.to[n] | 1u << wide_lane(n, k, 0));
-    }
-  }
-  return e;
-}
-constexpr ExtraLanes kExtraLanes = make_extra_lanes();
-#define FS_IDX(x) _mm512_load_si512(reinterpret_cast<const void*>((x).v))
-
-// The output sums of the nets of a group (net n: lanes [n S, n S + S) of o0 and o1, S = wide_slices(n_nets),
-// after its extra lane, if any, is added into its first) in output order: lane 2 n = sum of o0 over net n's
-// lanes, lane 2 n + 1 = that of o1. The first step adds lane pairs of o0 and of o1 into
-// one vector, interleaved (each net's S lanes: S / 2 pairs of o0 and o1 partial sums); each further step adds
-// neighbouring pairs and packs the result into the low half. The sums are those of log2(S) lane rotations (the
-// same pairs in the same order) without the scalar stores.
-FS_AVX512 inline __m512 reduce_nets16(__m512 o0, __m512 o1, int n_nets) {
-  const int S = wide_slices(n_nets);
-  if (wide_extra(n_nets)) {  // each net's extra lane added into its first
-    const __m512i from = FS_IDX(kExtraLanes.from[n_nets]);
-    const __mmask16 to = kExtraLanes.to[n_nets];
-    o0 = _mm512_mask_add_ps(o0, to, o0, _mm512_permutexvar_ps(from, o0));
-    o1 = _mm512_mask_add_ps(o1, to, o1, _mm512_permutexvar_ps(from, o1));
-  }
-  __m512 v = _mm512_add_ps(_mm512_permutex2var_ps(o0, FS_IDX(kPairA), o1),
-                           _mm512_permutex2var_ps(o0, FS_IDX(kPairB), o1));
-  for (int s = S; s > 2; s /= 2)
-    v = _mm512_add_ps(_mm512_permutexvar_ps(FS_IDX(kHalveA), v), _mm512_permutexvar_ps(FS_IDX(kHalveB), v));
-  return v;
-}
-
-// One group of a 16-lane plan (NI > 0: that many inputs, in registers; NI == 0: n_in inputs on the stack): the
-// group's nets side by side across the lanes, so the block stream has no net ends, masks or branches; two
-// blocks per step with their stages interleaved (two independent chains in program order, two pairs of sums).
-// The inputs that differ between lanes are gathered once; the nets' sums are reduced together (reduce_nets16),
-// the biases added and all written by one masked store.
-// prev: the outputs of the group before, written at slot prev_slot (the inputs marked from_prev are taken from
-// it by a permutation: no store-to-load round trip and gather on the leaders' hand-off); returns this group's.
-template <int NI>
-FS_AVX512 inline __m512 group_avx512(const InferGroup& g, const InferNet* nets, const float* weights,
-                                     const int* in_slots, const Tanh16& k, __m512 prev, int prev_slot,
-                                     float* slots) {
-  const int ni = NI > 0 ? NI : g.n_in;
-  const int* in = in_slots + g.in_off;
-  alignas(64) __m512 xb[NI > 0 ? NI : kMaxInferInputs];
-  for (int i = 0; i < ni; ++i) {
-    const __m512i idx = _mm512_loadu_si512(reinterpret_cast<const void*>(in + i * kW));
-    if ((g.from_prev >> i) & 1)
-      xb[i] = _mm512_permutexvar_ps(_mm512_sub_epi32(idx, _mm512_set1_epi32(prev_slot)), prev);
-    else if ((g.varying >> i) & 1)
-      xb[i] = _mm512_i32gather_ps(idx, slots, 4);
-    else
-      xb[i] = _mm512_set1_ps(slots[in[i * kW]]);
-  }
-  const int stride = (ni + 3) * kW, w2_row = (ni + 1) * kW, n = g.n_blocks;
-  const float* w = weights + g.w_off;
-  __m512 o0a = _mm512_setzero_ps(), o1a = o0a, o0b = o0a, o1b = o0a;
-  int j = 0;
-  for (; j + 1 < n; j += 2, w += 2 * stride) {
-    const float* wb = w + stride;
-    const Tanh16Clamped ca = block16_start<NI>(w, ni, xb, k), cb = block16_start<NI>(wb, ni, xb, k);
-    const Tanh16Ratio ra = tanh16_ratio(ca, k), rb = tanh16_ratio(cb, k);
-    const __m512 ta = tanh16_finish(ra, k), tb = tanh16_finish(rb, k);
-    o0a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row), ta, o0a);
-    o1a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row + kW), ta, o1a);
-    o0b = _mm512_fmadd_ps(_mm512_loadu_ps(wb + w2_row), tb, o0b);
-    o1b = _mm512_fmadd_ps(_mm512_loadu_ps(wb + w2_row + kW), tb, o1b);
-  }
-  if (j < n) {
-    const Tanh16Clamped ca = block16_start<NI>(w, ni, xb, k);
-    const __m512 ta = tanh16_finish(tanh16_ratio(ca, k), k);
-    o0a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row), ta, o0a);
-    o1a = _mm512_fmadd_ps(_mm512_loadu_ps(w + w2_row + kW), ta, o1a);
-  }
-  const __m512 sums = reduce_nets16(_mm512_add_ps(o0a, o0b), _mm512_add_ps(o1a, o1b), g.n_nets);
-  const __m512 bias = _mm512_loadu_ps(weights + g.w_off + static_cast<size_t>(n) * stride);
-  const __mmask16 out = static_cast<__mmask16>((1u << (2 * g.n_nets)) - 1);
-  const __m512 outs = _mm512_add_ps(sums, bias);
-  _mm512_mask_storeu_ps(slots + nets[g.net0].out_slot, out, outs);
-  return outs;
-}
-
-FS_AVX512 void run_plan_avx512(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets,
-                               const float* weights, const int* in_slots, float* slots) {
-  const Tanh16 k = tanh16_consts();
-  __m512 prev = _mm512_setzero_ps();
-  int prev_slot = 0;
-  for (int j = 0; j < n_groups && groups[j].net0 < n_nets; ++j) {
-    const InferGroup& g = groups[j];
-    switch (g.n_in) {
-      case 2: prev = group_avx512<2>(g, nets, weights, in_slots, k, prev, prev_slot, slots); break;
-      case 4: prev = group_avx512<4>(g, nets, weights, in_slots, k, prev, prev_slot, slots); break;
-      default: prev = group_avx512<0>(g, nets, weights, in_slots, k, prev, prev_slot, slots); break;
-    }
-    prev_slot = nets[g.net0].out_slot;
-  }
-}
-
-FS_AVX512 void tanh_avx512_impl(const float* in, float* out, int n) {
-  const Tanh16 k = tanh16_consts();
-  for (int i = 0; i < n; i += kW) _mm512_storeu_ps(out + i, tanh16(_mm512_loadu_ps(in + i), k));
-}
-
-bool cpu_avx512_infer() {
-  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                          __builtin_cpu_supports("avx512vl");
-  return has;
-}
-
 FS_AVX2 void tanh_avx2_impl(const float* in, float* out, int n) {
   for (int i = 0; i < n; i += 8) {
     const TanhParts t = tanh_parts(_mm256_loadu_ps(in + i), kTanh);
@@ -468,52 +271,7 @@ void run_plan_portable(const InferGroup* groups, int n_groups, const InferNet* n
   }
 }
 
-// The portable form of 16-lane plans (nets across the lanes, see InferGroup).
-void run_plan_portable_wide(const InferGroup* groups, int n_groups, const InferNet* nets, int n_nets,
-                            const float* weights, const int* in_slots, float* slots) {
-  constexpr int L = kInferLanesWide;
-  using Block = Eigen::Array<float, L, 1>;
-  for (int k = 0; k < n_groups && groups[k].net0 < n_nets; ++k) {
-    const InferGroup& g = groups[k];
-    Block x[kMaxInferInputs];
-    for (int i = 0; i < g.n_in; ++i)
-      for (int l = 0; l < L; ++l) x[i][l] = slots[in_slots[g.in_off + i * L + l]];
-    Block o0 = Block::Zero(), o1 = Block::Zero();
-    const float* w = weights + g.w_off;
-    for (int j = 0; j < g.n_blocks; ++j, w += (g.n_in + 3) * L) {
-      Block z = Eigen::Map<const Block>(w + g.n_in * L);
-      for (int i = 0; i < g.n_in; ++i) z += Eigen::Map<const Block>(w + i * L) * x[i];
-      z = z.tanh();
-      o0 += Eigen::Map<const Block>(w + (g.n_in + 1) * L) * z;
-      o1 += Eigen::Map<const Block>(w + (g.n_in + 2) * L) * z;
-    }
-    const int S = wide_slices(g.n_nets), extra = wide_extra(g.n_nets);
-    for (int i = 0; i < g.n_nets; ++i) {
-      const InferNet& net = nets[g.net0 + i];
-      const int e = wide_lane(g.n_nets, i, S);  // its extra lane, if any
-      slots[net.out_slot] = o0.segment(i * S, S).sum() + (extra ? o0[e] : 0.0f) + net.b2[0];
-      slots[net.out_slot + 1] = o1.segment(i * S, S).sum() + (extra ? o1[e] : 0.0f) + net.b2[1];
-    }
-  }
-}
-
-std::atomic<bool> g_force_wide{false};
-
-bool avx512_kernel() {
-#ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  return use_avx512() && cpu_avx512_infer();
-#else
-  return false;
-#endif
-}
-
 }  // namespace
-
-void force_wide_plans(bool on) { g_force_wide.store(on, std::memory_order_relaxed); }
-
-int infer_lanes() {
-  return avx512_kernel() || g_force_wide.load(std::memory_order_relaxed) ? kInferLanesWide : kInferLanes;
-}
 
 void run_plan(const InferPlan& plan, int n_nets, float* slots) {
   const InferGroup* groups = plan.groups.data();
@@ -521,42 +279,16 @@ void run_plan(const InferPlan& plan, int n_nets, float* slots) {
   const InferNet* nets = plan.nets.data();
   const float* weights = plan.weights.data();
   const int* in_slots = plan.inputs.data();
-  if (plan.lanes == kInferLanesWide) {
-#ifdef FS_LEARN_HAVE_AVX2_KERNELS
-    if (avx512_kernel()) return run_plan_avx512(groups, n_groups, nets, n_nets, weights, in_slots, slots);
-#endif
-    return run_plan_portable_wide(groups, n_groups, nets, n_nets, weights, in_slots, slots);
-  }
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS
   if (use_avx2()) return run_plan_avx2(groups, n_groups, nets, n_nets, weights, in_slots, slots);
 #endif
   run_plan_portable(groups, n_groups, nets, n_nets, weights, in_slots, slots);
 }
 
-void run_plans(const InferPlan& narrow, int n_narrow, const InferPlan& wide, int n_wide, float* slots) {
-#ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  if (avx512_kernel())
-    return run_plan_avx512(wide.groups.data(), static_cast<int>(wide.groups.size()), wide.nets.data(), n_wide,
-                           wide.weights.data(), wide.inputs.data(), slots);
-#endif
-  if (g_force_wide.load(std::memory_order_relaxed)) return run_plan(wide, n_wide, slots);
-  run_plan(narrow, n_narrow, slots);
-}
-
 bool tanh_avx2(const float* in, float* out, int n) {
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS
   if (use_avx2()) {
     tanh_avx2_impl(in, out, n);
-    return true;
-  }
-#endif
-  return false;
-}
-
-bool tanh_avx512(const float* in, float* out, int n) {
-#ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  if (avx512_kernel()) {
-    tanh_avx512_impl(in, out, n);
     return true;
   }
 #endif

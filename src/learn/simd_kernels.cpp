@@ -8,10 +8,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "fs/learn/simd_train_kernels.h"
-
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-// GCC 12 warns about the _mm512_undefined_*() inside some AVX-512 intrinsics (a false positive, GCC PR 105593).
+// GCC 12 may warn about the _mm*_undefined_*() inside some intrinsics (a false positive, GCC PR 105593).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
@@ -160,7 +158,7 @@ __attribute__((target("avx2,fma"))) void gram_lower_avx2(const Eigen::MatrixXf& 
 // U's columns are contiguous in k, so for a block of 4 rows jb..jb+3 the sums over k < jb are tiles of
 // 4 rows j x 3 columns i (12 ymm accumulators, 7 loads per 12 FMAs, 4 k per vector); the terms with k inside
 // the block are then a 4x4 forward substitution on the column's 4 contiguous entries. Fixed order:
-// deterministic. The AVX-512 kernel below gives the same U bit for bit.
+// deterministic.
 struct DiagBlock {
   double u01, u02, u03, u12, u13, u23;  // U(jb + r, jb + c)
   double inv0, inv1, inv2, inv3;        // 1 / U(jb + r, jb + r)
@@ -281,180 +279,6 @@ __attribute__((target("avx2,fma"))) bool cholesky_upper_avx2(Eigen::MatrixXd& a)
     if (n - i == 2) chol_tile<2>(m, ld, jb, i, &db);
     if (n - i == 1) chol_tile<1>(m, ld, jb, i, &db);
   }
-  return factor_last_rows(m, ld, jb, n);
-}
-
-// The AVX2 kernel above vectorised across U's columns instead of along k, with the same arithmetic per entry: the
-// sum over k < jb in four FMA chains (chain l takes k = l, l + 4, ...), reduced as (c0 + c1) + (c2 + c3) and
-// subtracted; the same diagonal block and last rows; the same substitution (FMAs, then the inverse pivot). So U
-// is bit for bit the AVX2 factor and the trainer's trajectory does not depend on the kernel. The AVX2 kernel's
-// dot products end in a horizontal sum per entry; here 8 columns are one vector and nothing is summed across
-// lanes. For that the kernel works on a thread-local row-major copy T of the upper triangle (row k of U
-// contiguous over the columns), transposed in and out by 8 x 8 blocks.
-// x[r][v] -= sum_{k < jb} U(k, jb + r0 + r) U(k, i0 + 8 v + lane) for R rows of the block and V vectors of 8
-// columns. Memory operands are the bottleneck here (a broadcast load per FMA halves the FMA rate), so the
-// broadcasts are shared by V vectors: R = 2, V = 3 is 5 loads per 6 FMAs in 24 accumulators.
-template <int R, int V>
-__attribute__((target("avx512f,fma"))) inline void chol_row_update(const double* t, Eigen::Index ldt, int jb, int r0,
-                                                                   int i0, __m512d (&x)[R][V]) {
-  __m512d acc[R][V][4];
-  for (auto& r : acc)
-    for (auto& c : r)
-      for (auto& v : c) v = _mm512_setzero_pd();
-  for (int k = 0; k < jb; k += 4)
-    for (int l = 0; l < 4; ++l) {
-      const double* tk = t + (k + l) * ldt;
-      __m512d b[R];
-      for (int r = 0; r < R; ++r) b[r] = _mm512_set1_pd(tk[jb + r0 + r]);
-      for (int v = 0; v < V; ++v) {
-        __m512d u = _mm512_load_pd(tk + i0 + 8 * v);
-        asm("" : "+v"(u));  // one load per vector: GCC would fold it into each of the R FMAs as a memory operand
-        for (int r = 0; r < R; ++r) acc[r][v][l] = _mm512_fmadd_pd(b[r], u, acc[r][v][l]);
-      }
-    }
-  for (int r = 0; r < R; ++r)
-    for (int v = 0; v < V; ++v)
-      x[r][v] = _mm512_sub_pd(x[r][v], _mm512_add_pd(_mm512_add_pd(acc[r][v][0], acc[r][v][1]),
-                                                     _mm512_add_pd(acc[r][v][2], acc[r][v][3])));
-}
-
-__attribute__((target("avx512f,fma"))) inline void chol_block_solve(const DiagBlock& b, __m512d x[4]) {
-  const __m512d x0 = _mm512_mul_pd(x[0], _mm512_set1_pd(b.inv0));
-  const __m512d x1 = _mm512_mul_pd(_mm512_fnmadd_pd(_mm512_set1_pd(b.u01), x0, x[1]), _mm512_set1_pd(b.inv1));
-  const __m512d x2 = _mm512_mul_pd(
-      _mm512_fnmadd_pd(_mm512_set1_pd(b.u12), x1, _mm512_fnmadd_pd(_mm512_set1_pd(b.u02), x0, x[2])),
-      _mm512_set1_pd(b.inv2));
-  const __m512d x3 = _mm512_mul_pd(
-      _mm512_fnmadd_pd(_mm512_set1_pd(b.u23), x2,
-                       _mm512_fnmadd_pd(_mm512_set1_pd(b.u13), x1, _mm512_fnmadd_pd(_mm512_set1_pd(b.u03), x0, x[3]))),
-      _mm512_set1_pd(b.inv3));
-  x[0] = x0;
-  x[1] = x1;
-  x[2] = x2;
-  x[3] = x3;
-}
-
-// Rows jb..jb+3 at the V vectors from column i0 on: the sums over k < jb by row pairs, then the substitution.
-template <int V>
-__attribute__((target("avx512f,fma"))) inline void chol_block_columns(double* t, Eigen::Index ldt, int jb, int i0,
-                                                                      const DiagBlock& db) {
-  for (int r0 = 0; r0 < 4; r0 += 2) {
-    __m512d x[2][V];
-    for (int r = 0; r < 2; ++r)
-      for (int v = 0; v < V; ++v) x[r][v] = _mm512_load_pd(t + (jb + r0 + r) * ldt + i0 + 8 * v);
-    chol_row_update<2, V>(t, ldt, jb, r0, i0, x);
-    for (int r = 0; r < 2; ++r)
-      for (int v = 0; v < V; ++v) _mm512_store_pd(t + (jb + r0 + r) * ldt + i0 + 8 * v, x[r][v]);
-  }
-  for (int v = 0; v < V; ++v) {
-    __m512d x[4];
-    for (int r = 0; r < 4; ++r) x[r] = _mm512_load_pd(t + (jb + r) * ldt + i0 + 8 * v);
-    chol_block_solve(db, x);
-    for (int r = 0; r < 4; ++r) _mm512_store_pd(t + (jb + r) * ldt + i0 + 8 * v, x[r]);
-  }
-}
-
-// The first `left` of 8 lanes (all for left >= 8, none for left <= 0).
-inline __mmask8 lanes_mask(int left) {
-  return left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << std::max(left, 0)) - 1);
-}
-
-// In place: v[c] (8 rows) becomes row c of the 8 x 8 block whose columns the v[] were.
-__attribute__((target("avx512f"))) inline void transpose8x8d(__m512d v[8]) {
-  __m512d t[8], u[8];
-  for (int p = 0; p < 4; ++p) {
-    t[2 * p] = _mm512_unpacklo_pd(v[2 * p], v[2 * p + 1]);
-    t[2 * p + 1] = _mm512_unpackhi_pd(v[2 * p], v[2 * p + 1]);
-  }
-  for (int h = 0; h < 2; ++h)  // rows 4h..4h+3
-    for (int e = 0; e < 2; ++e) {
-      u[4 * h + e] = _mm512_shuffle_f64x2(t[4 * h + e], t[4 * h + 2 + e], 0x88);
-      u[4 * h + 2 + e] = _mm512_shuffle_f64x2(t[4 * h + e], t[4 * h + 2 + e], 0xDD);
-    }
-  // u[0] = (0, 4 | 0, 4) of rows 0-3, u[1] = (1, 5), u[2] = (2, 6), u[3] = (3, 7); u[4..7] the same of rows 4-7
-  for (int e = 0; e < 4; ++e) {
-    v[e] = _mm512_shuffle_f64x2(u[e], u[4 + e], 0x88);
-    v[e + 4] = _mm512_shuffle_f64x2(u[e], u[4 + e], 0xDD);
-  }
-}
-
-// T's rows j0..j0+7 at columns i0..i0+7 <-> the block of `a`'s upper triangle (column-major, ld): rows >= n and
-// columns >= n are not read or written; on a diagonal block (i0 == j0) the entries below the diagonal are zero in
-// T and not written to `a`.
-__attribute__((target("avx512f"))) inline void block_to_rows(const double* m, Eigen::Index ld, int n, int j0, int i0,
-                                                             double* t, Eigen::Index ldt) {
-  __m512d v[8];
-  const __mmask8 rows = lanes_mask(n - j0);
-  for (int c = 0; c < 8; ++c)
-    v[c] = i0 + c < n ? _mm512_maskz_loadu_pd(rows, m + j0 + (i0 + c) * ld) : _mm512_setzero_pd();
-  transpose8x8d(v);
-  for (int q = 0; q < 8 && j0 + q < n; ++q)
-    _mm512_store_pd(t + (j0 + q) * ldt + i0, i0 == j0 ? _mm512_maskz_mov_pd(~lanes_mask(q), v[q]) : v[q]);
-}
-
-__attribute__((target("avx512f"))) inline void rows_to_block(const double* t, Eigen::Index ldt, int n, int j0, int i0,
-                                                             double* m, Eigen::Index ld) {
-  __m512d v[8];
-  for (int q = 0; q < 8; ++q) v[q] = j0 + q < n ? _mm512_load_pd(t + (j0 + q) * ldt + i0) : _mm512_setzero_pd();
-  transpose8x8d(v);
-  const __mmask8 rows = lanes_mask(n - j0);
-  for (int c = 0; c < 8 && i0 + c < n; ++c)
-    _mm512_mask_storeu_pd(m + j0 + (i0 + c) * ld, i0 == j0 ? rows & lanes_mask(c + 1) : rows, v[c]);
-}
-
-// dst(r, c) = src(c, r) for 8 x 8 blocks (see transposed_to_double).
-__attribute__((target("avx512f"))) void transposed_to_double_avx512(const float* src, Eigen::Index lds, int rows,
-                                                                    int cols, bool upper, double* dst,
-                                                                    Eigen::Index ldd) {
-  for (int c0 = 0; c0 < cols; c0 += 8) {
-    const __mmask8 in_cols = lanes_mask(cols - c0);
-    for (int r0 = 0; r0 < rows && (!upper || r0 <= c0); r0 += 8) {
-      __m512d v[8];
-      for (int j = 0; j < 8; ++j)
-        v[j] = r0 + j < rows ? _mm512_cvtps_pd(_mm512_castps512_ps256(
-                                 _mm512_maskz_loadu_ps(static_cast<__mmask16>(in_cols), src + (r0 + j) * lds + c0)))
-                             : _mm512_setzero_pd();
-      transpose8x8d(v);
-      const __mmask8 in_rows = lanes_mask(rows - r0);
-      for (int i = 0; i < 8 && c0 + i < cols; ++i)
-        _mm512_mask_storeu_pd(dst + (c0 + i) * ldd + r0, upper ? in_rows & lanes_mask(c0 + i - r0 + 1) : in_rows, v[i]);
-    }
-  }
-}
-
-__attribute__((target("avx512f,fma"))) bool cholesky_upper_avx512(Eigen::MatrixXd& a) {
-  const int n = static_cast<int>(a.rows());
-  const Eigen::Index ld = a.rows(), ldt = padded(n, 8);
-  double* m = a.data();
-  thread_local std::vector<double> tbuf;
-  if (tbuf.size() < static_cast<size_t>(n * ldt + 8)) tbuf.assign(static_cast<size_t>(n * ldt + 8), 0.0);
-  double* t = reinterpret_cast<double*>((reinterpret_cast<std::uintptr_t>(tbuf.data()) + 63) & ~std::uintptr_t{63});
-  auto at = [t, ldt](int r, int c) -> double& { return t[r * ldt + c]; };
-  for (int j0 = 0; j0 < n; j0 += 8)
-    for (int i0 = j0; i0 < n; i0 += 8) block_to_rows(m, ld, n, j0, i0, t, ldt);
-  int jb = 0;
-  for (; jb + 4 <= n; jb += 4) {
-    const int i_diag = jb & ~7;  // the vector with the diagonal block
-    __m512d x[4][1];
-    for (int r = 0; r < 4; ++r) x[r][0] = _mm512_load_pd(t + (jb + r) * ldt + i_diag);
-    if (jb > 0) chol_row_update<4, 1>(t, ldt, jb, 0, i_diag, x);
-    for (int r = 0; r < 4; ++r) _mm512_store_pd(t + (jb + r) * ldt + i_diag, x[r][0]);
-    DiagBlock db{};
-    if (!factor_diag_block(at, ldt, jb, db)) return false;
-    // the lanes after the block get the substitution, the block's lanes keep their factor
-    const __mmask8 right = static_cast<__mmask8>(~lanes_mask(jb + 4 - i_diag));
-    __m512d y[4];
-    for (int r = 0; r < 4; ++r) y[r] = _mm512_load_pd(t + (jb + r) * ldt + i_diag);
-    chol_block_solve(db, y);
-    for (int r = 0; r < 4; ++r)
-      _mm512_mask_store_pd(t + (jb + r) * ldt + i_diag, right, y[r]);
-    int i0 = i_diag + 8;
-    for (; i0 + 16 < n; i0 += 24) chol_block_columns<3>(t, ldt, jb, i0, db);
-    if (i0 + 8 < n) chol_block_columns<2>(t, ldt, jb, i0, db);
-    else if (i0 < n) chol_block_columns<1>(t, ldt, jb, i0, db);
-  }
-  for (int j0 = 0; j0 < n; j0 += 8)
-    for (int i0 = j0; i0 < n; i0 += 8) rows_to_block(t, ldt, n, j0, i0, m, ld);
   return factor_last_rows(m, ld, jb, n);
 }
 
@@ -639,10 +463,7 @@ __attribute__((target("avx2,fma"))) void transpose8x8_avx2(const float* src, Eig
 
 bool use_avx2() { return !g_forced_portable.load(std::memory_order_relaxed) && cpu_avx2(); }
 
-void force_portable(bool on) {
-  g_forced_portable.store(on, std::memory_order_relaxed);
-  reset_avx512_answer();  // use_avx512() depends on it
-}
+void force_portable(bool on) { g_forced_portable.store(on, std::memory_order_relaxed); }
 
 void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
   g.resize(a.cols(), a.cols());
@@ -655,14 +476,8 @@ void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g) {
   gram_lower_portable(a, g);
 }
 
-}  // namespace fs::learn::simd
-
-namespace fs::learn::simd {
-
-
 bool cholesky_upper(Eigen::MatrixXd& a) {
 #ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  if (use_avx512() && a.rows() >= 64) return cholesky_upper_avx512(a);
   if (use_avx2()) return cholesky_upper_avx2(a);
 #endif
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Upper> llt(a);
@@ -673,12 +488,6 @@ bool cholesky_upper(Eigen::MatrixXd& a) {
 
 void transposed_to_double(const float* src, Eigen::Index lds, int rows, int cols, bool upper, double* dst,
                           Eigen::Index ldd) {
-#ifdef FS_LEARN_HAVE_AVX2_KERNELS
-  if (use_avx512()) {
-    transposed_to_double_avx512(src, lds, rows, cols, upper, dst, ldd);
-    return;
-  }
-#endif
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < (upper ? std::min(c + 1, rows) : rows); ++r) dst[r + c * ldd] = src[c + r * lds];
 }

@@ -16,7 +16,7 @@
 
 #include "fs/learn/formation_model.h"
 #include "fs/learn/simd_infer.h"
-#include "fs/learn/simd_train_kernels.h"
+#include "fs/learn/simd_kernels.h"
 #include "test_util.h"
 
 namespace fs::learn {
@@ -80,9 +80,9 @@ TEST(ShippedFormations, EveryContextHasDataWeightsAndReport) {
   }
 }
 
-// Every shipped context's compiled inference on each kernel the CPU has (AVX-512 on 16-lane plans, AVX2, portable)
-// against its double-precision nets over the pitch: the SIMD kernels within 1e-4 m (worst: corner_theirs 8.7e-5
-// m), the portable one (Eigen's tanh) within 1.5e-4 m (corner_ours 1.14e-4 m, as before session 7).
+// Every shipped context's compiled inference on each kernel the CPU has (AVX2, portable) against its
+// double-precision nets over the pitch: the AVX2 kernel within 1e-4 m (worst: corner_theirs 8.7e-5 m), the
+// portable one (Eigen's tanh) within 1.5e-4 m (corner_ours 1.14e-4 m).
 TEST(ShippedFormations, WeightsGiveTheDoubleNetsTargetsOnEveryKernel) {
   const auto cj = contexts_json();
   int checked = 0;
@@ -90,10 +90,8 @@ TEST(ShippedFormations, WeightsGiveTheDoubleNetsTargetsOnEveryKernel) {
     auto m = FormationModel::load((source_dir() / "formations" / c["weights"].get<std::string>()).string());
     ASSERT_TRUE(m.ok()) << m.error().message;
     if (!m->extra_features().empty()) continue;
-    for (const int path : {0, 1, 2}) {  // AVX-512, AVX2, portable
+    for (const int path : {1, 2}) {  // AVX2, portable
       simd::force_portable(path == 2);
-      simd::set_avx512(path == 0 ? simd::Avx512::kOn : simd::Avx512::kOff);
-      if (path == 0 && simd::infer_lanes() != simd::kInferLanesWide) continue;
       if (path == 1 && !simd::use_avx2()) continue;
       double worst = 0.0;
       for (double bx = -52; bx <= 52; bx += 8.0)
@@ -106,7 +104,6 @@ TEST(ShippedFormations, WeightsGiveTheDoubleNetsTargetsOnEveryKernel) {
     }
   }
   simd::force_portable(false);
-  simd::set_avx512(simd::Avx512::kDefault);
   EXPECT_GE(checked, 14);
 }
 

@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <tuple>
@@ -198,35 +199,18 @@ FormationWeights random_weights(const Scheme& scheme, std::vector<int> hidden, A
   return w;
 }
 
-// The inference kernels of the dispatch (simd_infer.h) as a test switches them: AVX-512 (16-lane plan; where
-// the CPU has it), AVX2 (8-lane plan, AVX-512 off; where the CPU has it), portable on the 8-lane plan and on
-// the 16-lane plan.
-enum class InferPath { kAvx512, kAvx2, kPortable, kPortableWide };
-constexpr InferPath kInferPaths[] = {InferPath::kAvx512, InferPath::kAvx2, InferPath::kPortable,
-                                     InferPath::kPortableWide};
-const char* name(InferPath p) {
-  switch (p) {
-    case InferPath::kAvx512: return "AVX-512";
-    case InferPath::kAvx2: return "AVX2";
-    case InferPath::kPortable: return "portable";
-    case InferPath::kPortableWide: return "portable 16-lane";
-  }
-  return "?";
-}
-void restore_paths() {
-  simd::force_portable(false);
-  simd::force_wide_plans(false);
-  simd::set_avx512(simd::Avx512::kDefault);
-}
+// The inference kernels of the dispatch (simd_infer.h) as a test switches them: AVX2 (where the CPU has it) and
+// portable.
+enum class InferPath { kAvx2, kPortable };
+constexpr InferPath kInferPaths[] = {InferPath::kAvx2, InferPath::kPortable};
+constexpr int kNumInferPaths = static_cast<int>(std::size(kInferPaths));
+const char* name(InferPath p) { return p == InferPath::kAvx2 ? "AVX2" : "portable"; }
+void restore_paths() { simd::force_portable(false); }
 // Switches to path p; false (and the default paths restored) where the CPU lacks it.
 bool use_path(InferPath p) {
-  const bool portable = p == InferPath::kPortable || p == InferPath::kPortableWide;
-  const bool wide = p == InferPath::kAvx512 || p == InferPath::kPortableWide;
+  const bool portable = p == InferPath::kPortable;
   simd::force_portable(portable);
-  simd::force_wide_plans(p == InferPath::kPortableWide);
-  simd::set_avx512(p == InferPath::kAvx512 ? simd::Avx512::kOn : simd::Avx512::kOff);
-  const bool ok = simd::infer_lanes() == (wide ? simd::kInferLanesWide : simd::kInferLanes) &&
-                  portable != simd::use_avx2() && (p == InferPath::kAvx512) == simd::use_avx512();
+  const bool ok = portable != simd::use_avx2();
   if (!ok) restore_paths();
   return ok;
 }
@@ -234,9 +218,9 @@ bool use_path(InferPath p) {
 // The float inference on every path against the double-precision nets, over the pitch: the 11 targets within
 // 1e-4 m. The benchmark's 2-36-2 ball nets and 2-/4-36-2
 // modular nets, and ensembles of 2 members of different sizes (36 + 7 units: blocks shared across members) with
-// logistic units; small ball nets whose units share blocks across agents in every way the packing allows, at
-// both block widths (3 units: a net that would begin and end inside one block moves to the next; 5 + 6: nets
-// ending at varying lanes; 20: in 16-lane blocks, nets ending at lanes 4, 8, 12, 16 and spanning 2-3 blocks).
+// logistic units; small ball nets whose units share blocks across agents in every way the packing allows (3 units:
+// a net that would begin and end inside one block moves to the next; 5 + 6 and 20: nets ending at varying lanes
+// and spanning 2-3 blocks).
 TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnEveryPath) {
   struct Case {
     const char* scheme;
@@ -250,14 +234,14 @@ TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnEveryPath) {
     const FormationWeights w = random_weights(*Scheme::builtin(c.scheme), c.hidden, c.act);
     const auto m = FormationModel::create(w);
     ASSERT_TRUE(m.ok()) << m.error().message;
-    double worst[4] = {0.0, 0.0, 0.0, 0.0};
-    bool ran[4] = {false, false, false, false};
+    double worst[kNumInferPaths] = {};
+    bool ran[kNumInferPaths] = {};
     // 21 x 21 ball positions over the field. A 41 x 41 grid took ~45 s under the sanitizers and found worst errors
     // up to 1.4x larger, all under 6.3e-5 m: far from the limit either way.
     for (double bx = -52; bx <= 52; bx += 5.2)
       for (double by = -34; by <= 34; by += 3.4) {
         const Targets want = test::reference_targets(w, {bx, by});
-        for (int k = 0; k < 4; ++k) {
+        for (int k = 0; k < kNumInferPaths; ++k) {
           if (!use_path(kInferPaths[k])) continue;
           ran[k] = true;
           const Targets got = m->targets({Vector2D{bx, by}});
@@ -268,7 +252,7 @@ TEST(SimdKernels, InferenceTargetsMatchTheDoubleNetsOnEveryPath) {
         }
         restore_paths();
       }
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < kNumInferPaths; ++k) {
       if (!ran[k]) {
         std::printf("%s %zu member(s): %s not run (not on this CPU or switched off)\n", c.scheme, c.hidden.size(),
                     name(kInferPaths[k]));
@@ -308,8 +292,7 @@ TEST(SimdKernels, InferenceSameShapeChainsReadTheLeadersEstimates) {
 
 // The SIMD (rational) tanh of a path against libm's double tanh on a dense grid: absolute error <= 3e-7 (~4 ulp
 // of 1; the exp-based form before was 9e-8, the targets' error is dominated by the float pre-activations either
-// way), relative <= 4e-7; odd (the sign of -0 and of tiny values kept). AVX-512: vrcp14ps and a Newton step for
-// the division.
+// way), relative <= 4e-7; odd (the sign of -0 and of tiny values kept).
 void expect_tanh_bound(bool (*tanh_simd)(const float*, float*, int), const char* path) {
   std::vector<float> x;
   for (double v = -12.0; v <= 12.0; v += 1.0 / 4096) x.push_back(static_cast<float>(v));
@@ -338,11 +321,6 @@ void expect_tanh_bound(bool (*tanh_simd)(const float*, float*, int), const char*
 
 TEST(SimdKernels, Avx2TanhErrorBound) { expect_tanh_bound(simd::tanh_avx2, "AVX2"); }
 
-TEST(SimdKernels, Avx512TanhErrorBound) {
-  simd::set_avx512(simd::Avx512::kOn);
-  expect_tanh_bound(simd::tanh_avx512, "AVX-512");
-  simd::set_avx512(simd::Avx512::kDefault);
-}
 
 INSTANTIATE_TEST_SUITE_P(SimdKernels, BothPaths, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "portable" : "dispatched"; });

@@ -4,10 +4,9 @@
 /// tools. Agents are evaluated leaders first (by depth in the scheme's DAG), so followers read the leaders'
 /// *estimated* positions (paper §4.2). Weights are compiled at load time into one fused affine-tanh-affine
 /// float net per agent (its ensemble members' hidden units side by side; input/output scaling, logistic units
-/// and the ensemble mean folded into the weights); agents share one block stream (8-lane plan: agents with the
-/// same inputs, their units packed; 16-lane plan for the AVX-512 kernel: agents of one depth with the same input
-/// count, the nets side by side across the lanes, each lane reading its own net's inputs), and
-/// the whole plan is run by a single kernel call (simd_infer.h); `targets()` uses fixed-size stack
+/// and the ensemble mean folded into the weights); agents share one block stream (consecutive agents with the
+/// same inputs in one group, their units packed), and the whole plan is run by a single kernel call
+/// (simd_infer.h); `targets()` uses fixed-size stack
 /// buffers: no allocation, thread-safe (bench/learn times it). Features: the ball, plus `extra_features()` in order.
 ///
 /// FormationSet loads one weight file per context and picks the model by context name.
@@ -46,11 +45,11 @@ class FormationModel final : public FormationFunction {
   const FormationWeights& weights() const { return weights_; }
 
  private:
-  // Slot layout: [0..1] ball, [2..2+n_extra) extra features, then 2 per agent (estimated positions) in the
-  // 16-lane plan's order.
+  // Slot layout: [0..1] ball, [2..2+n_extra) extra features, then 2 per agent (estimated positions) in plan
+  // order.
   int agent_slot(int unum) const { return 2 + static_cast<int>(extra_.size()) + 2 * plan_pos_[unum - 1]; }
-  // Runs the first n_nets nets of plan_ or the first n_wide of plan_wide_ (whichever the kernel takes).
-  void run(const FormationFeatures& f, float* slots, int n_nets, int n_wide) const;
+  // Runs the first n_nets nets of plan_.
+  void run(const FormationFeatures& f, float* slots, int n_nets) const;
   template <size_t... U>
   Targets targets_from(const float* slots, std::index_sequence<U...>) const;
 
@@ -58,15 +57,11 @@ class FormationModel final : public FormationFunction {
   std::string context_;
   std::vector<int> order_;
   std::vector<std::string> extra_;
-  // The compiled plan: one net per agent (its ensemble's units back to back), leaders first; weights back to
-  // back. Built for both block widths (8 lanes: AVX2 and portable kernels, groups of consecutive nets with the
-  // same inputs; 16: AVX-512, groups by depth, the agents no one reads as late as possible); run() hands both
-  // to simd::run_plans.
+  // The compiled plan: one net per agent (its ensemble's units back to back), leaders first, groups of
+  // consecutive nets with the same inputs; weights back to back (simd_infer.h).
   simd::InferPlan plan_;
-  simd::InferPlan plan_wide_;
-  std::array<int, kNumAgents> steps_through_{};       // plan_ nets up to and including agent u's
-  std::array<int, kNumAgents> steps_through_wide_{};  // the same in plan_wide_
-  std::array<int, kNumAgents> plan_pos_{};            // agent u's position in plan_wide_ (its slot pair)
+  std::array<int, kNumAgents> steps_through_{};  // plan_ nets up to and including agent u's
+  std::array<int, kNumAgents> plan_pos_{};       // agent u's position in plan_ (its slot pair)
 };
 
 /// One FormationModel per context, loaded from weight files.

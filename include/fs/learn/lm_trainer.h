@@ -118,7 +118,7 @@ class LmTrainer {
   Eigen::VectorXf wf_;               // weights in float
   // The Schur complement solve (float path): B'B (upper), B'A (rows padded to 8), A'A (upper) in double,
   // WW(q % H, h) (rows padded); K's factor, Y = B'A U^-1, S, the output part of the right-hand side.
-  Eigen::MatrixXd bb_, ba_, bat_, kaa_, wwx_, ku_, xk_, sc_, ro_;
+  Eigen::MatrixXd bb_, ba_, kaa_, wwx_, ku_, xk_, sc_, ro_;
   Eigen::VectorXd rh_, tmp_;
   Eigen::MatrixXd md_, gd_;          // the same in double (small problems, Bayesian)
   Eigen::MatrixXd ww_;               // W2'W2

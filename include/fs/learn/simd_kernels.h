@@ -31,13 +31,12 @@ void gram_lower(const Eigen::MatrixXf& a, Eigen::MatrixXf& g);
 /// Cholesky factorisation in place: the upper triangle of the square `a` becomes U with U'U = A (read from
 /// the upper triangle); false when A is not positive definite (then `a` is garbage). The lower triangle is not
 /// touched. The AVX2 path is a left-looking dot-product (Crout) form whose inner loops run down contiguous
-/// columns; from 64 rows on, where use_avx512(), an AVX-512 kernel gives the same U bit for bit (8 columns per
-/// vector, no horizontal sums; below 64 rows it is slower).
+/// columns.
 bool cholesky_upper(Eigen::MatrixXd& a);
 
 /// dst(r, c) = src(c, r) converted to double for r < rows, c < cols (only r <= c with `upper`), both column-major
 /// with leading dimensions lds and ldd; the rest of dst is not touched: how LmTrainer copies its blocks out of the
-/// float Gram matrix. AVX-512 where use_avx512() (8 x 8 blocks), else element by element; exact either way.
+/// float Gram matrix, element by element (exact).
 void transposed_to_double(const float* src, Eigen::Index lds, int rows, int cols, bool upper, double* dst,
                           Eigen::Index ldd);
 
