@@ -5,6 +5,7 @@
 #include "fs/agent/body_skills.h"
 #include "fs/agent/intercept.h"
 #include "fs/agent/kick_planner.h"
+#include "fs/rcss/player_command.h"
 
 namespace fs::agent {
 namespace {
@@ -156,6 +157,32 @@ TEST(BodyCommand, FormatsAndClampsLikeTheServerExpects) {
   cc.turn_neck = 20.0;
   cc.done = true;
   EXPECT_EQ(cc.to_string(), "(kick 55.5 10)(turn_neck 20)(done)");
+}
+
+// The agent has no formatter of its own: every datagram it sends is fs_rcss's formatting of the typed commands,
+// byte for byte, and reads back as the same commands.
+TEST(BodyCommand, DatagramIsTheRcssFormattingOfTheTypedCommands) {
+  EXPECT_EQ(BodyCommand::catch_ball(-120.0).to_string(), rcss::to_string(rcss::CatchCommand{-90.0}));
+  EXPECT_EQ(BodyCommand::tackle(200.0).to_string(), rcss::to_string(rcss::TackleCommand{-160.0, std::nullopt}));
+  EXPECT_EQ(BodyCommand::dash(80.0).to_string(), "(dash 80 0)");
+  EXPECT_TRUE(BodyCommand::none().to_string().empty());
+  CycleCommands cc;
+  cc.body = BodyCommand::dash(80.0, -45.0);
+  cc.turn_neck = -30.0;
+  cc.change_view = "wide";
+  cc.say = "abc";
+  cc.done = true;
+  const std::vector<rcss::PlayerCommand> typed{rcss::DashCommand{80.0, -45.0}, rcss::TurnNeckCommand{-30.0},
+                                               rcss::ChangeViewCommand{rcss::ViewWidth::Wide, std::nullopt},
+                                               rcss::SayCommand{"abc", false}, rcss::DoneCommand{}};
+  EXPECT_EQ(cc.to_string(), rcss::to_string(typed));
+  EXPECT_EQ(cc.to_string(), "(dash 80 -45)(turn_neck -30)(change_view wide)(say abc)(done)");
+  const auto back = rcss::parse_commands(cc.to_string());
+  ASSERT_EQ(back.size(), typed.size());
+  for (size_t i = 0; i < typed.size(); ++i) {
+    ASSERT_TRUE(back[i].command.ok()) << back[i].text;
+    EXPECT_EQ(*back[i].command, typed[i]) << back[i].text;
+  }
 }
 
 }  // namespace
