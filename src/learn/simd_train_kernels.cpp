@@ -2,14 +2,7 @@
 
 #include <cmath>
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-// GCC 12 may warn about the _mm*_undefined_*() inside some intrinsics (a false positive, GCC PR 105593).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <immintrin.h>
-#pragma GCC diagnostic pop
-#define FS_LEARN_HAVE_AVX2_KERNELS 1
-#endif
+#include "simd_x86.h"
 
 namespace fs::learn::simd {
 namespace {
