@@ -9,7 +9,6 @@ namespace {
 
 using detail::error_at;
 using detail::excerpt;
-using detail::get_double;
 using detail::get_int;
 using detail::get_numbers;
 using detail::find_sub;
