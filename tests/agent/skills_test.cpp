@@ -174,9 +174,9 @@ TEST(BodyCommand, DatagramIsTheRcssFormattingOfTheTypedCommands) {
   cc.done = true;
   const std::vector<rcss::PlayerCommand> typed{rcss::DashCommand{80.0, -45.0}, rcss::TurnNeckCommand{-30.0},
                                                rcss::ChangeViewCommand{rcss::ViewWidth::Wide, std::nullopt},
-                                               rcss::SayCommand{"abc", false}, rcss::DoneCommand{}};
+                                               rcss::SayCommand{"abc", true}, rcss::DoneCommand{}};
   EXPECT_EQ(cc.to_string(), rcss::to_string(typed));
-  EXPECT_EQ(cc.to_string(), "(dash 80 -45)(turn_neck -30)(change_view wide)(say abc)(done)");
+  EXPECT_EQ(cc.to_string(), "(dash 80 -45)(turn_neck -30)(change_view wide)(say \"abc\")(done)");
   const auto back = rcss::parse_commands(cc.to_string());
   ASSERT_EQ(back.size(), typed.size());
   for (size_t i = 0; i < typed.size(); ++i) {
