@@ -6,5 +6,5 @@ if(Python3_FOUND)
   set_tests_properties(tools_timing PROPERTIES LABELS "tool")
 endif()
 add_test(NAME tools_series_dask COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/series_dask_test.sh)
-set_tests_properties(tools_series_dask PROPERTIES LABELS "tool" SKIP_RETURN_CODE 77 TIMEOUT 300
+set_tests_properties(tools_series_dask PROPERTIES LABELS "tool" SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE
   ENVIRONMENT "FS_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
