@@ -14,6 +14,7 @@ fs_library(fs_agent SOURCES
   context_source.cpp
   team_assignment.cpp
   context_blend.cpp
+  attack_line.cpp
   stamina_policy.cpp
   tackle.cpp
   goalie.cpp

@@ -125,9 +125,12 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
   const int role = wm.is_goalie() ? me : team_.self_role();
   const TeamPlan& plan = team_.plan();
   const int marked = plan.mark_of[static_cast<std::size_t>(me)];
-  Vector2D target = constrain_target(
-      marked > 0 ? plan.mark_point[static_cast<std::size_t>(me)] : targets[static_cast<std::size_t>(role - 1)],
-      wm.offsideLineX());
+  const bool attacking = options_.attack_line && context == "attack" && gm.type == GameType::PlayOn;
+  const Vector2D role_target =
+      attacking ? attack_line_target(targets, role, wm.offsideLineX(), Formation::ball_or_centre(wm), options_.attack)
+                : targets[static_cast<std::size_t>(role - 1)];
+  Vector2D target =
+      constrain_target(marked > 0 ? plan.mark_point[static_cast<std::size_t>(me)] : role_target, wm.offsideLineX());
   if (wm.their_set_play() && wm.ball().pos && target.dist(*wm.ball().pos) < 9.5) {
     const Vector2D away = target - *wm.ball().pos;
     target = *wm.ball().pos + (away.length() > 1e-3 ? away : Vector2D{-1.0, 0.0}).with_length(9.5);
@@ -167,7 +170,10 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
     trace_.mark_unum = marked;
   }
   trace_.leader.reset();
-  trace_.intent = to_string(intent_);
+  // A play-on kick names the planned action (pass, dribble, shoot, hold, clear) for match analysis.
+  trace_.intent = intent_ == Intent::Kick && gm.type == GameType::PlayOn && last_action_cycle_ == wm.cycle()
+                      ? to_string(last_action_.kind)
+                      : to_string(intent_);
   return cmds;
 }
 
@@ -178,11 +184,13 @@ BodyCommand Decision::play_with_ball(const world::WorldModel& wm) {
     const KickSequence seq = smart_kick(wm, commit_.target, commit_.speed, commit_.min_speed);
     if (seq.found) {
       commit_.cycle = seq.kicks > 1 ? wm.cycle() : -1000;
+      last_action_cycle_ = wm.cycle();
       return seq.first;
     }
   }
   commit_.cycle = -1000;
   last_action_ = planner_.plan(wm);
+  last_action_cycle_ = wm.cycle();
   const Vector2D self = wm.self().pos.value_or(Vector2D{});
   switch (last_action_.kind) {
     case ActionKind::None:

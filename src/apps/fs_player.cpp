@@ -48,6 +48,16 @@ int main(int argc, char** argv) {
                  "off (helios-base's full chase rule)")
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
+  std::string attack_line = "on";
+  app.add_option("--attack-line", attack_line,
+                 "In the attack context the most advanced roles stand on the offside line: on | off (the "
+                 "formation's targets)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--attack-forwards", opt.decision.attack.forwards,
+                 "With --attack-line on: how many of the most advanced field roles go up to the offside line")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10));
   std::string say = "on";
   app.add_option("--say", say, "Tell teammates the ball by say and merge what they say (team_voice): on | off")
       ->capture_default_str()
@@ -140,6 +150,7 @@ int main(int argc, char** argv) {
   opt.decision.team.assignment = assignment == "on";
   opt.decision.chaser_presses = chaser_presses == "on";
   opt.say = say == "on";
+  opt.decision.attack_line = attack_line == "on";
   opt.decision.team.role_memory = *fs::agent::parse_role_memory(role_memory);
   if (mark_weights_file.empty() && !formations_dir.empty() &&
       std::filesystem::exists(std::filesystem::path(formations_dir) / "mark_weights.json"))

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fs/agent/action_planner.h"
+#include "fs/agent/attack_line.h"
 #include "fs/agent/body_command.h"
 #include "fs/agent/context_blend.h"
 #include "fs/agent/context_source.h"
@@ -77,6 +78,10 @@ struct DecisionOptions {
   /// more often and conceded fewer goals with it (docs/modules/agent.md). Off by default here: with both teams
   /// pressing, the symmetric engine games of agent_sim_match_test stall in duels at the forwards.
   bool chaser_presses = false;
+  /// In the attack context the most advanced roles stand on the offside line (attack_line.h); false = the
+  /// formation's targets as they are.
+  bool attack_line = true;
+  AttackLineOptions attack;
 };
 
 /// What the decision did this cycle (for logs and tests).
@@ -138,6 +143,7 @@ class Decision {
   InterceptTable table_;
   ActionPlanner planner_;
   PlannedAction last_action_;
+  int last_action_cycle_ = -1000;
   /// A kick sequence under way (the previous touch prepared the ball): continued next cycle.
   struct KickCommit {
     int cycle = -1000;  ///< world cycle of the preparing touch
