@@ -107,6 +107,8 @@ PlannedAction ActionPlanner::plan(const world::WorldModel& wm) {
   };
 
   // ---- shots ----
+  PlannedAction close_shot;
+  close_shot.opp_margin = -1000;
   if (ball.dist(goal) < options_.shoot_max_dist) {
     const double half = sp.goal_width / 2.0 - 0.7;
     for (int i = 0; i <= 8 && evaluated_ < options_.max_candidates; ++i, ++evaluated_) {
@@ -117,12 +119,16 @@ PlannedAction ActionPlanner::plan(const world::WorldModel& wm) {
       const Vector2D u = to.with_length(1.0);
       const int delay = kick_delay(u, sp.ball_speed_max);
       const int m = opponent_margin(wm, ball, u, sp.ball_speed_max, steps, delay);
-      if (m < options_.safety_margin) continue;
       PlannedAction a{ActionKind::Shoot, target, sp.ball_speed_max, sp.ball_speed_max * 0.9, 0, steps, m,
                       1000.0 + std::min(m, 5) - 0.1 * steps};
-      consider(a);
+      if (m >= options_.safety_margin) consider(a);
+      else if (m > close_shot.opp_margin) close_shot = a;
     }
     if (best.kind == ActionKind::Shoot) return best;
+    // Close in, a shot the goalie only just reaches still beats most passes: his catch is not certain at
+    // the edge of his reach, and a parried ball stays near his goal.
+    if (ball.dist(goal) < options_.close_shot_dist && close_shot.opp_margin >= options_.close_shot_margin)
+      return close_shot;
   }
 
   // ---- passes: direct, leading points, through balls ----
@@ -227,6 +233,9 @@ PlannedAction ActionPlanner::plan(const world::WorldModel& wm) {
     for (int i = -4; i <= 4; ++i) {
       const Vector2D u = Vector2D::polar(1.0, i * 15.0 + (self.y > 0 ? 10.0 : -10.0));
       const Vector2D target = ball + u * 40.0;
+      // Where the ball is after the 15 checked cycles (~30 m at full speed): a clearance out of the pitch
+      // is a throw-in for them.
+      if (!in_pitch(ball + u * (sp.ball_speed_max * (1.0 - std::pow(d, 15)) / (1.0 - d)))) continue;
       const int m = opponent_margin(wm, ball, u, sp.ball_speed_max, 15, kick_delay(u, sp.ball_speed_max));
       ++evaluated_;
       if (m > best_m) {
@@ -236,7 +245,8 @@ PlannedAction ActionPlanner::plan(const world::WorldModel& wm) {
     }
     // A risky pass or dribble with a better margin than the best clearance (and not hopeless) goes first.
     if (risky.kind != ActionKind::None && risky.opp_margin >= 0 && risky.opp_margin >= best_m) return risky;
-    return c;
+    if (c.kind != ActionKind::None || risky.kind == ActionKind::None) return c;
+    return risky;
   }
   // Nothing safe and nobody close: keep the ball.
   return {ActionKind::Hold, ball, 0.0, 0.0, wm.unum(), 0, 0, field_value(ball) - 2.0};

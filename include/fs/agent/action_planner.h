@@ -25,6 +25,8 @@ struct ActionPlannerOptions {
   int opp_react_delay = 1;         ///< cycles an opponent needs to notice a kick (observation delay)
   int safety_margin = 1;           ///< the opponent must need at least this many cycles more than the ball
   double shoot_max_dist = 28.0;    ///< shots are tried from closer than this to the goal centre (m)
+  double close_shot_dist = 20.0;   ///< closer than this, the best shot is taken with a margin of only...
+  int close_shot_margin = 0;       ///< ...this many cycles over the fastest opponent (goalie included)
   double hold_opp_dist = 4.0;      ///< holding is only considered with no opponent this close (m)
   double clear_opp_dist = 3.0;     ///< nothing safe and an opponent this close: clear forward hard (m)
 };
