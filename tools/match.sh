@@ -17,6 +17,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 bin=${FS_BIN:-$root/build/bin}
+# Our team plays the player and coach of the same binaries (tools/start.sh reads FS_PLAYER).
+export FS_PLAYER=${FS_PLAYER:-$bin/fs_player}
 
 left=learned; right=sbsp; half_time=300; seed=1; out=out/match; port=6000; view=0; mode=synch
 server_bin=""; name_l=""; name_r=""; extra=(); opt_l=(); opt_r=()
