@@ -1,18 +1,21 @@
 // The shipped formations (formations/: data, weights, reports): the data pipeline (rule draft, then the expert's
 // fs_edit scripts formations/edits/<context>.txt) reproduces the committed data byte for byte,
-// tools/train_all.sh reproduces the committed weights (predictions compared on a grid, not bytes), every
-// context's weights load, and the learned positions keep the expert rules they were trained on.
+// tools/train_all.sh reproduces the committed weight files byte for byte, every context's weights load, and the
+// learned positions keep the expert rules they were trained on.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "fs/learn/formation_model.h"
 #include "fs/learn/simd_infer.h"
@@ -133,25 +136,45 @@ TEST(ShippedFormations, DataPipelineReproducesTheCommittedData) {
   fsys::remove_all(draft);
 }
 
+// The largest distance between two models' targets over a grid of ball positions covering the field.
+double worst_target_distance(const FormationModel& a, const FormationModel& b) {
+  double worst = 0.0;
+  for (double bx = -50; bx <= 50; bx += 5)
+    for (double by = -32; by <= 32; by += 4) {
+      const auto ta = a.targets({Vector2D{bx, by}});
+      const auto tb = b.targets({Vector2D{bx, by}});
+      for (int i = 0; i < kNumAgents; ++i) worst = std::max(worst, (ta[i] - tb[i]).length());
+    }
+  return worst;
+}
+
+// With the AVX2 kernels (the project's VMs) the retrained files are the shipped bytes: two small contexts (the
+// double training path) and normal (the float path, >= 256 rows). The portable kernels round differently: the
+// double path's weights then agree to ~1e-10 (compared by their targets), the float path takes another
+// trajectory (not compared).
 TEST(ShippedFormations, TrainAllReproducesTheShippedWeights) {
+  const bool avx2 = simd::use_avx2();
+  std::vector<std::string> contexts{"corner_ours", "goal_kick_theirs"};
+  if (avx2) contexts.push_back("normal");
+  else std::printf("portable kernels: targets compared instead of bytes, normal.fsw not compared\n");
+  std::string only;
+  for (const std::string& c : contexts) only += " -c " + c;
   const fsys::path out = test::tmp_path("train_all");
   ASSERT_EQ(sh("FS_TRAIN=" + fs_train_bin() + " " + (source_dir() / "tools/train_all.sh").string() + " -o " +
-               out.string() + " -c corner_ours -c goal_kick_theirs >/dev/null"),
+               out.string() + only + " >/dev/null"),
             0);
-  for (const std::string ctx : {"corner_ours", "goal_kick_theirs"}) {
+  for (const std::string& ctx : contexts) {
     SCOPED_TRACE(ctx);
-    auto fresh = FormationModel::load((out / "weights" / (ctx + ".fsw")).string());
-    ASSERT_TRUE(fresh.ok()) << fresh.error().message;
-    const FormationModel shipped = load_shipped(ctx);
-    // a grid of ball positions over the whole field: same training, same function (float inference)
-    double worst = 0.0;
-    for (double bx = -50; bx <= 50; bx += 5)
-      for (double by = -32; by <= 32; by += 4) {
-        const auto a = fresh->targets({Vector2D{bx, by}});
-        const auto b = shipped.targets({Vector2D{bx, by}});
-        for (int i = 0; i < kNumAgents; ++i) worst = std::max(worst, (a[i] - b[i]).length());
-      }
-    EXPECT_LT(worst, 0.05) << "shipped weights are stale: run tools/train_all.sh";
+    const fsys::path fresh = out / "weights" / (ctx + ".fsw");
+    ASSERT_TRUE(fsys::exists(fresh));
+    if (avx2) {
+      EXPECT_TRUE(slurp(fresh) == slurp(source_dir() / "formations/weights" / (ctx + ".fsw")))
+          << "shipped weights are stale: run tools/train_all.sh";
+    } else {
+      auto model = FormationModel::load(fresh.string());
+      ASSERT_TRUE(model.ok()) << model.error().message;
+      EXPECT_LT(worst_target_distance(*model, load_shipped(ctx)), 1e-4) << "shipped weights are stale";
+    }
     EXPECT_TRUE(fsys::exists(out / "reports" / (ctx + ".json")));
   }
   fsys::remove_all(out);
