@@ -133,9 +133,7 @@ std::string FullState::to_string() const {
   out += "(fullstate ";
   append_int(out, time);
   out += " (pmode " + play_mode + ") (vmode ";
-  out += rcss::to_string(view_quality);
-  out.push_back(' ');
-  out += rcss::to_string(view_width);
+  detail::append_view_mode(out, view_quality, view_width);
   out += ") (count";
   for (int c : {count.kick, count.dash, count.turn, count.catch_count, count.move, count.turn_neck,
                 count.change_view, count.say}) {
@@ -149,9 +147,7 @@ std::string FullState::to_string() const {
   out.push_back(')');
   if (arm) detail::append_arm(out, *arm);
   out += " (score ";
-  append_int(out, score_our);
-  out.push_back(' ');
-  append_int(out, score_their);
+  detail::append_two(out, score_our, score_their);
   out += ") ((b)";
   sp(out, ball_x);
   sp(out, ball_y);

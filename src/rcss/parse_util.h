@@ -130,6 +130,25 @@ inline Result<std::pair<ViewQuality, ViewWidth>> parse_view_mode(const sexp::Val
   return std::pair{*q, *w};
 }
 
+/// `A B`, the two-number pairs of the messages (score, speed, arm target, focus_point): integers as integers.
+template <class T>
+void append_two(std::string& out, T a, T b) {
+  auto one = [&](T v) {
+    if constexpr (std::is_integral_v<T>) append_int(out, v);
+    else append_number(out, v);
+  };
+  one(a);
+  out.push_back(' ');
+  one(b);
+}
+
+/// `QUALITY WIDTH`, the form parse_view_mode reads.
+inline void append_view_mode(std::string& out, ViewQuality quality, ViewWidth width) {
+  out += to_string(quality);
+  out.push_back(' ');
+  out += to_string(width);
+}
+
 /// ` (arm (movable N) (expires N) (target DIST DIR) (count N))`, the form parse_arm reads.
 template <class Arm>
 void append_arm(std::string& out, const Arm& arm) {
@@ -138,9 +157,7 @@ void append_arm(std::string& out, const Arm& arm) {
   out += ") (expires ";
   append_int(out, arm.expires);
   out += ") (target ";
-  append_number(out, arm.target_dist);
-  out.push_back(' ');
-  append_number(out, arm.target_dir);
+  append_two(out, arm.target_dist, arm.target_dir);
   out += ") (count ";
   append_int(out, arm.count);
   out += "))";
@@ -150,9 +167,7 @@ void append_arm(std::string& out, const Arm& arm) {
 inline void append_focus_point(std::string& out, const std::optional<double>& dist, const std::optional<double>& dir) {
   if (!dist || !dir) return;
   out += " (focus_point ";
-  append_number(out, *dist);
-  out.push_back(' ');
-  append_number(out, *dir);
+  append_two(out, *dist, *dir);
   out.push_back(')');
 }
 
