@@ -34,6 +34,11 @@ std::string BodyCommand::to_string() const {
   return c ? rcss::to_string(*c) : std::string{};
 }
 
+std::string_view BodyCommand::name() const {
+  auto c = to_rcss(*this);
+  return c ? rcss::command_name(*c) : std::string_view{};
+}
+
 std::string CycleCommands::to_string() const {
   std::vector<rcss::PlayerCommand> cmds;
   if (auto b = to_rcss(body)) cmds.push_back(*b);

@@ -11,23 +11,6 @@
 
 namespace fs::agent {
 
-namespace {
-
-const char* body_name(BodyCommand::Kind k) {
-  switch (k) {
-    case BodyCommand::Kind::None: return "";
-    case BodyCommand::Kind::Turn: return "turn";
-    case BodyCommand::Kind::Dash: return "dash";
-    case BodyCommand::Kind::Kick: return "kick";
-    case BodyCommand::Kind::Move: return "move";
-    case BodyCommand::Kind::Catch: return "catch";
-    case BodyCommand::Kind::Tackle: return "tackle";
-  }
-  return "";
-}
-
-}  // namespace
-
 std::string AgentOptions::validate() const {
   if (team.empty() || team.size() > 15) return "team=" + team + ": must have 1-15 characters";
   for (char c : team)
@@ -170,7 +153,7 @@ void PlayerAgent::act(bool synch_done) {
   }
   ++acted_;
   // The body command's name: tools/timing.py matches it with the server's text log (real-time mode).
-  if (trace_) *trace_ << decision_.trace().to_csv() << ',' << body_name(cmds.body.kind) << "\n";
+  if (trace_) *trace_ << decision_.trace().to_csv() << ',' << cmds.body.name() << "\n";
 }
 
 AgentExit PlayerAgent::connect() {

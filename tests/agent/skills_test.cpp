@@ -185,5 +185,17 @@ TEST(BodyCommand, DatagramIsTheRcssFormattingOfTheTypedCommands) {
   }
 }
 
+// The name the player's trace writes (tools/timing.py matches it with the server's text log) is rcss's.
+TEST(BodyCommand, NameIsTheServersCommandName) {
+  EXPECT_EQ(BodyCommand::dash(80.0).name(), "dash");
+  EXPECT_EQ(BodyCommand::turn(10.0).name(), "turn");
+  EXPECT_EQ(BodyCommand::kick(50.0, 0.0).name(), "kick");
+  EXPECT_EQ(BodyCommand::move({-10.0, 0.0}).name(), "move");
+  EXPECT_EQ(BodyCommand::catch_ball(0.0).name(), "catch");
+  EXPECT_EQ(BodyCommand::tackle(0.0).name(), "tackle");
+  EXPECT_EQ(BodyCommand::tackle(0.0).name(), rcss::command_name(rcss::TackleCommand{0.0, std::nullopt}));
+  EXPECT_TRUE(BodyCommand::none().name().empty());
+}
+
 }  // namespace
 }  // namespace fs::agent

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "fs/common/vector2d.h"
 
@@ -27,6 +28,8 @@ struct BodyCommand {
   bool is_none() const { return kind == Kind::None; }
   /// rcssserver syntax, e.g. `(dash 100 0)`; empty for None. Values are clamped to the server's ranges.
   std::string to_string() const;
+  /// The command's name as rcssserver spells it (`dash`); empty for None.
+  std::string_view name() const;
 };
 
 /// Everything sent in one cycle.
