@@ -1,6 +1,7 @@
 // Formatting of player commands and the datagram splitter.
 #include <type_traits>
 
+#include "fs/common/overloaded.h"
 #include "fs/rcss/player_command.h"
 #include "fs/rcss/sexp.h"
 #include "fs/rcss/wire_format.h"
@@ -9,13 +10,6 @@
 
 namespace fs::rcss {
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 void num(std::string& out, double v) {
   out.push_back(' ');

@@ -5,6 +5,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "fs/common/overloaded.h"
 #include "fs/rcss/coach_command.h"
 #include "fs/rcss/hear.h"
 #include "fs/rcss/simple_messages.h"
@@ -16,13 +17,6 @@ namespace fs::server {
 using rcss::Side;
 
 namespace {
-
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 sim::ViewWidth to_sim(rcss::ViewWidth w) {
   switch (w) {

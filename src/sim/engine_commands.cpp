@@ -3,30 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fs/common/overloaded.h"
 #include "fs/sim/engine.h"
 #include "fs/sim/referee.h"
 
 namespace fs::sim {
 
 namespace {
-template <class... Ts>
-struct Overloaded : Ts... { using Ts::operator()...; };
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
-
-/// Modes in which kicks and successful tackles have no effect on the ball (Player::kick / tackle).
+/// Modes in which kicks and successful tackles have no effect on the ball (Player::kick / tackle): before
+/// kick-off, time over and the stoppages except a catch fault.
 bool kick_forbidden(PlayMode pm) {
-  switch (pm) {
-    case PlayMode::BeforeKickOff: case PlayMode::AfterGoal_Left: case PlayMode::AfterGoal_Right:
-    case PlayMode::OffSide_Left: case PlayMode::OffSide_Right: case PlayMode::Illegal_Defense_Left:
-    case PlayMode::Illegal_Defense_Right: case PlayMode::Foul_Charge_Left: case PlayMode::Foul_Charge_Right:
-    case PlayMode::Foul_Push_Left: case PlayMode::Foul_Push_Right: case PlayMode::Back_Pass_Left:
-    case PlayMode::Back_Pass_Right: case PlayMode::Free_Kick_Fault_Left: case PlayMode::Free_Kick_Fault_Right:
-    case PlayMode::TimeOver:
-      return true;
-    default:
-      return false;
-  }
+  if (pm == PlayMode::CatchFault_Left || pm == PlayMode::CatchFault_Right) return false;
+  return pm == PlayMode::BeforeKickOff || pm == PlayMode::TimeOver || is_stoppage(pm);
 }
 }  // namespace
 
