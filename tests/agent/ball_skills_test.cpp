@@ -13,6 +13,7 @@
 #include "fs/agent/smart_kick.h"
 #include "fs/scenario/seeing_player.h"
 #include "fs/scenario/skill_scenarios.h"
+#include "../support/engine_scene.h"
 
 // Counts heap allocations while `g_counting` is set (the per-cycle skills must not allocate).
 namespace {
@@ -31,22 +32,18 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace fs::agent {
 namespace {
 
-using scenario::make_engine_world;
 using scenario::sync_world_from_engine;
 using sim::Side;
+using testing::EngineScene;
 
 // ---- interception ----
 
 TEST(InterceptTable, BallRollingTowardUsIsReachedWhenTheEngineSaysSo) {
-  rcss::ServerParam sp;
-  sim::Engine eng(sp);
-  eng.set_team_name(Side::Left, "A");
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 5).ok());
-  ASSERT_TRUE(eng.place_player(Side::Left, 5, {0.0, 0.0}, 90.0).ok());
+  EngineScene s;
+  sim::Engine& eng = s.eng;
+  s.put(Side::Left, 5, {0.0, 0.0}, 90.0);
   eng.place_ball({12.0, 3.0}, {-1.2, 0.0});
-  eng.change_play_mode(rcss::PlayMode::PlayOn);
-  auto wm = make_engine_world(eng, Side::Left, 5);
-  sync_world_from_engine(wm, eng, Side::Left, 5);
+  auto wm = s.world_of(5);
   InterceptTable table;
   table.update(wm);
   const int predicted = table.self_step();
@@ -77,22 +74,13 @@ TEST(InterceptTable, RandomEngineScenariosArePredictedMostlyExactly) {
 }
 
 TEST(InterceptTable, OthersAreFasterWhenNearerAndTheChaseRuleFollows) {
-  rcss::ServerParam sp;
-  sim::Engine eng(sp);
-  eng.set_team_name(Side::Left, "A");
-  eng.set_team_name(Side::Right, "B");
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 5).ok());
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 6).ok());
-  ASSERT_TRUE(eng.add_player(Side::Right, false, 9).ok());
-  ASSERT_TRUE(eng.place_player(Side::Left, 5, {-20.0, 0.0}, 0.0).ok());
-  ASSERT_TRUE(eng.place_player(Side::Left, 6, {-2.0, 1.0}, 0.0).ok());
-  ASSERT_TRUE(eng.place_player(Side::Right, 9, {10.0, -8.0}, 0.0).ok());
-  eng.place_ball({0.0, 0.0}, {});
-  eng.change_play_mode(rcss::PlayMode::PlayOn);
-  auto wm5 = make_engine_world(eng, Side::Left, 5);
-  auto wm6 = make_engine_world(eng, Side::Left, 6);
-  sync_world_from_engine(wm5, eng, Side::Left, 5);
-  sync_world_from_engine(wm6, eng, Side::Left, 6);
+  EngineScene s;
+  s.put(Side::Left, 5, {-20.0, 0.0}, 0.0);
+  s.put(Side::Left, 6, {-2.0, 1.0}, 0.0);
+  s.put(Side::Right, 9, {10.0, -8.0}, 0.0);
+  s.eng.place_ball({0.0, 0.0}, {});
+  auto wm5 = s.world_of(5);
+  auto wm6 = s.world_of(6);
   InterceptTable t5, t6;
   t5.update(wm5);
   t6.update(wm6);
@@ -104,18 +92,11 @@ TEST(InterceptTable, OthersAreFasterWhenNearerAndTheChaseRuleFollows) {
 }
 
 TEST(InterceptTable, TheOpponentClauseLeavesABallTheOpponentWinsEasily) {
-  rcss::ServerParam sp;
-  sim::Engine eng(sp);
-  eng.set_team_name(Side::Left, "A");
-  eng.set_team_name(Side::Right, "B");
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 5).ok());
-  ASSERT_TRUE(eng.add_player(Side::Right, false, 9).ok());
-  ASSERT_TRUE(eng.place_player(Side::Left, 5, {-15.0, 0.0}, 0.0).ok());
-  ASSERT_TRUE(eng.place_player(Side::Right, 9, {1.0, 0.0}, 180.0).ok());  // faces the ball, 1 m from it
-  eng.place_ball({0.0, 0.0}, {});
-  eng.change_play_mode(rcss::PlayMode::PlayOn);
-  auto wm = make_engine_world(eng, Side::Left, 5);
-  sync_world_from_engine(wm, eng, Side::Left, 5);
+  EngineScene s;
+  s.put(Side::Left, 5, {-15.0, 0.0}, 0.0);
+  s.put(Side::Right, 9, {1.0, 0.0}, 180.0);  // faces the ball, 1 m from it
+  s.eng.place_ball({0.0, 0.0}, {});
+  auto wm = s.world_of(5);
   InterceptTable t;
   t.update(wm);
   ASSERT_GT(t.self_step(), t.opp_step() + 3);
@@ -188,18 +169,12 @@ TEST(SmartKick, EngineScenariosBeatTheOneKickBaseline) {
 }
 
 TEST(HoldBall, KeepsTheBallOnTheSideAwayFromTheOpponent) {
-  rcss::ServerParam sp;
-  sim::Engine eng(sp);
-  eng.set_team_name(Side::Left, "A");
-  eng.set_team_name(Side::Right, "B");
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 7).ok());
-  ASSERT_TRUE(eng.add_player(Side::Right, false, 4).ok());
-  ASSERT_TRUE(eng.place_player(Side::Left, 7, {0.0, 0.0}, 0.0).ok());
-  ASSERT_TRUE(eng.place_player(Side::Right, 4, {0.0, 2.2}, -90.0).ok());
+  EngineScene s;
+  sim::Engine& eng = s.eng;
+  s.put(Side::Left, 7, {0.0, 0.0}, 0.0);
+  s.put(Side::Right, 4, {0.0, 2.2}, -90.0);
   eng.place_ball({0.5, 0.3}, {});
-  eng.change_play_mode(rcss::PlayMode::PlayOn);
-  auto wm = make_engine_world(eng, Side::Left, 7);
-  sync_world_from_engine(wm, eng, Side::Left, 7);
+  auto wm = s.world_of(7);
   const BodyCommand c = hold_ball(wm);
   ASSERT_EQ(c.kind, BodyCommand::Kind::Kick);
   CycleCommands cmds;
@@ -213,35 +188,18 @@ TEST(HoldBall, KeepsTheBallOnTheSideAwayFromTheOpponent) {
 
 // ---- planner ----
 
-world::WorldModel planner_world(sim::Engine& eng) {
-  eng.change_play_mode(rcss::PlayMode::PlayOn);
-  auto wm = make_engine_world(eng, Side::Left, 7);
-  sync_world_from_engine(wm, eng, Side::Left, 7);
-  return wm;
-}
-
 TEST(ActionPlanner, PassesToAnOpenTeammateAheadAndNotThroughAnOpponent) {
-  rcss::ServerParam sp;
-  sim::Engine eng(sp);
-  eng.set_team_name(Side::Left, "A");
-  eng.set_team_name(Side::Right, "B");
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 7).ok());
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 9).ok());
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 10).ok());
-  ASSERT_TRUE(eng.add_player(Side::Right, true, 1).ok());
-  ASSERT_TRUE(eng.add_player(Side::Right, false, 2).ok());
-  ASSERT_TRUE(eng.add_player(Side::Right, false, 3).ok());
-  ASSERT_TRUE(eng.add_player(Side::Right, false, 5).ok());
+  EngineScene s;
+  s.put(Side::Left, 7, {-10.0, 0.0}, 0.0);
+  s.put(Side::Left, 9, {5.0, 12.0}, 0.0);    // open
+  s.put(Side::Left, 10, {8.0, -10.0}, 0.0);  // behind an opponent in the lane
   // Their goalie and a defender at x = 20 put the offside line at 20: both receivers are onside.
-  ASSERT_TRUE(eng.place_player(Side::Right, 1, {50.0, 0.0}, 180.0).ok());
-  ASSERT_TRUE(eng.place_player(Side::Right, 5, {20.0, 0.0}, 180.0).ok());
-  ASSERT_TRUE(eng.place_player(Side::Left, 7, {-10.0, 0.0}, 0.0).ok());
-  ASSERT_TRUE(eng.place_player(Side::Left, 9, {5.0, 12.0}, 0.0).ok());   // open
-  ASSERT_TRUE(eng.place_player(Side::Left, 10, {8.0, -10.0}, 0.0).ok()); // behind an opponent in the lane
-  ASSERT_TRUE(eng.place_player(Side::Right, 2, {-1.0, -5.0}, 180.0).ok());
-  ASSERT_TRUE(eng.place_player(Side::Right, 3, {-8.0, -3.5}, 180.0).ok());  // near us: no holding
-  eng.place_ball({-9.4, 0.0}, {});
-  auto wm = planner_world(eng);
+  s.put(Side::Right, 1, {50.0, 0.0}, 180.0, true);
+  s.put(Side::Right, 2, {-1.0, -5.0}, 180.0);
+  s.put(Side::Right, 3, {-8.0, -3.5}, 180.0);  // near us: no holding
+  s.put(Side::Right, 5, {20.0, 0.0}, 180.0);
+  s.eng.place_ball({-9.4, 0.0}, {});
+  auto wm = s.world_of(7);
   ActionPlanner planner;
   const PlannedAction a = planner.plan(wm);
   EXPECT_EQ(a.kind, ActionKind::Pass) << to_string(a.kind);
@@ -251,17 +209,12 @@ TEST(ActionPlanner, PassesToAnOpenTeammateAheadAndNotThroughAnOpponent) {
 }
 
 TEST(ActionPlanner, ShootsAtTheSideAwayFromTheGoalie) {
-  rcss::ServerParam sp;
-  sim::Engine eng(sp);
-  eng.set_team_name(Side::Left, "A");
-  eng.set_team_name(Side::Right, "B");
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 7).ok());
-  ASSERT_TRUE(eng.add_player(Side::Right, true, 1).ok());
-  ASSERT_TRUE(eng.place_player(Side::Left, 7, {38.0, -2.0}, 0.0).ok());
+  EngineScene s;
+  s.put(Side::Left, 7, {38.0, -2.0}, 0.0);
   // Right-side players are placed in global coordinates: goalie at our (51, 4) = global (51, 4).
-  ASSERT_TRUE(eng.place_player(Side::Right, 1, {51.0, 4.0}, 180.0).ok());
-  eng.place_ball({38.5, -2.0}, {});
-  auto wm = planner_world(eng);
+  s.put(Side::Right, 1, {51.0, 4.0}, 180.0, true);
+  s.eng.place_ball({38.5, -2.0}, {});
+  auto wm = s.world_of(7);
   ActionPlanner planner;
   const PlannedAction a = planner.plan(wm);
   ASSERT_EQ(a.kind, ActionKind::Shoot) << to_string(a.kind);
@@ -270,21 +223,15 @@ TEST(ActionPlanner, ShootsAtTheSideAwayFromTheGoalie) {
 }
 
 TEST(ActionPlanner, ClearsForwardWhenPressedAndNothingIsSafe) {
-  rcss::ServerParam sp;
-  sim::Engine eng(sp);
-  eng.set_team_name(Side::Left, "A");
-  eng.set_team_name(Side::Right, "B");
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 7).ok());
-  ASSERT_TRUE(eng.place_player(Side::Left, 7, {-40.0, 10.0}, 0.0).ok());
+  EngineScene s;
+  const rcss::ServerParam& sp = s.sp;
+  s.put(Side::Left, 7, {-40.0, 10.0}, 0.0);
   int u = 2;
   for (Vector2D p : {Vector2D{-38.5, 10.5}, Vector2D{-39.0, 8.5}, Vector2D{-41.5, 11.0}, Vector2D{-38.0, 13.0},
-                     Vector2D{-37.0, 7.0}}) {
-    ASSERT_TRUE(eng.add_player(Side::Right, false, u).ok());
-    ASSERT_TRUE(eng.place_player(Side::Right, u, p, 180.0).ok());
-    ++u;
-  }
-  eng.place_ball({-39.5, 10.0}, {});
-  auto wm = planner_world(eng);
+                     Vector2D{-37.0, 7.0}})
+    s.put(Side::Right, u++, p, 180.0);
+  s.eng.place_ball({-39.5, 10.0}, {});
+  auto wm = s.world_of(7);
   ActionPlanner planner;
   const PlannedAction a = planner.plan(wm);
   EXPECT_EQ(a.kind, ActionKind::Clear) << to_string(a.kind);
@@ -302,16 +249,11 @@ TEST(ActionPlanner, BallCyclesFollowTheDecay) {
 // ---- decision wiring ----
 
 TEST(DecisionWithBall, KickableBallInPlayOnIsKickedAndTheActionRecorded) {
-  rcss::ServerParam sp;
-  sim::Engine eng(sp);
-  eng.set_team_name(Side::Left, "A");
-  eng.set_team_name(Side::Right, "B");
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 7).ok());
-  ASSERT_TRUE(eng.add_player(Side::Right, false, 4).ok());
-  ASSERT_TRUE(eng.place_player(Side::Left, 7, {20.0, 0.0}, 0.0).ok());
-  ASSERT_TRUE(eng.place_player(Side::Right, 4, {-30.0, 20.0}, 0.0).ok());
-  eng.place_ball({20.5, 0.0}, {});
-  auto wm = planner_world(eng);
+  EngineScene s;
+  s.put(Side::Left, 7, {20.0, 0.0}, 0.0);
+  s.put(Side::Right, 4, {-30.0, 20.0}, 0.0);
+  s.eng.place_ball({20.5, 0.0}, {});
+  auto wm = s.world_of(7);
   Decision d(make_formation("static", "").value());
   const CycleCommands c = d.decide(wm);
   EXPECT_EQ(d.intent(), Intent::Kick);
@@ -322,19 +264,14 @@ TEST(DecisionWithBall, KickableBallInPlayOnIsKickedAndTheActionRecorded) {
 }
 
 TEST(BallSkills, PerCycleWorkDoesNotAllocate) {
-  rcss::ServerParam sp;
-  sim::Engine eng(sp);
-  eng.set_team_name(Side::Left, "A");
-  eng.set_team_name(Side::Right, "B");
+  EngineScene s;
   for (int u = 2; u <= 11; ++u) {
-    ASSERT_TRUE(eng.add_player(Side::Left, false, u).ok());
-    ASSERT_TRUE(eng.add_player(Side::Right, false, u).ok());
-    ASSERT_TRUE(eng.place_player(Side::Left, u, {-40.0 + 7.0 * u, (u % 3 - 1) * 12.0}, 0.0).ok());
-    ASSERT_TRUE(eng.place_player(Side::Right, u, {-35.0 + 7.0 * u, (u % 3 - 1) * 10.0 + 4.0}, 180.0).ok());
+    const Vector2D ours = u == 7 ? Vector2D{7.0, 0.0} : Vector2D{-40.0 + 7.0 * u, (u % 3 - 1) * 12.0};
+    s.put(Side::Left, u, ours, 0.0);
+    s.put(Side::Right, u, {-35.0 + 7.0 * u, (u % 3 - 1) * 10.0 + 4.0}, 180.0);
   }
-  eng.place_ball({7.5, 0.3}, {});  // kickable by our 7 at (7, 0)
-  ASSERT_TRUE(eng.place_player(Side::Left, 7, {7.0, 0.0}, 0.0).ok());
-  auto wm = planner_world(eng);
+  s.eng.place_ball({7.5, 0.3}, {});  // kickable by our 7 at (7, 0)
+  auto wm = s.world_of(7);
   ASSERT_TRUE(wm.kickable());
   InterceptTable table;
   ActionPlanner planner;

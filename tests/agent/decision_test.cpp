@@ -3,42 +3,25 @@
 #include <algorithm>
 
 #include "fs/agent/decision.h"
+#include "../support/fullstate_world.h"
 
 namespace fs::agent {
 namespace {
 
 world::FullstatePlayer player(world::SideId side, int unum, Vector2D pos, double body = 0.0) {
-  world::FullstatePlayer p;
-  p.side = side;
-  p.unum = unum;
-  p.pos = pos;
-  p.body = body;
-  return p;
+  return testing::fullstate_player(side, unum, pos, body);
 }
 
 // A world from a fullstate (global frame) as player `unum` of `side` sees it.
 world::WorldModel world_of(world::SideId side, int unum, rcss::PlayMode mode, Vector2D ball,
                            std::vector<world::FullstatePlayer> players) {
-  world::WorldModel wm;
-  wm.on_init(side, unum, mode, "T", unum == 1);
-  wm.update_body({});
-  world::FullstatePercept fs;
-  fs.play_mode = mode;
-  fs.ball_pos = ball;
-  fs.players = std::move(players);
-  wm.update_fullstate(fs);
-  return wm;
+  return testing::fullstate_world(side, unum, mode, ball, std::move(players));
 }
 
 // The next cycle of a world in which nothing moved (commands are not simulated here).
 void next_cycle_same_state(world::WorldModel& wm, rcss::PlayMode mode, Vector2D ball,
                            const std::vector<world::FullstatePlayer>& players) {
-  wm.update_body({});
-  world::FullstatePercept fs;
-  fs.play_mode = mode;
-  fs.ball_pos = ball;
-  fs.players = players;
-  wm.update_fullstate(fs);
+  testing::next_fullstate_cycle(wm, mode, ball, {}, players);
 }
 
 TEST(Decision, KickOffPositionsAreInOurHalfAndOutsideTheCircle) {

@@ -6,17 +6,13 @@
 #include "fs/agent/defence.h"
 #include "fs/agent/stamina_policy.h"
 #include "fs/agent/tackle.h"
+#include "../support/fullstate_world.h"
 
 namespace fs::agent {
 namespace {
 
 world::FullstatePlayer dplayer(world::SideId side, int unum, Vector2D pos, double body = 0.0) {
-  world::FullstatePlayer p;
-  p.side = side;
-  p.unum = unum;
-  p.pos = pos;
-  p.body = body;
-  return p;
+  return testing::fullstate_player(side, unum, pos, body);
 }
 
 world::WorldModel dworld(int unum, Vector2D ball, Vector2D ball_vel, std::vector<world::FullstatePlayer> players,
@@ -25,15 +21,9 @@ world::WorldModel dworld(int unum, Vector2D ball, Vector2D ball_vel, std::vector
   wm.on_init(world::SideId::Left, unum, rcss::PlayMode::PlayOn, "T", false);
   world::BodyPercept b;
   b.stamina = stamina;
-  wm.update_body(b);
-  world::FullstatePercept fs;
-  fs.play_mode = rcss::PlayMode::PlayOn;
-  fs.ball_pos = ball;
-  fs.ball_vel = ball_vel;
   for (auto& p : players)
     if (p.side == world::SideId::Left && p.unum == unum) p.stamina = stamina;
-  fs.players = std::move(players);
-  wm.update_fullstate(fs);
+  testing::next_fullstate_cycle(wm, rcss::PlayMode::PlayOn, ball, ball_vel, std::move(players), b);
   return wm;
 }
 

@@ -4,30 +4,19 @@
 
 #include "fs/agent/decision.h"
 #include "fs/agent/goalie.h"
+#include "../support/fullstate_world.h"
 
 namespace fs::agent {
 namespace {
 
 world::FullstatePlayer gplayer(world::SideId side, int unum, Vector2D pos, double body = 0.0) {
-  world::FullstatePlayer p;
-  p.side = side;
-  p.unum = unum;
-  p.goalie = unum == 1;
-  p.pos = pos;
-  p.body = body;
-  return p;
+  return testing::fullstate_player(side, unum, pos, body, unum == 1);
 }
 
 // Advances `wm` by one cycle with the given truth (fullstate, global frame = left side's own frame).
 void gstep(world::WorldModel& wm, rcss::PlayMode mode, Vector2D ball, Vector2D ball_vel,
            const std::vector<world::FullstatePlayer>& players) {
-  wm.update_body({});
-  world::FullstatePercept fs;
-  fs.play_mode = mode;
-  fs.ball_pos = ball;
-  fs.ball_vel = ball_vel;
-  fs.players = players;
-  wm.update_fullstate(fs);
+  testing::next_fullstate_cycle(wm, mode, ball, ball_vel, players);
 }
 
 world::WorldModel goalie_world() {

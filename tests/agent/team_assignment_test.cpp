@@ -6,29 +6,17 @@
 
 #include "fs/agent/decision.h"
 #include "fs/agent/team_assignment.h"
+#include "../support/fullstate_world.h"
 
 namespace fs::agent {
 namespace {
 
 world::FullstatePlayer lineup_player(world::SideId side, int unum, Vector2D pos) {
-  world::FullstatePlayer p;
-  p.side = side;
-  p.unum = unum;
-  p.pos = pos;
-  p.goalie = unum == 1;
-  return p;
+  return testing::fullstate_player(side, unum, pos, 0.0, unum == 1);
 }
 
 world::WorldModel world_of(int unum, rcss::PlayMode mode, Vector2D ball, std::vector<world::FullstatePlayer> ps) {
-  world::WorldModel wm;
-  wm.on_init(world::SideId::Left, unum, mode, "T", unum == 1);
-  wm.update_body({});
-  world::FullstatePercept fs;
-  fs.play_mode = mode;
-  fs.ball_pos = ball;
-  fs.players = std::move(ps);
-  wm.update_fullstate(fs);
-  return wm;
+  return testing::fullstate_world(world::SideId::Left, unum, mode, ball, std::move(ps));
 }
 
 // Our 11 standing on the static formation's targets, with optional per-player offsets.

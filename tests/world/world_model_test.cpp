@@ -176,16 +176,22 @@ SeenBall seen_at_rest(Vector2D self, Vector2D ball) {
   return b;
 }
 
-TEST(WorldModel, OwnKickSetsTheBallVelocityFromTheKickModel) {
+// Cycle 10: our 7 at `self` sees the ball at rest at `ball`; `body` is the cycle's sense_body.
+WorldModel sees_ball_at_rest(BodyPercept& body, Vector2D self, Vector2D ball) {
   WorldModel wm;
   wm.on_init(SideId::Left, 7, rcss::PlayMode::PlayOn, "A", false);
-  BodyPercept body;
   body.time = 10;
   wm.update_body(body);
-  const Vector2D self{-10.0, 4.0}, ball{-9.4, 4.0};
   auto see = exact_see(10, self);
   see.ball = seen_at_rest(self, ball);
   wm.update_see(see);
+  return wm;
+}
+
+TEST(WorldModel, OwnKickSetsTheBallVelocityFromTheKickModel) {
+  BodyPercept body;
+  const Vector2D self{-10.0, 4.0}, ball{-9.4, 4.0};
+  WorldModel wm = sees_ball_at_rest(body, self, ball);
   ASSERT_TRUE(wm.kickable());
   wm.note_kick(100.0, 0.0);
   body.time = 11;
@@ -199,15 +205,9 @@ TEST(WorldModel, OwnKickSetsTheBallVelocityFromTheKickModel) {
 }
 
 TEST(WorldModel, LostKickLeavesTheBallWhereItWas) {
-  WorldModel wm;
-  wm.on_init(SideId::Left, 7, rcss::PlayMode::PlayOn, "A", false);
   BodyPercept body;
-  body.time = 10;
-  wm.update_body(body);
   const Vector2D self{-10.0, 4.0}, ball{-9.4, 4.0};
-  auto see = exact_see(10, self);
-  see.ball = seen_at_rest(self, ball);
-  wm.update_see(see);
+  WorldModel wm = sees_ball_at_rest(body, self, ball);
   wm.note_kick(100.0, 0.0);
   body.time = 11;  // kick_count still 0: the command arrived too late
   wm.update_body(body);
