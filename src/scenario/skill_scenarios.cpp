@@ -36,19 +36,10 @@ void sync_world_from_engine(world::WorldModel& wm, const sim::Engine& eng, sim::
   f.play_mode = eng.play_mode();
   f.ball_pos = eng.ball().pos;
   f.ball_vel = eng.ball().vel;
-  for (const auto& p : eng.players()) {
-    if (!p.enabled) continue;
-    world::FullstatePlayer q;
-    q.side = world::to_side(p.side);
-    q.unum = p.unum;
-    q.goalie = p.goalie;
-    q.pos = p.pos;
-    q.vel = p.vel;
-    q.body = p.body;
-    q.neck = p.neck;
-    q.stamina = p.stamina;
-    f.players.push_back(q);
-  }
+  for (const auto& p : eng.players())
+    if (p.enabled)
+      f.players.push_back({.side = world::to_side(p.side), .unum = p.unum, .goalie = p.goalie, .pos = p.pos,
+                           .vel = p.vel, .body = p.body, .neck = p.neck, .stamina = p.stamina});
   wm.update_fullstate(f);
 }
 
