@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fs/scenario/seeing_match.h"
+#include "report_exceptions.h"
 
 namespace {
 
@@ -113,11 +114,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fs_agreement: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return fs::apps::report_exceptions("fs_agreement", run, argc, argv); }

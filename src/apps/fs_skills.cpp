@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "fs/scenario/skill_scenarios.h"
+#include "report_exceptions.h"
 
 namespace {
 
@@ -39,11 +40,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fs_skills: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return fs::apps::report_exceptions("fs_skills", run, argc, argv); }

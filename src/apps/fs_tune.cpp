@@ -14,6 +14,7 @@
 #include "fs/assign/marking_scenario.h"
 #include "fs/assign/particle_swarm.h"
 #include "fs/scenario/engine_marking.h"
+#include "report_exceptions.h"
 
 namespace {
 
@@ -182,11 +183,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fs_tune: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return fs::apps::report_exceptions("fs_tune", run, argc, argv); }
