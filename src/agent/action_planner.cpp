@@ -172,7 +172,9 @@ PlannedAction ActionPlanner::plan(const world::WorldModel& wm) {
       const double value = field_value(target) + std::min(margin, 4) * 1.0 - (direct ? 0.0 : 0.5);
       const PlannedAction a{ActionKind::Pass, target, speed, speed * 0.85, n, steps, margin, value};
       consider_risky(a);
-      if (margin < options_.safety_margin) continue;
+      // A pass lost in our third is a chance for them: ask more of those.
+      const int need = options_.safety_margin + (ball.x < options_.own_third_x ? options_.own_third_extra_margin : 0);
+      if (margin < need) continue;
       consider(a);
     }
   }

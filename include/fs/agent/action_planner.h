@@ -24,6 +24,8 @@ struct ActionPlannerOptions {
   int opp_max_age = 15;            ///< opponents seen longer ago are ignored (cycles)
   int opp_react_delay = 1;         ///< cycles an opponent needs to notice a kick (observation delay)
   int safety_margin = 1;           ///< the opponent must need at least this many cycles more than the ball
+  double own_third_x = -17.5;      ///< passes from behind this x (our third)...
+  int own_third_extra_margin = 1;  ///< ...need this many cycles more margin
   double shoot_max_dist = 28.0;    ///< shots are tried from closer than this to the goal centre (m)
   double close_shot_dist = 20.0;   ///< closer than this, the best shot is taken with a margin of only...
   int close_shot_margin = 0;       ///< ...this many cycles over the fastest opponent (goalie included)
