@@ -18,7 +18,6 @@ DashNeed positioning_need(const world::WorldModel& wm, Vector2D target, const De
   if (ball_our_half && ball.x < self.pos->x - 1.0 && self.pos->dist(ball) < o.hurry_ball_dist && to_target > 2.0)
     return DashNeed::Hurry;
   if (ball_our_half && to_target > o.far_from_target) return DashNeed::Hurry;
-  if (!ball_our_half && target.x > 0.0 && target.x > self.pos->x + o.run_ahead_dist) return DashNeed::Hurry;
   if (to_target < 3.0 && self.pos->dist(ball) > 30.0) return DashNeed::Recover;
   return DashNeed::Cruise;
 }

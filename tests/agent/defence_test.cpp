@@ -132,12 +132,6 @@ TEST(PositioningNeed, HurriesBackWhenTheBallIsBehindInOurHalf) {
   EXPECT_EQ(positioning_need(far, {-10.0, 0.0}), DashNeed::Cruise);
 }
 
-TEST(PositioningNeed, ForwardsRunUpWhenTheirTargetIsFarAheadInTheirHalf) {
-  auto wm = dworld(10, {10.0, 0.0}, {}, {dplayer(world::SideId::Left, 10, {5.0, 0.0})});
-  EXPECT_EQ(positioning_need(wm, {16.0, 0.0}), DashNeed::Hurry);
-  EXPECT_EQ(positioning_need(wm, {8.0, 0.0}), DashNeed::Cruise);
-}
-
 TEST(BlockPoint, LiesOnTheDribblersPathTowardOurGoal) {
   auto wm = dworld(4, {-20.0, 10.0}, {}, {dplayer(world::SideId::Left, 4, {-35.0, 0.0}),
                                           dplayer(world::SideId::Right, 9, {-19.5, 10.0})});

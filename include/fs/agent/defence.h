@@ -15,7 +15,6 @@ namespace fs::agent {
 struct DefenceOptions {
   double hurry_ball_dist = 20.0;     ///< ball this close to a defender behind its target: hurry (m)
   double far_from_target = 8.0;      ///< a target this far away with the ball in our half: hurry (m)
-  double run_ahead_dist = 5.0;       ///< ball in their half, target this far ahead (x): hurry, the attack runs (m)
   double dribble_speed = 0.7;        ///< predicted speed of an opponent dribbling toward our goal (m/cycle)
   int block_horizon = 30;            ///< cycles of the dribble path searched for a block point
   bool block = true;                 ///< send one defender onto the dribbler's path (my_block_target)
@@ -25,8 +24,7 @@ struct DefenceOptions {
 
 /// The need of a positioning dash toward `target` (own frame) for this player: Hurry when it stands offside,
 /// when the ball is in our half and it is on the wrong side of the ball (ball nearer our goal than the player)
-/// within hurry_ball_dist, when its target is far and the ball is in our half, or when the ball is in their half
-/// and its target, in their half too, is run_ahead_dist or more ahead (the attack runs); Cruise otherwise; Recover
+/// within hurry_ball_dist, or when its target is far and the ball is in our half; Cruise otherwise; Recover
 /// when the target is near and the ball far.
 DashNeed positioning_need(const world::WorldModel& wm, Vector2D target, const DefenceOptions& options = {});
 
