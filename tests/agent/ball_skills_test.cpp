@@ -240,29 +240,24 @@ TEST(ActionPlanner, ClearsForwardWhenPressedAndNothingIsSafe) {
 }
 
 TEST(ActionPlanner, AClearanceNearTheTouchlineStaysOnThePitch) {
-  rcss::ServerParam sp;
-  sim::Engine eng(sp);
-  eng.set_team_name(Side::Left, "A");
-  eng.set_team_name(Side::Right, "B");
-  ASSERT_TRUE(eng.add_player(Side::Left, false, 7).ok());
-  ASSERT_TRUE(eng.place_player(Side::Left, 7, {-32.0, 29.0}, 0.0).ok());
+  EngineScene s;
+  const rcss::ServerParam& sp = s.sp;
+  s.put(Side::Left, 7, {-32.0, 29.0}, 0.0);
   // Opponents close on the side away from the touchline and ahead in the middle: the freest direction is the
   // touchline's, which would give them a throw-in.
   int u = 2;
   for (Vector2D p : {Vector2D{-30.5, 27.5}, Vector2D{-31.0, 26.5}, Vector2D{-33.5, 27.0}, Vector2D{-20.0, 20.0},
-                     Vector2D{-15.0, 25.0}}) {
-    ASSERT_TRUE(eng.add_player(Side::Right, false, u).ok());
-    ASSERT_TRUE(eng.place_player(Side::Right, u, p, 180.0).ok());
-    ++u;
-  }
-  eng.place_ball({-31.5, 29.0}, {});
-  auto wm = planner_world(eng);
+                     Vector2D{-15.0, 25.0}})
+    s.put(Side::Right, u++, p, 180.0);
+  s.eng.place_ball({-31.5, 29.0}, {});
+  auto wm = s.world_of(7);
   ActionPlanner planner;
   const PlannedAction a = planner.plan(wm);
   ASSERT_EQ(a.kind, ActionKind::Clear) << to_string(a.kind);
   // Where a full-speed ball is after 15 cycles along the clearance: still inside the touchlines.
   const Vector2D dir = (a.target - *wm.ball().pos).with_length(1.0);
-  const Vector2D after = *wm.ball().pos + dir * (sp.ball_speed_max * (1.0 - std::pow(sp.ball_decay, 15)) / (1.0 - sp.ball_decay));
+  const double run = sp.ball_speed_max * (1.0 - std::pow(sp.ball_decay, 15)) / (1.0 - sp.ball_decay);
+  const Vector2D after = *wm.ball().pos + dir * run;
   EXPECT_LT(std::abs(after.y), 34.0) << after.x << "," << after.y;
 }
 
