@@ -58,6 +58,11 @@ int main(int argc, char** argv) {
                  "With --attack-line on: how many of the most advanced field roles go up to the offside line")
       ->capture_default_str()
       ->check(CLI::Range(1, 10));
+  std::string stamina_policy = "on";
+  app.add_option("--stamina-policy", stamina_policy,
+                 "Dash powers from the stamina policy by role and situation: on | off (fixed powers)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
   std::string say = "on";
   app.add_option("--say", say, "Tell teammates the ball by say and merge what they say (team_voice): on | off")
       ->capture_default_str()
@@ -151,6 +156,7 @@ int main(int argc, char** argv) {
   opt.decision.chaser_presses = chaser_presses == "on";
   opt.say = say == "on";
   opt.decision.attack_line = attack_line == "on";
+  opt.decision.stamina_policy = stamina_policy == "on";
   opt.decision.team.role_memory = *fs::agent::parse_role_memory(role_memory);
   if (mark_weights_file.empty() && !formations_dir.empty() &&
       std::filesystem::exists(std::filesystem::path(formations_dir) / "mark_weights.json"))
