@@ -1,7 +1,7 @@
 fs_gtest(learn_unit_test
   SOURCES snapshot_table_test.cpp lm_trainer_test.cpp scheme_test.cpp formation_weights_test.cpp
           formation_model_test.cpp formation_trainer_test.cpp helios_import_test.cpp rcg_import_test.cpp
-          snapshot_editor_test.cpp simd_kernels_test.cpp
+          snapshot_editor_test.cpp simd_kernels_test.cpp model_select_test.cpp
           simd_train_kernels_test.cpp
   DEPS fs_learn fs_sim Eigen3::Eigen ZLIB::ZLIB
   LABELS unit)
