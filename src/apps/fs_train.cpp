@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
   train->add_option("--out", tc.out, "weight file to write")->required();
   train->add_option("--report", tc.report, "report JSON to write");
   train->add_option("--context", tc.context, "context name stored in the weights; selects rows of a 'context' column when present");
+  train->add_option("--recipe", tc.recipe,
+                    "auto: choose hidden size and regularisation on held-out rows (default); paper: the paper's "
+                    "2-36-2 trainlm with early stopping, changed only by the options given")
+      ->check(CLI::IsMember({"auto", "paper"}));
   train->add_option("--hidden", tc.options.hidden, "hidden units")->capture_default_str();
   std::string act = "tanh";
   train->add_option("--activation", act, "hidden units: tanh or logistic")->capture_default_str();
@@ -83,6 +87,14 @@ int main(int argc, char** argv) {
       tc.options.activation = *a;
       tc.options.update = !no_update;
       tc.split.twins_together = !random_split;
+      // A model option chooses the recipe by hand: the paper's with that change (as before --recipe existed).
+      int given = 0;
+      for (const char* o : {"--hidden", "--activation", "--no-update", "--epochs", "--max-fail", "--restarts",
+                            "--ensemble", "--mirror", "--weight-decay", "--bayesian"})
+        given += static_cast<int>(train->count(o));
+      if (given > 0 && train->count("--recipe") == 0) tc.recipe = "paper";
+      if (given > 0 && tc.recipe == "auto")
+        throw std::runtime_error("--recipe auto chooses the model options itself: drop them or use --recipe paper");
       st = run_train(tc);
     } else if (*eval) {
       st = run_eval(ec);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <nlohmann/json.hpp>
 
@@ -131,13 +132,9 @@ Status run_train(TrainCommand cmd) {
   }
   auto scheme = Scheme::load(cmd.scheme);
   if (!scheme) return scheme.error();
-  if (cmd.options.lm.bayesian && cmd.options.lm.max_fail == 0 && sp.val.rows() > 0) {
-    // Bayesian regularisation without early stopping (as trainbr): the validation rows join the training.
-    auto all = sp.train.concat(sp.val);
-    if (!all) return all.error();
-    sp.train = std::move(*all);
-    sp.val = SnapshotTable(sp.train.columns());
-  }
+  // The importer's roles file beside the data gives the mirror pairs the auto recipe may use.
+  if (cmd.recipe == "auto" && cmd.pairs.empty() && std::filesystem::exists(cmd.data + ".roles.json"))
+    cmd.pairs = cmd.data + ".roles.json";
   if (!cmd.pairs.empty()) {
     auto p = load_pairs(cmd.pairs);
     if (!p) return p.error();
@@ -147,6 +144,25 @@ Status run_train(TrainCommand cmd) {
   cmd.options.context = cmd.context;
   if (!cmd.quiet) cmd.options.progress = [](const std::string& s) { std::printf("%s\n", s.c_str()); std::fflush(stdout); };
 
+  std::optional<Selection> sel;
+  if (cmd.recipe == "auto") {
+    std::printf("choosing the recipe on held-out rows...\n");
+    cmd.select.split = cmd.split;
+    auto s = select_model(*scheme, sp.train, sp.val, cmd.options, cmd.select);
+    if (!s) return s.error();
+    sel = std::move(*s);
+    cmd.options = sel->final_options;
+    std::printf("recipe: %s\n", sel->summary().c_str());
+  } else if (cmd.recipe != "paper") {
+    return Error{"unknown recipe '" + cmd.recipe + "' (expected auto or paper)"};
+  }
+  if (learns_from_validation(cmd.options) && sp.val.rows() > 0) {
+    // Bayesian regularisation without early stopping (as trainbr): the validation rows join the training.
+    auto all = sp.train.concat(sp.val);
+    if (!all) return all.error();
+    sp.train = std::move(*all);
+    sp.val = SnapshotTable(sp.train.columns());
+  }
   std::printf("scheme '%s', context '%s': learning order", scheme->name().c_str(), cmd.context.c_str());
   for (int u : scheme->order()) std::printf(" %d", u);
   std::printf("\nrows: train %d, validation %d, test %d; net %d-%d-2 %s; update %s%s\n", sp.train.rows(), sp.val.rows(),
@@ -154,6 +170,12 @@ Status run_train(TrainCommand cmd) {
               cmd.options.update ? "on" : "off", cmd.options.mirror ? ", mirror" : "");
   auto tr = train_formation(*scheme, sp.train, sp.val, cmd.options);
   if (!tr) return tr.error();
+  {
+    auto meta = nlohmann::json::parse(tr->weights.meta_json);
+    meta["recipe"] = cmd.recipe;
+    if (sel) meta["selection"] = nlohmann::json::parse(sel->to_json());
+    tr->weights.meta_json = meta.dump();
+  }
   auto model = FormationModel::create(tr->weights);
   if (!model) return model.error();
   auto tv = sp.val.rows() > 0 ? sp.train.concat(sp.val) : Result<SnapshotTable>(sp.train);
@@ -235,6 +257,8 @@ Status run_train(TrainCommand cmd) {
   rep["scheme"] = scheme->name();
   rep["context"] = cmd.context;
   rep["train_seconds"] = tr->seconds;
+  rep["recipe"] = cmd.recipe;
+  if (sel) rep["selection"] = OrderedJson::parse(sel->to_json());
 
   if (cmd.loo > 0) {
     std::printf("leave-one-out over %d rows...\n", std::min(cmd.loo, data->rows()));

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "fs/learn/formation_trainer.h"
 #include "test_util.h"
 
 namespace fs::learn {
@@ -21,9 +22,9 @@ std::string bin() {
   std::string self = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string("build/bin/x");
   return self.substr(0, self.rfind('/')) + "/fs_train";
 }
-int run(const std::string& args) {
+int run(const std::string& args, const std::string& env = "") {
   const std::string log = test::tmp_path("fs_train.log");
-  const int rc = std::system((bin() + " " + args + " >" + log + " 2>&1").c_str());
+  const int rc = std::system((env + " " + bin() + " " + args + " >" + log + " 2>&1").c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
@@ -76,6 +77,61 @@ TEST(FsTrainTool, ImportRcgWritesSnapshotsAndRejectsBadOptions) {
   EXPECT_NE(run("import-rcg " + rcg + " --side Nobody " + csv), 0);
   EXPECT_NE(run("import-rcg " + rcg + " --every 0 " + csv), 0);
   EXPECT_FALSE(std::ifstream(csv).good());
+}
+
+}  // namespace
+}  // namespace fs::learn
+
+namespace fs::learn {
+namespace {
+
+nlohmann::json meta_of(const std::string& weights) {
+  auto w = FormationWeights::load(weights);
+  EXPECT_TRUE(w.ok());
+  return nlohmann::json::parse(w->meta_json);
+}
+
+TEST(FsTrainTool, DefaultChoosesTheRecipeAndStoresTheChoice) {
+  const std::string csv = test::tmp_path("auto.csv"), w = test::tmp_path("auto.fsw"), rep = test::tmp_path("auto.json");
+  ASSERT_TRUE(test::synthetic_table(30).save_csv(csv).ok());
+  ASSERT_EQ(run("train --data " + csv + " --out " + w + " --report " + rep + " -q"), 0);
+  const auto m = meta_of(w);
+  EXPECT_EQ(m["recipe"], "auto");
+  ASSERT_TRUE(m.contains("selection"));
+  EXPECT_EQ(m["selection"]["candidates"].size(), 6u);
+  const std::string name = m["selection"]["recipe"];  // "h<hidden> ..."
+  EXPECT_EQ(m["hidden"], std::stoi(name.substr(1)));
+  std::ifstream in(rep);
+  EXPECT_EQ(nlohmann::json::parse(in)["selection"]["recipe"], m["selection"]["recipe"]);
+  // A model option given by hand means the paper's recipe with that change; auto with one is refused.
+  ASSERT_EQ(run("train --data " + csv + " --out " + w + " --hidden 4 --epochs 5 -q"), 0);
+  EXPECT_EQ(meta_of(w)["recipe"], "paper");
+  EXPECT_EQ(meta_of(w)["hidden"], 4);
+  EXPECT_FALSE(meta_of(w).contains("selection"));
+  EXPECT_NE(run("train --data " + csv + " --out " + w + ".x --recipe auto --hidden 4"), 0);
+  EXPECT_FALSE(std::ifstream(w + ".x").good());
+  for (const auto& p : {csv, w, rep}) std::remove(p.c_str());
+}
+
+TEST(FsTrainTool, PaperRecipeReproducesTheTrainOptionsDefaults) {
+  const std::string csv = test::tmp_path("paper.csv"), w = test::tmp_path("paper.fsw");
+  const SnapshotTable t = test::synthetic_table(50);
+  ASSERT_TRUE(t.save_csv(csv).ok());
+  ASSERT_EQ(run("train --data " + csv + " --out " + w + " --recipe paper -q"), 0);
+  auto tool = FormationWeights::load(w);
+  ASSERT_TRUE(tool.ok());
+  const Split sp = split_table(t, {});
+  TrainOptions o;  // the options fs_train used before it chose its recipe
+  auto lib = train_formation(*Scheme::builtin("ball"), sp.train, sp.val, o);
+  ASSERT_TRUE(lib.ok());
+  for (int u = 0; u < kNumAgents; ++u) {
+    ASSERT_EQ(tool->agents[u].nets.size(), 1u);
+    EXPECT_EQ(tool->agents[u].nets[0].hidden(), 36);
+    EXPECT_EQ(tool->agents[u].nets[0].params(), lib->weights.agents[u].nets[0].params()) << "agent " << u + 1;
+  }
+  EXPECT_EQ(meta_of(w)["recipe"], "paper");
+  std::remove(csv.c_str());
+  std::remove(w.c_str());
 }
 
 }  // namespace

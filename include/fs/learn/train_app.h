@@ -8,6 +8,7 @@
 #include "fs/common/result.h"
 #include "fs/learn/formation_eval.h"
 #include "fs/learn/formation_trainer.h"
+#include "fs/learn/model_select.h"
 
 namespace fs::learn {
 
@@ -17,6 +18,10 @@ struct TrainCommand {
   SplitOptions split;
   int loo = 0;  ///< leave-one-out over the first `loo` rows (0 = off)
   bool quiet = false;
+  /// "auto": choose the model options on held-out rows (model_select.h); "paper": `options` as given (their
+  /// defaults are the paper's recipe).
+  std::string recipe = "auto";
+  SelectOptions select;  ///< its `split` is set from `split`
 };
 
 struct EvalCommand {
