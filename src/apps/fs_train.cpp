@@ -1,5 +1,5 @@
 // fs_train: offline trainer of the learned formation (paper §4, §6.1). Thin main: options and errors here,
-// the work in fs_learn. Subcommands: train, eval, import, import-rcg, scheme.
+// the work in fs_learn. Subcommands: train, eval, compare, import, import-rcg, scheme.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fs/learn/atomic_file.h"
+#include "fs/learn/compare_app.h"
 #include "fs/learn/rcg_import.h"
 #include "fs/learn/train_app.h"
 
@@ -57,6 +58,22 @@ int main(int argc, char** argv) {
   eval->add_option("--report", ec.report, "report JSON to write");
   eval->add_option("--delaunay-from", ec.delaunay_from, "build the Delaunay baseline from this CSV (its samples)");
 
+  CompareCommand cc;
+  std::string seeds = "5";
+  bool cmp_random = false;
+  auto* cmp = app.add_subcommand("compare", "table: default recipe vs paper recipe, Delaunay and kNN over seeded splits");
+  cmp->add_option("INPUTS", cc.inputs, "HELIOS .conf files, snapshot CSVs or directories of HELIOS' expert files "
+                                      "(default $FS_SHARED_DIR/data/helios; exit 77 when none exists)");
+  cmp->add_option("--train", cc.train, "a fixed split: training CSV (with --val, --test)");
+  cmp->add_option("--val", cc.val, "validation CSV of the fixed split");
+  cmp->add_option("--test", cc.test, "test CSV of the fixed split");
+  cmp->add_option("--seeds", seeds, "N (seeds 1..N) or a comma-separated list")->capture_default_str();
+  cmp->add_flag("--random-split", cmp_random, "plain random split (default keeps mirror twins in one part)");
+  cmp->add_option("--scheme", cc.scheme, "scheme file or built-in name")->capture_default_str();
+  cmp->add_option("-j,--threads", cc.threads, "worker threads")->capture_default_str();
+  cmp->add_option("--report", cc.report, "JSON of every run");
+  cmp->add_flag("-q,--quiet", cc.quiet, "no line per run");
+
   std::string in_conf, out_csv;
   auto* imp = app.add_subcommand("import", "convert a HELIOS/fedit formation file to snapshot CSV (+ .roles.json)");
   imp->add_option("FILE", in_conf, "formation file (.conf: JSON, CSV 2021, v1/v2/v3 text, Static)")->required();
@@ -96,6 +113,22 @@ int main(int argc, char** argv) {
       if (given > 0 && tc.recipe == "auto")
         throw std::runtime_error("--recipe auto chooses the model options itself: drop them or use --recipe paper");
       st = run_train(tc);
+    } else if (*cmp) {
+      cc.seeds.clear();
+      if (seeds.find(',') == std::string::npos) {
+        const int n = std::stoi(seeds);
+        if (n < 1) throw std::runtime_error("--seeds: expected N >= 1 or a list");
+        for (int k = 1; k <= n; ++k) cc.seeds.push_back(static_cast<std::uint64_t>(k));
+      } else {
+        for (size_t b = 0, e; b < seeds.size(); b = e + 1) {
+          e = seeds.find(',', b);
+          if (e == std::string::npos) e = seeds.size();
+          cc.seeds.push_back(std::stoull(seeds.substr(b, e - b)));
+        }
+      }
+      cc.split.twins_together = !cmp_random;
+      st = run_compare(cc);
+      if (st && cc.skipped) return kCompareSkipped;
     } else if (*eval) {
       st = run_eval(ec);
     } else if (*imp) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "fs/learn/compare_app.h"
 #include "fs/learn/formation_trainer.h"
 #include "test_util.h"
 
@@ -132,6 +133,28 @@ TEST(FsTrainTool, PaperRecipeReproducesTheTrainOptionsDefaults) {
   EXPECT_EQ(meta_of(w)["recipe"], "paper");
   std::remove(csv.c_str());
   std::remove(w.c_str());
+}
+
+TEST(FsTrainTool, CompareSkipsWithoutSharedDataAndPrintsTheTable) {
+  const std::string rep = test::tmp_path("cmp.json"), csv = test::tmp_path("cmp.csv");
+  // No input and no shared data: exit 77 (skipped), nothing written.
+  EXPECT_EQ(run("compare --report " + rep, "FS_SHARED_DIR=/nonexistent/shared"), kCompareSkipped);
+  EXPECT_FALSE(std::ifstream(rep).good());
+  EXPECT_EQ(run("compare /nonexistent/helios --report " + rep), kCompareSkipped);
+  ASSERT_TRUE(test::synthetic_table(20).save_csv(csv).ok());
+  ASSERT_EQ(run("compare " + csv + " --seeds 1 -q --report " + rep), 0);
+  std::ifstream in(rep);
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j.size(), 1u);
+  for (const auto& r : j) {
+    for (const char* k : {"auto_m", "paper_m", "delaunay_m", "knn_m"}) EXPECT_GT(r[k].get<double>(), 0.0) << k;
+    EXPECT_EQ(r["test_rows"], 4);
+  }
+  EXPECT_EQ(j[0]["seed"], 1);
+  std::ifstream log(test::tmp_path("fs_train.log"));
+  const std::string out((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(out.find("| fs_learn_test_"), std::string::npos) << out;
+  for (const auto& p : {rep, csv}) std::remove(p.c_str());
 }
 
 }  // namespace
