@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
   eval->add_option("--data", ec.data, "snapshot CSV")->required();
   eval->add_option("--report", ec.report, "report JSON to write");
   eval->add_option("--delaunay-from", ec.delaunay_from, "build the Delaunay baseline from this CSV (its samples)");
+  eval->add_flag("--match-roles", ec.match_roles, "pair the field players by least total distance in each row "
+                                                  "(formations whose role numbers differ)");
 
   CompareCommand cc;
   std::string seeds = "5";

@@ -5,4 +5,4 @@ fs_library(fs_learn
           formation_model.cpp formation_eval.cpp formation_trainer.cpp delaunay_formation.cpp helios_import.cpp train_app.cpp
           rcg_import.cpp snapshot_editor.cpp model_select.cpp knn_formation.cpp compare_app.cpp
           simd_train_kernels.cpp
-  DEPS fs_sim Eigen3::Eigen Boost::boost nlohmann_json::nlohmann_json ZLIB::ZLIB opencv::core opencv::imgproc Threads::Threads)
+  DEPS fs_sim fs_assign Eigen3::Eigen Boost::boost nlohmann_json::nlohmann_json ZLIB::ZLIB opencv::core opencv::imgproc Threads::Threads)

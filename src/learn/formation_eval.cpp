@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "fs/assign/hungarian_solver.h"
+
 namespace fs::learn {
 namespace {
 
@@ -82,6 +84,44 @@ Result<EvalResult> evaluate(const FormationFunction& f, const SnapshotTable& tab
   }
   r.all = all.stats(true);
   for (int u = 0; u < kNumAgents; ++u) r.agents[u] = per[u].stats(false);
+  return r;
+}
+
+Result<EvalResult> evaluate_matched(const FormationFunction& f, const SnapshotTable& table) {
+  if (!f.extra_features().empty()) return Error{"role-matched evaluation takes ball-only functions"};
+  if (!table.has_standard_columns()) return Error{"role-matched evaluation needs ball_x..p11_y"};
+  const int bx = table.column("ball_x"), by = table.column("ball_y");
+  EvalResult r;
+  Acc all;
+  assign::HungarianSolver solver;
+  assign::WeightMatrix w(kNumAgents - 1, kNumAgents - 1);
+  assign::Assignment a;
+  for (int row = 0; row < table.rows(); ++row) {
+    Targets data{};
+    bool ok = !SnapshotTable::missing(table.at(row, bx)) && !SnapshotTable::missing(table.at(row, by));
+    for (int u = 1; ok && u <= kNumAgents; ++u) {
+      data[u - 1] = {table.at(row, table.column(agent_column(u, 'x'))), table.at(row, table.column(agent_column(u, 'y')))};
+      ok = !SnapshotTable::missing(data[u - 1].x) && !SnapshotTable::missing(data[u - 1].y);
+    }
+    if (!ok) {
+      ++r.skipped_rows;
+      continue;
+    }
+    const Targets t = f.targets({{table.at(row, bx), table.at(row, by)}});
+    for (int i = 1; i < kNumAgents; ++i)
+      for (int j = 1; j < kNumAgents; ++j) w(i - 1, j - 1) = -std::hypot(t[i].x - data[j].x, t[i].y - data[j].y);
+    if (auto st = solver.solve(w, a); !st) return st.error();
+    double row_max = 0;
+    for (int i = 0; i < kNumAgents; ++i) {
+      const Vector2D& d = i == 0 ? data[0] : data[a.position_of_agent[i - 1] + 1];
+      const double dx = t[i].x - d.x, dy = t[i].y - d.y, dist = std::hypot(dx, dy);
+      all.add(dist, dx * dx + dy * dy);
+      row_max = std::max(row_max, dist);
+    }
+    ++all.rows;
+    all.max_sum += row_max;
+  }
+  r.all = all.stats(true);
   return r;
 }
 

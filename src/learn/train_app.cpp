@@ -286,10 +286,12 @@ Status run_eval(const EvalCommand& cmd) {
   if (!model) return model.error();
   auto data = SnapshotTable::load_csv(cmd.data);
   if (!data) return data.error();
-  auto n = evaluate(*model, *data);
+  auto eval_fn = cmd.match_roles ? evaluate_matched : evaluate;
+  auto n = eval_fn(*model, *data);
   if (!n) return n.error();
   OrderedJson rep;
   rep["data"] = cmd.data;
+  rep["match_roles"] = cmd.match_roles;
   rep["weights"] = cmd.weights;
   rep["context"] = model->context();
   rep["test"] = stats_json(n->all);
@@ -299,12 +301,13 @@ Status run_eval(const EvalCommand& cmd) {
     if (!src) return src.error();
     auto dl = DelaunayFormation::create(*src);
     if (!dl) return dl.error();
-    auto d = evaluate(*dl, *data);
+    auto d = eval_fn(*dl, *data);
+    if (!d) return d.error();
     rep["delaunay"] = {{"test", stats_json(d->all)}};
     print_row("data", "delaunay", d->all);
   }
   OrderedJson agents = OrderedJson::array();
-  for (int u = 1; u <= kNumAgents; ++u)
+  for (int u = 1; u <= kNumAgents && !cmd.match_roles; ++u)  // matched: a role has no fixed counterpart
     agents.push_back({{"agent", u}, {"mean_error_m", n->agents[u - 1].mean_error_m}, {"samples", n->agents[u - 1].samples}});
   rep["agents"] = agents;
   rep["order"] = model->order();

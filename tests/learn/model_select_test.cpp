@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "fs/learn/delaunay_formation.h"
 #include "fs/learn/formation_eval.h"
 #include "fs/learn/formation_model.h"
 #include "fs/learn/knn_formation.h"
@@ -113,6 +114,26 @@ TEST(KnnFormation, AveragesTheKNearestSamples) {
   EXPECT_FALSE(KnnFormation::create(t, 0).ok());
   t.at(2, t.column("p9_x")) = std::numeric_limits<double>::quiet_NaN();  // incomplete rows are not used
   EXPECT_FALSE(KnnFormation::create(t, 3).ok());
+}
+
+TEST(EvaluateMatched, PairsTheFieldPlayersWhateverTheirNumbers) {
+  const SnapshotTable t = test::synthetic_table(30);
+  SnapshotTable renumbered = t;  // the same shape with agents 2 and 9 numbered the other way round
+  for (char c : {'x', 'y'})
+    for (int r = 0; r < t.rows(); ++r) {
+      renumbered.at(r, t.column(agent_column(2, c))) = t.at(r, t.column(agent_column(9, c)));
+      renumbered.at(r, t.column(agent_column(9, c))) = t.at(r, t.column(agent_column(2, c)));
+    }
+  auto dl = DelaunayFormation::create(renumbered);
+  ASSERT_TRUE(dl.ok());
+  auto plain = evaluate(*dl, t), matched = evaluate_matched(*dl, t);
+  ASSERT_TRUE(plain.ok() && matched.ok());
+  EXPECT_GT(plain->all.mean_error_m, 5.0);       // 2 and 9 stand tens of metres apart
+  EXPECT_LT(matched->all.mean_error_m, 1e-9);    // Delaunay reproduces its samples
+  EXPECT_EQ(matched->all.samples, 30);
+  SnapshotTable moved = t;
+  moved.at(0, t.column("p1_x")) += 3.0;  // the goalie is never swapped with a field player
+  EXPECT_NEAR(evaluate_matched(*dl, moved)->all.mean_error_m, 3.0 / (30 * 11), 1e-9);
 }
 
 }  // namespace

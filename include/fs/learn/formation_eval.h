@@ -32,6 +32,11 @@ struct EvalResult {
 /// columns may be partly missing). Error when a needed column is absent.
 Result<EvalResult> evaluate(const FormationFunction& f, const SnapshotTable& table);
 
+/// As `evaluate`, but in each row the field players (2..11) of `f` and of the data are paired by the
+/// assignment of least total distance (the goalie with the goalie): how far two formations' shapes are apart
+/// when their numbering of the roles differs (e.g. ours and helios-base's). Rows lacking a player are skipped.
+Result<EvalResult> evaluate_matched(const FormationFunction& f, const SnapshotTable& table);
+
 /// JSON object text of the stats: {"samples","mean_error_m","std_m","max_error_m","sse"}.
 std::string to_json(const ErrorStats& s);
 

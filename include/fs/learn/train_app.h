@@ -26,6 +26,7 @@ struct TrainCommand {
 
 struct EvalCommand {
   std::string weights, data, report, delaunay_from;
+  bool match_roles = false;  ///< pair the field players by least total distance in each row (evaluate_matched)
 };
 
 Status run_train(TrainCommand cmd);
