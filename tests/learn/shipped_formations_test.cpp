@@ -197,5 +197,26 @@ TEST(ShippedFormations, LearnedPositionsKeepTheExpertRules) {
     }
 }
 
+// formations/observed-helios: the nets learned from helios-base's logged positions (formations/README.md), one
+// context the player loads with --formations; rotated into our frame, so its goalie guards x = -52.5.
+TEST(ShippedFormations, ObservedHeliosIsOneBallOnlyContextInOurFrame) {
+  const fsys::path dir = source_dir() / "formations/observed-helios";
+  const auto cj = nlohmann::json::parse(slurp(dir / "contexts.json"));
+  ASSERT_EQ(cj["contexts"].size(), 1u);
+  auto set = FormationSet::load({(dir / cj["contexts"][0]["weights"].get<std::string>()).string()});
+  ASSERT_TRUE(set.ok()) << set.error().message;
+  const auto* m = set->find(cj["contexts"][0]["name"].get<std::string>());
+  ASSERT_NE(m, nullptr);
+  EXPECT_TRUE(m->extra_features().empty());
+  EXPECT_EQ(nlohmann::json::parse(m->weights().meta_json)["recipe"], "auto");
+  for (double bx : {-30.0, 0.0, 30.0}) {
+    const Targets t = m->targets({{bx, 0.0}});
+    for (int u = 2; u <= kNumAgents; ++u) EXPECT_LT(t[0].x, t[u - 1].x) << "ball x " << bx << ", agent " << u;
+    EXPECT_LT(t[0].x, -30.0);
+    EXPECT_GT(t[10].x, t[1].x + 10.0);  // the centre forward well ahead of a centre back
+  }
+  EXPECT_GT(m->targets({{30.0, 0.0}})[10].x, m->targets({{-30.0, 0.0}})[10].x + 10.0);  // the shape follows the ball
+}
+
 }  // namespace
 }  // namespace fs::learn
