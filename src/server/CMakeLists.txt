@@ -11,6 +11,7 @@ if(TARGET fs_sim)
     game_log.cpp
     stadium.cpp
     stadium_commands.cpp
+    stadium_kept.cpp
     stadium_cycle.cpp
     stadium_sensors.cpp
     game_loop.cpp

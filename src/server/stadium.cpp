@@ -17,6 +17,7 @@ using rcss::Side;
 
 Stadium::Stadium(const ServerOptions& opt, Transport& transport, sim::Engine& engine)
     : opt_(opt), sp_(opt_.param), transport_(transport), engine_(engine),
+      client_order_rng_(opt.random_seed.value_or(1) ^ 0x0c11e47ULL),
       sensors_(opt.random_seed.value_or(1) ^ 0x5e5e5e5eULL) {
   // Parameter messages: server_param, player_param, then one player_type per engine type (the engine's types
   // are the ones simulated, so the messages are built from them).
@@ -106,6 +107,7 @@ void Stadium::on_datagram(SocketId socket, const Endpoint& from, std::string_vie
     ++stats_.dropped;
     return;
   }
+  if (keeping_ && ref.kind != ClientRef::Kind::Monitor) return keep(ref, bytes);
   switch (ref.kind) {
     case ClientRef::Kind::Player: return on_player_datagram(ref.index, bytes);
     case ClientRef::Kind::Coach: return on_coach_datagram(ref.index, bytes);

@@ -139,6 +139,7 @@ void Stadium::send_coach_visuals() {
 }
 
 void Stadium::send_think() {
+  keeping_ = sp_.synch_mode;
   for (int s = 0; s < 22; ++s) {
     PlayerClient& p = players_[s];
     p.done = !p.connected;
@@ -160,6 +161,7 @@ bool Stadium::all_done() const {
 }
 
 void Stadium::think_timed_out() {
+  run_kept();
   ++stats_.missed_cycles;
   if (engine_.time() > 0) {
     ++missed_in_a_row_;
@@ -169,7 +171,10 @@ void Stadium::think_timed_out() {
   if (missed_in_a_row_ > 20) finish("Waiting too long for clients! Exiting");
 }
 
-void Stadium::cycle_completed() { missed_in_a_row_ = 0; }
+void Stadium::cycle_completed() {
+  run_kept();
+  missed_in_a_row_ = 0;
+}
 
 void Stadium::write_game_log() {
 #ifdef FS_SERVER_HAVE_RCG

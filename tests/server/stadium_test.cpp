@@ -368,5 +368,75 @@ TEST_F(AutoModeFixture, KicksOffAfterConnectWaitThenEndsAfterGameOverWait) {
   EXPECT_EQ(output.back(), "Lefties 0 - 0 Righties");
 }
 
+struct SynchFixture : StadiumFixture {
+  static ServerOptions options() {
+    ServerOptions o = test_options();
+    o.param.synch_mode = true;
+    return o;
+  }
+  SynchFixture() : StadiumFixture(options()) {}
+};
+
+TEST_F(SynchFixture, ThinkPhaseCommandsRunWhenTheCycleEnds) {
+  init(1, "A");
+  init(2, "B");
+  stadium.send_think();
+  net.sent.clear();
+  command(1, "(turn 60)(done)");
+  command(2, "(turn 60)(score)");
+  EXPECT_EQ(body(Side::Left, 1).count.turn, 0) << "kept until the cycle ends";
+  EXPECT_TRUE(net.sent.empty());
+  EXPECT_FALSE(stadium.all_done());
+  command(2, "(done)");
+  EXPECT_TRUE(stadium.all_done()) << "a kept (done) counts at once";
+  stadium.cycle_completed();
+  EXPECT_EQ(body(Side::Left, 1).count.turn, 1);
+  EXPECT_EQ(body(Side::Right, 1).count.turn, 1);
+  EXPECT_EQ(first(2).rfind("(score 0 0 0)", 0), 0u);
+  // Outside the think phase commands run as they come; a (bye) that is kept ends the wait too.
+  command(1, "(turn_neck 10)");
+  EXPECT_EQ(body(Side::Left, 1).count.turn_neck, 1);
+  stadium.send_think();
+  command(1, "(bye)");
+  command(2, "(done)");
+  EXPECT_TRUE(stadium.all_done());
+  stadium.think_timed_out();
+  EXPECT_FALSE(stadium.player(Side::Left, 1).connected);
+}
+
+// The turn noise and everything else drawn while commands run does not depend on their arrival order.
+TEST(SynchStadium, ArrivalOrderWithinACycleChangesNothing) {
+  auto bodies = [](bool reversed) {
+    ServerOptions opt = SynchFixture::options();
+    opt.param.player_rand = 0.3;
+    sim::Engine engine(opt.param, make_engine_options(opt, choose_seeds(opt)));
+    FakeTransport net;
+    Stadium stadium(opt, net, engine);
+    std::vector<SocketId> sockets;
+    for (int i = 0; i < 6; ++i) {
+      const Endpoint from{0x7F000001u, static_cast<std::uint16_t>(41000 + i)};
+      stadium.on_datagram(kPlayerSocket, from, std::string("(init ") + (i < 3 ? "A" : "B") + " (version 19))\0");
+      sockets.push_back(net.last_socket_to(from));
+    }
+    std::vector<double> out;
+    for (int cycle = 0; cycle < 3; ++cycle) {
+      stadium.send_think();
+      for (int k = 0; k < 6; ++k) {
+        const int i = reversed ? 5 - k : k;
+        const Endpoint from{0x7F000001u, static_cast<std::uint16_t>(41000 + i)};
+        stadium.on_datagram(sockets[i], from, "(turn " + std::to_string(20 * (i + 1)) + ")(done)" + '\0');
+      }
+      stadium.cycle_completed();
+      stadium.simulation_step();
+    }
+    for (const auto& p : engine.players())
+      if (p.enabled) out.push_back(p.body);
+    return out;
+  };
+  const std::vector<double> forward = bodies(false);
+  ASSERT_EQ(forward.size(), 6u);
+  EXPECT_EQ(forward, bodies(true));
+}
+
 }  // namespace
 }  // namespace fs::server

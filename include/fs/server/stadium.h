@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -106,14 +107,18 @@ class Stadium {
   void send_synch_visuals();
   /// see_global to online coaches with (eye on).
   void send_coach_visuals();
-  /// Synch mode: `(think)` to every connected player and eye-on coach; clears their done flags.
+  /// Synch mode: `(think)` to every connected player and eye-on coach; clears their done flags. Until the cycle is
+  /// completed or timed out, the datagrams of players and coaches are then kept (a `(done)` or `(bye)` among
+  /// them counts at once) and run client by client in an order drawn from the seed, each client's in the order
+  /// they came: which process got the CPU first would otherwise decide the noise of turns, kicks, tackles and
+  /// catches, who touches the ball first and which say is heard (rcssserver executes commands as they arrive).
   void send_think();
   /// Synch mode: every client sent to think has answered `(done)` (or left).
   bool all_done() const;
-  /// Synch mode: the think timeout expired; counts a missed cycle like rcssserver (more than 20 in a row
-  /// after T > 0 ends the game).
+  /// Synch mode: the think timeout expired; runs the kept datagrams, counts a missed cycle like rcssserver (more
+  /// than 20 in a row after T > 0 end the game).
   void think_timed_out();
-  /// Synch mode: every client answered in time (resets the missed-cycle streak).
+  /// Synch mode: every client answered in time; runs the kept datagrams, resets the missed-cycle streak.
   void cycle_completed();
 
   // ---- state -------------------------------------------------------------------------------------------
@@ -161,6 +166,10 @@ class Stadium {
   void execute(int slot, const rcss::PlayerCommand& command);
   void send_sense_body_to(int slot);
 
+  // synch mode's kept datagrams (stadium_kept.cpp)
+  void keep(const ClientRef& ref, std::string_view bytes);
+  void run_kept();
+
   // cycle helpers (stadium_cycle.cpp)
   void check_auto_mode();
   void on_referee(const sim::RefereeMessage& m);
@@ -199,6 +208,13 @@ class Stadium {
 
   int connect_wait_ = 0, kick_off_wait_ = 0, game_over_wait_ = 0;
   int missed_in_a_row_ = 0;
+  struct KeptDatagram {
+    ClientRef ref;
+    std::string bytes;
+  };
+  bool keeping_ = false;                // synch mode, between send_think() and the end of the cycle
+  std::vector<KeptDatagram> kept_;
+  std::mt19937_64 client_order_rng_;    // the order the kept datagrams run in
   bool alive_ = true;
   bool finished_ = false;
   std::unique_ptr<TextLog> text_log_;
