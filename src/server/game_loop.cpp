@@ -1,5 +1,6 @@
 #include "fs/server/game_loop.h"
 
+#include <algorithm>
 #include <thread>
 
 #include <boost/asio/steady_timer.hpp>
@@ -35,7 +36,33 @@ void GameLoop::cycle_sends() {
   stadium_.send_coach_visuals();
 }
 
+// rcssserver steps at T = 0 while the clients connect, so how many cycles (with their noise draws, sensor
+// messages and the clients' answers) come before kick-off depends on when each client came. Here the first step
+// waits until the 22 players are there and --expect-coaches online coaches are settled (Stadium::
+// expected_clients_ready), and then until the clients have sent nothing for kSettle, so that the first commands
+// a client sends after its init (synch_see, ear, clang) come before the first cycle as they do on rcssserver,
+// whose T = 0 cycles are 50 ms apart. At most connect_wait cycles of pre_kick_off_sleep ms (rcssserver's wall
+// time for the connect wait); clients are served meanwhile. From then on a synch game is the same for the same
+// seed. If players are still missing at the end, the game kicks off at once, as after rcssserver's connect wait.
+void GameLoop::hold_for_clients() {
+  constexpr std::chrono::milliseconds kSettle{100};
+  const auto limit = std::chrono::milliseconds(static_cast<long long>(opt_.param.connect_wait) *
+                                               opt_.pre_kick_off_sleep_ms);
+  if (!opt_.param.auto_mode || limit.count() <= 0) return;
+  const auto until = Clock::now() + limit;
+  auto last_activity = Clock::now();
+  while (!stop_ && stadium_.alive() && Clock::now() < until) {
+    const bool ready = stadium_.expected_clients_ready();
+    if (ready && Clock::now() - last_activity >= kSettle) break;
+    if (io_.run_one_until(ready ? std::min(until, last_activity + kSettle) : until) > 0)
+      last_activity = Clock::now();
+    io_.restart();
+  }
+  if (stadium_.connected_players() < 22) stadium_.end_connect_wait();
+}
+
 void GameLoop::run_synch() {
+  hold_for_clients();
   const auto pre_sleep = std::chrono::milliseconds(opt_.pre_kick_off_sleep_ms);
   const auto spin = std::chrono::microseconds(opt_.synch_spin_us);
   while (stadium_.alive() && !stop_) {

@@ -187,6 +187,14 @@ Result<ServerOptions> parse_server_options(const std::vector<std::string>& args)
       opt.pre_kick_off_sleep_ms = static_cast<int>(*n);
       continue;
     }
+    if (a == "--expect-coaches" || a.rfind("--expect-coaches=", 0) == 0) {
+      std::string v;
+      if (Status s = take_value("--expect-coaches", v); !s) return s.error();
+      const auto n = to_integer(v);
+      if (!n || *n < 0 || *n > 2) return bad_value("--expect-coaches", v, "0, 1 or 2 online coaches");
+      opt.expect_coaches = static_cast<int>(*n);
+      continue;
+    }
     if (a == "--synch-spin" || a.rfind("--synch-spin=", 0) == 0) {
       std::string v;
       if (Status s = take_value("--synch-spin", v); !s) return s.error();
@@ -265,6 +273,8 @@ std::string server_usage() {
          "  player::random_seed=N  seed of the heterogeneous player types (default: from the clock)\n"
          "  --bind ADDR            local IPv4 address to listen on (default 127.0.0.1)\n"
          "  --pre-kick-off-sleep MS  synch mode: sleep per cycle while T=0 and players are missing (default 50)\n"
+         "  --expect-coaches N     synch auto mode: cycle 0 also waits until N online coaches have left again\n"
+         "                         or turned (eye on) (default 0)\n"
          "  --synch-spin US        synch mode: poll this long after a datagram before blocking (default 0)\n"
          "Defaults are rcssserver 19's (server::nr_normal_halfs=2), except server::nr_extra_halfs=0 and\n"
          "server::penalty_shoot_outs=false: extra halves and penalty shoot-outs are not implemented (refused).\n"

@@ -317,4 +317,10 @@ int Stadium::connected_players() const {
   return n;
 }
 
+bool Stadium::expected_clients_ready() const {
+  int settled = 0;
+  for (int i = 0; i < 2; ++i) settled += coach_left_[i] || (coaches_[i].connected && coaches_[i].eye_on);
+  return connected_players() == 22 && settled >= opt_.expect_coaches;
+}
+
 }  // namespace fs::server

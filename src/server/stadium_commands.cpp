@@ -224,6 +224,7 @@ void Stadium::on_coach_datagram(int i, std::string_view bytes) {
             },
             [&](const rcss::DoneCommand&) { c.done = true; },
             [&](const rcss::ByeCommand&) {
+              coach_left_[i] = true;
               by_peer_.erase(c.peer);
               by_socket_.erase(c.socket);
               transport_.close_socket(c.socket);

@@ -4,12 +4,15 @@
 
 #include <poll.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <set>
+#include <thread>
 
 #include "fs/rcss/fullstate.h"
 #include "fs/rcss/player_param.h"
@@ -316,6 +319,93 @@ TEST(MatchTest, RealTimeModeTimingAndSigint) {
   int rcl = 0;
   for (const auto& e : fsys::directory_iterator(dir)) rcl += e.path().extension() == ".rcl";
   EXPECT_EQ(rcl, 1);
+  fsys::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fs::server
+
+namespace fs::server {
+namespace {
+
+namespace fsys = std::filesystem;
+
+// A 2 x 50-cycle synch game of 22 scripted clients (decide() above) and an online coach that changes player 2's
+// type and leaves; `pace` is the pause before each init and before the coach's change. Returns the game log
+// (whose server_param line has the ports: the same for both games).
+std::string play_paced_game(const fsys::path& dir, std::chrono::milliseconds pace, const std::array<int, 3>& ports) {
+  const int port = ports[0], olcoach_port = ports[2];
+  testing::ServerProcess server(
+      {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(ports[1]),
+       "server::olcoach_port=" + std::to_string(olcoach_port), "server::synch_mode=true", "server::auto_mode=true",
+       "server::fullstate_l=true", "server::fullstate_r=true", "server::half_time=5", "server::game_over_wait=5",
+       "server::kick_off_wait=5", "server::connect_wait=200", "server::game_log_dir=" + dir.string(),
+       "server::game_log_fixed=true", "server::game_log_fixed_name=match", "server::text_logging=false",
+       "server::random_seed=9", "player::random_seed=4", "--expect-coaches", "1"},
+      (dir / "server.out").string());
+  EXPECT_TRUE(server.wait_ready(std::chrono::seconds(10))) << server.output();
+  std::vector<Client> clients(22);
+  testing::UdpTestClient coach(olcoach_port);
+  for (int i = 0; i < 22; ++i) {
+    Client& c = clients[i];
+    std::this_thread::sleep_for(pace);
+    c.udp = std::make_unique<UdpTestClient>(port);
+    c.team = i < 11 ? "PaceL" : "PaceR";
+    c.udp->send("(init " + c.team + " (version 19)" + (i % 11 == 0 ? " (goalie)" : "") + ")");
+    auto reply = c.udp->receive(2000);
+    EXPECT_TRUE(reply.has_value()) << "no init reply for client " << i;
+    if (!reply) return {};
+    auto init = rcss::InitReply::parse(*reply);
+    c.side = init->side == rcss::Side::Left ? 'l' : 'r';
+    c.unum = init->unum;
+    if (i == 10) {
+      coach.send("(init PaceL (version 19))");
+      EXPECT_TRUE(coach.receive(2000).has_value()) << "no init reply for the coach";
+    }
+  }
+  std::this_thread::sleep_for(pace);
+  coach.send("(change_player_type 2 1)");
+  std::vector<pollfd> fds(23);
+  for (int i = 0; i < 22; ++i) fds[i] = pollfd{clients[i].udp->fd(), POLLIN, 0};
+  fds[22] = pollfd{coach.fd(), POLLIN, 0};
+  while (::poll(fds.data(), fds.size(), 1500) > 0) {
+    while (auto m = coach.try_receive())
+      if (m->rfind("(ok change_player_type", 0) == 0) coach.send("(bye)");
+    for (Client& c : clients) {
+      while (auto m = c.udp->try_receive()) {
+        if (m->rfind("(fullstate", 0) == 0) {
+          if (auto fs = rcss::FullState::parse(*m); fs.ok()) c.last_fullstate = *fs;
+        } else if (*m == "(think)") {
+          c.udp->send(decide(c));
+        }
+      }
+    }
+  }
+  EXPECT_EQ(server.wait(std::chrono::seconds(10)), 0) << server.output();
+  return read_file(dir / "match.rcg");
+}
+
+// fs_server holds cycle 0 until everyone is there, so the same seed gives the same game log byte for byte
+// whether the clients connect at once or slowly (on rcssserver the T = 0 cycles, and their noise draws, would
+// differ), and the coach's type change, coming late, still precedes the first cycle.
+TEST(MatchTest, SameSeedSameGameLogWhateverTheConnectPace) {
+  const fsys::path dir = fsys::temp_directory_path() / ("fs_pace_" + std::to_string(::getpid()));
+  fsys::create_directories(dir);
+  const std::array<int, 3> ports{testing::free_udp_port(), testing::free_udp_port(), testing::free_udp_port()};
+  const std::string fast = play_paced_game(dir, std::chrono::milliseconds(0), ports);
+  const std::string slow = play_paced_game(dir, std::chrono::milliseconds(60), ports);
+  ASSERT_GT(fast.size(), 10000u);
+  EXPECT_TRUE(fast == slow) << "the game logs differ from byte "
+                            << std::mismatch(fast.begin(), fast.end(), slow.begin(), slow.end()).first - fast.begin();
+  auto log = rcss::read_rcg_file((dir / "match.rcg").string());
+  ASSERT_TRUE(log.ok()) << log.error().to_string();
+  ASSERT_FALSE(log->shows.empty());
+  // Player 2 of the left team played with type 1 from the first show on.
+  const auto& first = log->shows.front().players;
+  const auto p2 = std::find_if(first.begin(), first.end(),
+                               [](const auto& p) { return p.side == rcss::Side::Left && p.unum == 2; });
+  ASSERT_NE(p2, first.end());
+  EXPECT_EQ(p2->type, 1);
   fsys::remove_all(dir);
 }
 

@@ -98,6 +98,16 @@ TEST(ServerOptions, SeedsHelpVersionBind) {
   EXPECT_FALSE(parse({"--bind"}).ok());
 }
 
+TEST(ServerOptions, ExpectCoachesIsZeroToTwo) {
+  EXPECT_EQ(parse({})->expect_coaches, 0);
+  EXPECT_EQ(parse({"--expect-coaches", "2"})->expect_coaches, 2);
+  EXPECT_EQ(parse({"--expect-coaches=1"})->expect_coaches, 1);
+  auto bad = parse({"--expect-coaches", "3"});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "bad value for --expect-coaches: '3' (expected 0, 1 or 2 online coaches)");
+  EXPECT_FALSE(parse({"--expect-coaches"}).ok());
+}
+
 TEST(ServerOptions, DefaultsPlayTwoHalvesWithoutExtraHalvesOrPenalties) {
   auto o = parse({});
   ASSERT_TRUE(o.ok()) << o.error().to_string();

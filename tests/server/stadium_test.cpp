@@ -438,5 +438,44 @@ TEST(SynchStadium, ArrivalOrderWithinACycleChangesNothing) {
   EXPECT_EQ(forward, bodies(true));
 }
 
+TEST_F(AutoModeFixture, EndedConnectWaitKicksOffAtTheNextStep) {
+  init(1, "Lefties");
+  stadium.end_connect_wait();
+  stadium.simulation_step();
+  EXPECT_EQ(engine.play_mode(), rcss::PlayMode::KickOff_Left);
+}
+
+// The hold before the first cycle (GameLoop) waits for these: 22 players, and each expected coach either gone
+// again or with (eye on).
+struct ExpectCoachesFixture : StadiumFixture {
+  static ServerOptions options() {
+    ServerOptions o = test_options();
+    o.expect_coaches = 2;
+    return o;
+  }
+  ExpectCoachesFixture() : StadiumFixture(options()) {}
+  SocketId coach(int i, const std::string& team) {
+    send(i, "(init " + team + " (version 19))", kOnlineCoachSocket);
+    const SocketId socket = net.last_socket_to(client(i));
+    EXPECT_EQ(first(i), "(init " + std::string(team == "Lefties" ? "l" : "r") + " ok)");
+    return socket;
+  }
+};
+
+TEST_F(ExpectCoachesFixture, ReadyWithAllPlayersAndSettledCoaches) {
+  for (int u = 0; u < 11; ++u) init(u, "Lefties", 19, u == 0);
+  const SocketId left = coach(50, "Lefties");
+  for (int u = 0; u < 10; ++u) init(20 + u, "Righties", 19, u == 0);
+  send(50, "(bye)", left);
+  EXPECT_FALSE(stadium.coach(Side::Left).connected);
+  EXPECT_FALSE(stadium.expected_clients_ready()) << "21 players";
+  init(30, "Righties");
+  EXPECT_FALSE(stadium.expected_clients_ready()) << "one coach";
+  const SocketId right = coach(51, "Righties");
+  EXPECT_FALSE(stadium.expected_clients_ready()) << "the right coach may still send commands at any time";
+  send(51, "(eye on)", right);
+  EXPECT_TRUE(stadium.expected_clients_ready());
+}
+
 }  // namespace
 }  // namespace fs::server

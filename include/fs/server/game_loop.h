@@ -7,6 +7,8 @@
 /// the see grid every send_step/4 ms (37.5 ms), synch_see and coach visuals once per cycle.
 /// Synch mode: per cycle step -> sense_body (+fullstate) -> hear -> due sees -> see_global -> (think), then wait
 /// until every client sent (done) -- at most 1250 ms (rcssserver doSendThink) -- and go on at once.
+/// Synch auto mode holds cycle 0 first (hold_for_clients), so that a seeded game does not depend on when the
+/// clients connected.
 
 #include <chrono>
 
@@ -38,6 +40,7 @@ class GameLoop {
 
  private:
   void run_synch();
+  void hold_for_clients();
   void run_real_time();
   void cycle_sends();
 

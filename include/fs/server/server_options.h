@@ -2,7 +2,7 @@
 /// @file
 /// fs_server's command line: rcssserver's `server::NAME=VALUE` items (also `-server::NAME=VALUE`,
 /// `--server::NAME = VALUE`; rcss/conf/parser.cpp joins argv with spaces and needs the `=`), plus the
-/// project's own switches (`--help`, `--version`, `--bind ADDR`, `--pre-kick-off-sleep MS`).
+/// project's own switches (`--help`, `--version`, `--bind ADDR`, `--pre-kick-off-sleep MS`, `--expect-coaches N`).
 
 #include <cstdint>
 #include <optional>
@@ -38,6 +38,9 @@ struct ServerOptions {
   /// `connect_wait` (40 cycles) mean ~2 s; we keep that pacing only while players are still missing, so a
   /// full 22-player game reaches kick-off at full speed. 0 = never sleep.
   int pre_kick_off_sleep_ms = 50;
+  /// Synch auto mode: how many online coaches the hold before the first cycle waits for (0..2;
+  /// Stadium::expected_clients_ready).
+  int expect_coaches = 0;
   /// Synch mode: while waiting for (done), keep polling the sockets without blocking for this long (us) after
   /// the last datagram before sleeping in epoll. 0 (default) = always block: on the 2-core machine spinning took
   /// the CPU the clients need (bench/server: ~3000 cycles/s blocking vs ~2000 with 100 us of spinning).

@@ -129,6 +129,12 @@ class Stadium {
   /// Called with each line fs_server prints on stdout (the loop prints them; tests collect them).
   void set_output(std::function<void(const std::string&)> out) { out_ = std::move(out); }
   int connected_players() const;
+  /// All 22 players are connected and `expect_coaches` online coaches are settled: gone again after joining, or
+  /// with (eye on), whose (think)/(done) ties their commands to the cycles. (A coach without it acts whenever
+  /// its process gets to it, like fs_coach's type changes, which it retries until the players are there.)
+  bool expected_clients_ready() const;
+  /// Auto mode: the connect wait is over (GameLoop held cycle 0 for it): kick off at the next step.
+  void end_connect_wait() { connect_wait_ = 0; }
   int cycle() const { return engine_.time(); }
   const PlayerClient& player(rcss::Side side, int unum) const { return players_[slot(side, unum)]; }
   const CoachClient& coach(rcss::Side side) const { return coaches_[side == rcss::Side::Left ? 0 : 1]; }
@@ -208,6 +214,7 @@ class Stadium {
 
   int connect_wait_ = 0, kick_off_wait_ = 0, game_over_wait_ = 0;
   int missed_in_a_row_ = 0;
+  std::array<bool, 2> coach_left_{false, false};  // an online coach joined and said (bye)
   struct KeptDatagram {
     ClientRef ref;
     std::string bytes;
