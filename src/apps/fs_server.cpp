@@ -73,8 +73,11 @@ int main(int argc, char** argv) {
               << std::endl;
     const LoopSummary summary = loop.run();
     stadium.finish("Exiting...");
-    spdlog::info("{} cycles in {:.2f} s ({:.0f} cycles/s)", summary.cycles, summary.wall_seconds,
-                 summary.cycles_per_second());
+    // A synch cycle before time_over that ended by the think timeout went on without someone's commands: a
+    // seeded game that had one need not repeat.
+    spdlog::info("{} cycles in {:.2f} s ({:.0f} cycles/s); think timeouts: {} before time_over, {} after",
+                 summary.cycles, summary.wall_seconds, summary.cycles_per_second(), stadium.stats().missed_in_game,
+                 stadium.stats().missed_cycles - stadium.stats().missed_in_game);
     transport.close_all();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fs_server: %s\n", e.what());

@@ -163,6 +163,7 @@ bool Stadium::all_done() const {
 void Stadium::think_timed_out() {
   run_kept();
   ++stats_.missed_cycles;
+  if (engine_.play_mode() != PlayMode::TimeOver) ++stats_.missed_in_game;
   if (engine_.time() > 0) {
     ++missed_in_a_row_;
     spdlog::warn("Someone missed a cycle at {}", engine_.time());

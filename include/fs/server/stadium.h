@@ -79,6 +79,7 @@ struct StadiumStats {
   long dropped = 0;            ///< ignored (oversize never reaches us; wrong sender on a client socket, ...)
   long errors_sent = 0;        ///< `(error ...)` replies
   long missed_cycles = 0;      ///< synch cycles that ended by the think timeout
+  long missed_in_game = 0;     ///< ... of them before time_over (cycles that went on without a client's commands)
 };
 
 class Stadium {
