@@ -81,17 +81,22 @@ trap cleanup EXIT INT TERM
 
 text_log=false
 [ "$mode" = realtime ] && text_log=true
-# fs_server seeds everything from server::random_seed; rcssserver has no such option, and its
-# player::random_seed fixes the heterogeneous player types drawn for the match.
-seed_option=server::random_seed="$seed"
-[ "$(basename "$server_bin")" = fs_server ] || seed_option=player::random_seed="$seed"
+# player::random_seed fixes the heterogeneous player types drawn for the match. fs_server also seeds its noise
+# from server::random_seed and holds cycle 0 until the 22 players and our teams' coaches are there (up to
+# connect_wait x 50 ms = 30 s, for a loaded machine), so the same seed plays the same game.
+per_server=(player::random_seed="$seed")
+if [ "$(basename "$server_bin")" = fs_server ]; then
+  coaches=0
+  for k in "$left" "$right"; do [[ "$k" == team:* ]] || coaches=$((coaches + 1)); done
+  per_server+=(server::random_seed="$seed" server::connect_wait=600 --expect-coaches "$coaches")
+fi
 # The server runs in DIR: rcssserver 19 writes its default configuration to "~/.rcssserver/" taken literally,
 # i.e. relative to its working directory, so each match gets fresh defaults and the repository stays clean.
 abs_out=$(cd "$out" && pwd)
 cd "$abs_out"
 setsid "$server_bin" server::port="$port" server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2)) \
   server::synch_mode="$synch" server::auto_mode=true server::half_time="$half_time" server::nr_normal_halfs=2 \
-  server::nr_extra_halfs=0 server::penalty_shoot_outs=false "$seed_option" \
+  server::nr_extra_halfs=0 server::penalty_shoot_outs=false "${per_server[@]}" \
   server::game_logging=true server::game_log_dir="$abs_out" server::game_log_fixed=true server::game_log_fixed_name=match \
   server::game_log_compression=0 server::text_logging="$text_log" server::text_log_dir="$abs_out" \
   server::text_log_fixed=true server::text_log_fixed_name=match server::text_log_compression=0 \
