@@ -6,6 +6,7 @@
 #include <limits>
 #include <mutex>
 #include <random>
+#include <stdexcept>
 #include <thread>
 
 namespace fs::assign {
@@ -79,6 +80,17 @@ Status PsoOptions::validate() const {
 ParticleSwarm::ParticleSwarm(PsoOptions options) : options_(std::move(options)) {}
 
 Result<PsoSummary> ParticleSwarm::minimize(const PsoObjective& f, const PsoCallback& progress) const {
+  const int threads = options_.threads;
+  return minimize_batch(
+      [&](const std::vector<std::vector<double>>& x) {
+        std::vector<double> fx(x.size());
+        if (std::string err = evaluate_all(f, x, fx, threads); !err.empty()) throw std::runtime_error(err);
+        return fx;
+      },
+      progress);
+}
+
+Result<PsoSummary> ParticleSwarm::minimize_batch(const PsoBatchObjective& f, const PsoCallback& progress) const {
   if (auto s = options_.validate(); !s.ok()) return s.error();
   const PsoOptions& o = options_;
   const int n = o.particles;
@@ -101,14 +113,21 @@ Result<PsoSummary> ParticleSwarm::minimize(const PsoObjective& f, const PsoCallb
   PsoSummary summary;
   std::vector<double> fx(static_cast<std::size_t>(n), kInf), best_f(static_cast<std::size_t>(n), kInf);
   auto evaluate = [&]() -> std::string {
-    std::string err = evaluate_all(f, x, fx, o.threads);
+    try {
+      std::vector<double> values = f(x);
+      if (values.size() != x.size())
+        return std::to_string(values.size()) + " values for " + std::to_string(x.size()) + " particles";
+      fx = std::move(values);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
     summary.evaluations += n;
     for (double& value : fx)
       if (!std::isfinite(value)) {
         ++summary.non_finite_evaluations;
         value = kInf;
       }
-    return err;
+    return std::string();
   };
   if (auto err = evaluate(); !err.empty()) return Error{"PSO objective failed: " + err};
   best_x = x;

@@ -76,6 +76,34 @@ TEST(ParticleSwarm, SameSeedSameResultWhateverTheThreadCount) {
   EXPECT_NE(a->best_position, d->best_position);
 }
 
+// fs_tune's distributed path: a generation at a time gives the run of one particle at a time, value for value.
+TEST(ParticleSwarm, BatchObjectiveGivesTheSameRun) {
+  PsoOptions o = box(2, -5, 5);
+  o.particles = 6;
+  o.iterations = 20;
+  o.seed = 11;
+  auto one = ParticleSwarm(o).minimize(shifted_rosenbrock);
+  std::vector<int> sizes;
+  auto batch = ParticleSwarm(o).minimize_batch([&](const std::vector<std::vector<double>>& x) {
+    sizes.push_back(static_cast<int>(x.size()));
+    std::vector<double> fx;
+    for (const auto& p : x) fx.push_back(shifted_rosenbrock(p));
+    return fx;
+  });
+  ASSERT_TRUE(one.ok() && batch.ok());
+  EXPECT_EQ(one->best_per_iteration, batch->best_per_iteration);
+  EXPECT_EQ(one->best_position, batch->best_position);
+  EXPECT_EQ(sizes, std::vector<int>(21, 6));
+  auto short_batch = ParticleSwarm(o).minimize_batch(
+      [](const std::vector<std::vector<double>>& x) { return std::vector<double>(x.size() - 1, 0.0); });
+  ASSERT_FALSE(short_batch.ok());
+  EXPECT_EQ(short_batch.error().message, "PSO objective failed: 5 values for 6 particles");
+  auto failing = ParticleSwarm(o).minimize_batch(
+      [](const std::vector<std::vector<double>>&) -> std::vector<double> { throw std::runtime_error("worker lost"); });
+  ASSERT_FALSE(failing.ok());
+  EXPECT_EQ(failing.error().message, "PSO objective failed: worker lost");
+}
+
 TEST(ParticleSwarm, ParallelEvaluationCallsEveryParticle) {
   PsoOptions o = box(1, -1, 1);
   o.particles = 7;

@@ -52,6 +52,9 @@ struct PsoSummary {
 
 /// The objective to minimise; must be thread-safe when `threads > 1`.
 using PsoObjective = std::function<double(const std::vector<double>&)>;
+/// Evaluates one generation: the positions in particle order -> their values in the same order. It may run them
+/// anywhere (other processes, other machines); the run depends only on the values it returns. May throw.
+using PsoBatchObjective = std::function<std::vector<double>(const std::vector<std::vector<double>>&)>;
 /// Progress callback; return false to stop early.
 using PsoCallback = std::function<bool(const PsoProgress&)>;
 
@@ -62,6 +65,9 @@ class ParticleSwarm {
 
   /// Runs the swarm. Errors: invalid options; an exception thrown by the objective (its message).
   Result<PsoSummary> minimize(const PsoObjective& f, const PsoCallback& progress = {}) const;
+  /// The same with a whole generation per call (`threads` is not used). Also an error: a generation whose
+  /// value count is not the particle count.
+  Result<PsoSummary> minimize_batch(const PsoBatchObjective& f, const PsoCallback& progress = {}) const;
 
  private:
   PsoOptions options_;
