@@ -3,16 +3,20 @@
 // atomically and compares PSO weights, hand weights and greedy nearest marking on held-out scenarios.
 //   fs_tune --scenarios-kind engine --scenarios 40 --particles 12 --iterations 12 --seed 1
 //           (continued) --out formations/mark_weights.json
+// With --batch-fds a driver (tools/tune.py) evaluates each generation's particles, each by
+// `fs_tune ... --evaluate W1,...,W5`, which prints one particle's training objective.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "fs/assign/mark_weights.h"
 #include "fs/assign/marking_scenario.h"
 #include "fs/assign/particle_swarm.h"
+#include "fs/assign/pso_pipe.h"
 #include "fs/scenario/engine_marking.h"
 #include "report_exceptions.h"
 
@@ -53,6 +57,17 @@ int run(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of scenarios and swarm");
   app.add_option("--threads", threads, "parallel objective evaluations (0 = hardware threads)");
   app.add_option("--out", out, "weight file to write (atomically)");
+  std::string evaluate_weights, batch_fds;
+  app.add_option("--evaluate", evaluate_weights,
+                 "print the training objective of the weights W1,...,W5 (agent_to_opponent, opponent_to_goal, "
+                 "opponent_to_ball, danger, keep) and exit: one particle, as tools/tune.py runs it");
+  app.add_option("--batch-fds", batch_fds,
+                 "OUT,IN: hand each generation's particles to a driver on file descriptor OUT and read their "
+                 "objectives from IN (tools/tune.py; --threads then only serves the held-out comparison)");
+  app.callback([&] {
+    if (!evaluate_weights.empty() && !batch_fds.empty())
+      throw CLI::ValidationError("--evaluate and --batch-fds exclude each other");
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -63,9 +78,7 @@ int run(int argc, char** argv) {
   const std::uint64_t test_seed = seed + 1000003;
 
   const auto train_k = make_marking_scenarios(engine ? 0 : scenarios, seed);
-  const auto test_k = make_marking_scenarios(engine ? 0 : test_scenarios, test_seed);
   const auto train_e = fs::scenario::make_engine_marking_scenarios(engine ? scenarios : 0, seed);
-  const auto test_e = fs::scenario::make_engine_marking_scenarios(engine ? test_scenarios : 0, test_seed);
   MarkingObjectiveOptions objective;  // threads = 1 inside: PSO evaluates particles in parallel
   fs::scenario::EngineObjectiveOptions engine_objective;
 
@@ -81,9 +94,6 @@ int run(int argc, char** argv) {
   const auto h = hand.to_array();
   pso.initial.assign(h.begin(), h.end());
 
-  std::printf("fs_tune: %s scenarios, %d training scenarios, %d particles x %d iterations, %d threads, seed %llu\n",
-              kind.c_str(), scenarios, particles, iterations, threads, static_cast<unsigned long long>(seed));
-  std::fflush(stdout);
   auto train_objective = [&](const MarkWeights& w) -> double {
     if (engine) {
       auto e = fs::scenario::evaluate_engine(w, train_e, engine_objective);
@@ -99,8 +109,36 @@ int run(int argc, char** argv) {
     std::copy(x.begin(), x.end(), a.begin());
     return train_objective(MarkWeights::from_array(a));
   };
-  ParticleSwarm swarm(pso);
-  auto summary = swarm.minimize(f, [](const PsoProgress& p) {
+  if (!evaluate_weights.empty()) {
+    auto w = parse_mark_weight_list(evaluate_weights);
+    if (!w.ok()) {
+      std::fprintf(stderr, "fs_tune: --evaluate: %s\n", w.error().message.c_str());
+      return 2;
+    }
+    std::printf("%.17g\n", train_objective(*w));
+    return 0;
+  }
+  std::optional<PsoPipe> pipe;
+  if (!batch_fds.empty()) {
+    const std::string task = "--scenarios-kind " + kind + " --scenarios " + std::to_string(scenarios) + " --seed " +
+                             std::to_string(seed) + " --evaluate=";
+    auto p = PsoPipe::open(batch_fds, [task](const std::vector<double>& x) {
+      std::array<double, MarkWeights::kSize> a{};
+      std::copy(x.begin(), x.end(), a.begin());
+      return task + to_weight_list(MarkWeights::from_array(a));
+    });
+    if (!p.ok()) {
+      std::fprintf(stderr, "fs_tune: %s\n", p.error().message.c_str());
+      return 2;
+    }
+    pipe.emplace(std::move(*p));
+  }
+  std::printf("fs_tune: %s scenarios, %d training scenarios, %d particles x %d iterations, %s, seed %llu\n",
+              kind.c_str(), scenarios, particles, iterations,
+              pipe ? "particles evaluated by the driver" : (std::to_string(threads) + " threads").c_str(),
+              static_cast<unsigned long long>(seed));
+  std::fflush(stdout);
+  const auto show_progress = [](const PsoProgress& p) {
     std::printf("  iteration %3d  evaluations %5d  best objective %.4f  [", p.iteration, p.evaluations,
                 p.best_value);
     for (std::size_t d = 0; d < p.best_position->size(); ++d)
@@ -108,7 +146,9 @@ int run(int argc, char** argv) {
     std::printf("]\n");
     std::fflush(stdout);
     return true;
-  });
+  };
+  ParticleSwarm swarm(pso);
+  auto summary = pipe ? swarm.minimize_batch(std::ref(*pipe), show_progress) : swarm.minimize(f, show_progress);
   if (!summary.ok()) {
     std::fprintf(stderr, "fs_tune: %s\n", summary.error().message.c_str());
     return 1;
@@ -129,6 +169,7 @@ int run(int argc, char** argv) {
   std::printf("training objective: PSO %.4f, hand %.4f\n\n", summary->best_value, train_objective(hand));
 
   if (engine) {
+    const auto test_e = fs::scenario::make_engine_marking_scenarios(test_scenarios, test_seed);
     fs::scenario::EngineObjectiveOptions test_objective;
     test_objective.base.threads = threads;
     std::mutex print;
@@ -159,6 +200,7 @@ int run(int argc, char** argv) {
     return 0;
   }
 
+  const auto test_k = make_marking_scenarios(test_scenarios, test_seed);
   MarkingObjectiveOptions test_objective;
   test_objective.threads = threads;
   auto e_pso = evaluate(tuned, test_k, test_objective);

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -71,6 +72,38 @@ std::string to_json_text(const MarkWeights& w, const std::string& comment) {
   j["weights"] = weights;
   if (!comment.empty()) j["comment"] = comment;
   return j.dump(2) + "\n";
+}
+
+std::string to_weight_list(const MarkWeights& w) {
+  std::string out;
+  char buf[40];
+  for (double v : w.to_array()) {
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    if (!out.empty()) out += ',';
+    out += buf;
+  }
+  return out;
+}
+
+Result<MarkWeights> parse_mark_weight_list(const std::string& text) {
+  std::array<double, MarkWeights::kSize> a{};
+  std::size_t start = 0;
+  for (int i = 0; i < MarkWeights::kSize; ++i) {
+    const std::size_t comma = text.find(',', start);
+    if ((comma == std::string::npos) != (i == MarkWeights::kSize - 1))
+      return Error{"weight list '" + text + "': expected " + std::to_string(MarkWeights::kSize) +
+                   " comma-separated numbers (" + MarkWeights::kNames[0] + ", ..., " +
+                   MarkWeights::kNames[MarkWeights::kSize - 1] + ")"};
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    a[i] = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size())
+      return Error{"weight list '" + text + "': " + MarkWeights::kNames[i] + " = '" + item + "' is not a number"};
+    start = comma + 1;
+  }
+  const MarkWeights w = MarkWeights::from_array(a);
+  if (auto s = w.validate(); !s.ok()) return Error{"weight list '" + text + "': " + s.error().message};
+  return w;
 }
 
 Result<MarkWeights> load_mark_weights(const std::string& path) {

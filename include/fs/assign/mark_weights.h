@@ -51,6 +51,12 @@ Result<MarkWeights> load_mark_weights(const std::string& path);
 /// the complete new one.
 Status save_mark_weights(const MarkWeights& w, const std::string& path, const std::string& comment = {});
 
+/// `W1,W2,W3,W4,W5` (the order of `to_array`) with %.17g, so that parse_mark_weight_list gives back the same
+/// doubles: how fs_tune hands one particle to another process.
+std::string to_weight_list(const MarkWeights& w);
+/// Parses to_weight_list's form; errors say what is wrong (count, a non-number, a non-finite value).
+Result<MarkWeights> parse_mark_weight_list(const std::string& text);
+
 /// Writes `text` to `path` atomically (temp + rename). Shared by the assign tools.
 Status write_file_atomically(const std::string& path, const std::string& text);
 
