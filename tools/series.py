@@ -9,15 +9,16 @@
 
 KIND (--left, --right): our formations (learned, learned-base, static, sbsp; tools/start.sh --help) or
 team:PATH, another team's start script taking -h HOST -p PORT -t TEAM (tools/match.sh --help).
-Seeds are 1..N (server::random_seed), so a series on fs_server is repeatable.
+Seeds are 1..N (server::random_seed, player::random_seed); fs_server plays the same game for the same seed, so
+a series on it gives the same table however it is run.
 
 Without --workers/--scheduler the matches are played one after another on PORT..PORT+2. With them each match is
 one task of a Dask distributed cluster: --workers N starts a local cluster of N worker processes (default: one
 per core), --scheduler uses a running one (`dask scheduler`, and `dask worker tcp://HOST:PORT --nthreads 1` on
 each machine, the project built at the same path or at --project-dir). A task picks free ports on its worker's
 loopback, plays with tools/match.sh and returns the match's figures; the match directory stays on the worker's
-disk under --out. A match that fails or runs past --match-timeout is retried once on another worker, then
-reported; Ctrl-C stops every match started.
+disk under --out, and the match's line names its worker. A match that fails or runs past --match-timeout is
+retried once on another worker, then reported; Ctrl-C stops every match started (tools/dask_jobs.py).
 
 The table has, per side: goals per match with a 95 % confidence interval (Student's t over the matches), the
 goal difference per match (left - right) with its interval, shots (on target) and passes completed per match
@@ -30,18 +31,17 @@ each side's positioning: mean |position - target| of players going to or standin
 """
 import argparse
 import csv
-import ctypes
 import glob
 import json
 import math
 import os
 import random
 import re
-import signal
 import socket
-import subprocess
 import sys
-import time
+
+import dask_jobs
+from dask_jobs import run_process
 
 POSITIONING = {"position", "wait"}
 # Two-sided 95 % quantiles of Student's t by degrees of freedom (1..30); 1.96 beyond.
@@ -148,31 +148,7 @@ def play(opts, root, label, seed, port, stop=None):
     `stop()`: polled every second; when true the match is ended (SIGTERM: match.sh stops server and teams)."""
     out = os.path.join(opts["out"], f"{label}-{seed}")
     if not opts["no_play"]:
-        # The match ends with this process too (Linux: the parent-death signal), so no server or team is left
-        # behind by a worker that is stopped.
-        def die_with_parent():
-            try:
-                ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
-            except OSError:
-                pass
-        proc = subprocess.Popen(match_command(opts, root, out, seed, port), stdout=subprocess.PIPE,
-                                stderr=subprocess.PIPE, text=True, preexec_fn=die_with_parent)
-        start = time.monotonic()
-        while True:
-            try:
-                _, err = proc.communicate(timeout=1.0)
-                break
-            except subprocess.TimeoutExpired:
-                late = time.monotonic() - start > opts["match_timeout"]
-                if late or (stop and stop()):
-                    proc.terminate()
-                    try:
-                        proc.communicate(timeout=15)
-                    except subprocess.TimeoutExpired:
-                        proc.kill()
-                    raise RuntimeError(f"match {seed} " + (f"ran past {opts['match_timeout']} s" if late else "stopped"))
-        if proc.returncode != 0:
-            raise RuntimeError(f"match {seed} failed (exit {proc.returncode}): {err.strip()[-400:]}")
+        run_process(match_command(opts, root, out, seed, port), opts["match_timeout"], stop, f"match {seed}")
     return read_match(out, seed)
 
 
@@ -197,68 +173,24 @@ def free_port_block(count=3):
     raise RuntimeError("no free block of UDP ports on 127.0.0.1")
 
 
-def dask_task(opts, project_dir, label, seed, stop_name):
-    """One match on a Dask worker: free ports, tools/match.sh, the figures. Never raises: errors come back as
-    {"error": ...} with the worker's address, so the driver can retry on another worker."""
-    import distributed
-    worker = distributed.get_worker()
-    stop_event = distributed.Event(stop_name)
-    try:
-        stats, positioning = play(opts, project_dir, label, seed, free_port_block(), stop=stop_event.is_set)
-        return {"stats": stats, "positioning": positioning, "worker": worker.address, "name": str(worker.name)}
-    except Exception as e:  # noqa: BLE001 (reported to the driver)
-        return {"error": str(e), "worker": worker.address}
+def match_job(job, stop):
+    """One match on a Dask worker, on free loopback ports."""
+    opts, project_dir, label, seed = job
+    return play(opts, project_dir, label, seed, free_port_block(), stop=stop)
 
 
 def run_serial(opts, root, label, seeds, report):
     for seed in seeds:
         try:
-            stats, positioning = play(opts, root, label, seed, opts["port"])
-            report(seed, stats, positioning, None, None)
+            report(seed, play(opts, root, label, seed, opts["port"]), None, None)
         except RuntimeError as e:
-            report(seed, None, None, None, str(e))
+            report(seed, None, None, str(e))
 
 
 def run_dask(opts, a, root, label, seeds, report):
-    import distributed
-    cluster = None
-    if a.scheduler:
-        client = distributed.Client(a.scheduler)
-    else:
-        cluster = distributed.LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
-                                           host="127.0.0.1", dashboard_address="127.0.0.1:0")
-        client = distributed.Client(cluster)
     project_dir = a.project_dir or root
-    stop_name = f"fs-series-stop-{os.getpid()}-{time.time_ns()}"
-    stop = distributed.Event(stop_name, client=client)
-    try:
-        futures = {client.submit(dask_task, opts, project_dir, label, seed, stop_name, pure=False): (seed, 0)
-                   for seed in seeds}
-        pending = distributed.as_completed(list(futures))
-        for fut in pending:
-            seed, tries = futures.pop(fut)
-            r = fut.result()
-            if "error" not in r:
-                report(seed, r["stats"], r["positioning"], r["name"], None)
-                continue
-            others = [w for w in client.scheduler_info()["workers"] if w != r["worker"]]
-            if tries == 0 and others:
-                print(f"series: {r['error']} on {r['worker']}; retrying on another worker", file=sys.stderr, flush=True)
-                retry = client.submit(dask_task, opts, project_dir, label, seed, stop_name, pure=False,
-                                      workers=others, allow_other_workers=False)
-                futures[retry] = (seed, 1)
-                pending.add(retry)
-            else:
-                report(seed, None, None, None, f"{r['error']} (on {r['worker']})")
-    except KeyboardInterrupt:
-        print("series: stopping every match", file=sys.stderr, flush=True)
-        stop.set()
-        time.sleep(2.0)
-        raise
-    finally:
-        client.close()
-        if cluster:
-            cluster.close()
+    with dask_jobs.Cluster(a.workers, a.scheduler) as cluster:
+        cluster.run(match_job, [(seed, (opts, project_dir, label, seed)) for seed in seeds], report, "series")
 
 
 def side_cells(rows, side):
@@ -302,10 +234,7 @@ def main():
     ap.add_argument("--half-time", type=int, default=300, help="seconds of 10 cycles (300 = 3000 cycles)")
     ap.add_argument("--server-bin", help="server binary (default: the bundled fs_server; e.g. rcssserver)")
     ap.add_argument("--mode", default="synch", choices=["synch", "realtime"])
-    ap.add_argument("--workers", type=int, nargs="?", const=os.cpu_count() or 1,
-                    help="play on a local Dask cluster of N worker processes (default N: one per core)")
-    ap.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="play on a running Dask cluster")
-    ap.add_argument("--project-dir", help="the project's path on the Dask workers (default: this one's)")
+    dask_jobs.add_arguments(ap, "match")
     ap.add_argument("--match-timeout", type=float, default=1800, help="seconds before a match counts as hung")
     ap.add_argument("--out", default="out/series")
     ap.add_argument("--port", type=int, default=6100, help="base port of a serial series (uses PORT..PORT+2)")
@@ -316,13 +245,12 @@ def main():
     ap.add_argument("--no-play", action="store_true",
                     help="do not play: recompute the table from the matches already in --out")
     a = ap.parse_args()
-    if a.n < 1 or (a.workers is not None and a.workers < 1):
-        ap.error("-n and --workers must be >= 1")
-    if a.workers and a.scheduler:
-        ap.error("--workers and --scheduler exclude each other")
+    if a.n < 1:
+        ap.error("-n must be >= 1")
+    dask_jobs.check_arguments(ap, a)
     distributed_run = (a.workers or a.scheduler) and not a.no_play
     if distributed_run:
-        ensure_distributed()
+        dask_jobs.ensure_distributed(__file__, "series")
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     label = a.label or re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{a.left}-vs-{a.right}")
     opts = {k: getattr(a, k) for k in ("left", "right", "half_time", "server_bin", "mode", "left_option",
@@ -330,20 +258,21 @@ def main():
     opts["out"] = os.path.abspath(a.out)
     results, failed, where = {}, [], {}
 
-    def report(seed, stats, positioning, worker, error):
+    def report(seed, figures, worker, error):
         done = len(results) + len(failed) + 1
         bar = "#" * (20 * done // a.n) + "." * (20 - 20 * done // a.n)
         if error:
             failed.append(seed)
             print(f"  [{bar}] {done}/{a.n} match {seed:3d}: FAILED {error}", flush=True)
             return
-        results[seed] = (stats, positioning)
+        results[seed] = figures
+        stats = figures[0]
         if worker:
             where[worker] = where.get(worker, 0) + 1
         L, R = stats["left"], stats["right"]
         print(f"  [{bar}] {done}/{a.n} match {seed:3d}: {stats['result']}  shots {L['shots']}/{R['shots']}  "
               f"passes {L['passes_completed']}/{R['passes_completed']}  possession {L['possession']:.0%}"
-              + (f"  ({worker})" if worker else ""), flush=True)
+              + (f"  worker {worker}" if worker else ""), flush=True)
 
     seeds = list(range(1, a.n + 1))
     if distributed_run:
@@ -361,22 +290,6 @@ def main():
         print(f"series: {len(failed)} match(es) failed: seeds {sorted(failed)}", file=sys.stderr)
         return 1
     return 0
-
-
-def ensure_distributed():
-    """Dask distributed importable, or this script re-run by the interpreter that has it (Debian's
-    python3-distributed belongs to /usr/bin/python3, which need not be the python3 on PATH)."""
-    try:
-        import distributed  # noqa: F401
-        return
-    except ImportError:
-        pass
-    system = "/usr/bin/python3"
-    if (os.path.exists(system) and os.path.realpath(sys.executable) != os.path.realpath(system)
-            and not os.environ.get("FS_SERIES_REEXEC")):
-        os.environ["FS_SERIES_REEXEC"] = "1"
-        os.execv(system, [system, os.path.abspath(__file__)] + sys.argv[1:])
-    sys.exit("series: --workers / --scheduler need Dask distributed (Debian: python3-distributed; PyPI: distributed)")
 
 
 if __name__ == "__main__":
