@@ -17,6 +17,7 @@ using rcss::Side;
 
 Stadium::Stadium(const ServerOptions& opt, Transport& transport, sim::Engine& engine)
     : opt_(opt), sp_(opt_.param), transport_(transport), engine_(engine),
+      client_order_rng_(opt.random_seed.value_or(1) ^ 0x0c11e47ULL),
       sensors_(opt.random_seed.value_or(1) ^ 0x5e5e5e5eULL) {
   // Parameter messages: server_param, player_param, then one player_type per engine type (the engine's types
   // are the ones simulated, so the messages are built from them).
@@ -106,6 +107,7 @@ void Stadium::on_datagram(SocketId socket, const Endpoint& from, std::string_vie
     ++stats_.dropped;
     return;
   }
+  if (keeping_ && ref.kind != ClientRef::Kind::Monitor) return keep(ref, bytes);
   switch (ref.kind) {
     case ClientRef::Kind::Player: return on_player_datagram(ref.index, bytes);
     case ClientRef::Kind::Coach: return on_coach_datagram(ref.index, bytes);
@@ -313,6 +315,12 @@ int Stadium::connected_players() const {
   int n = 0;
   for (const PlayerClient& p : players_) n += p.connected ? 1 : 0;
   return n;
+}
+
+bool Stadium::expected_clients_ready() const {
+  int settled = 0;
+  for (int i = 0; i < 2; ++i) settled += coach_left_[i] || (coaches_[i].connected && coaches_[i].eye_on);
+  return connected_players() == 22 && settled >= opt_.expect_coaches;
 }
 
 }  // namespace fs::server
