@@ -1,5 +1,5 @@
 // fs_train: offline trainer of the learned formation (paper §4, §6.1). Thin main: options and errors here,
-// the work in fs_learn. Subcommands: train, eval, import, import-rcg, scheme.
+// the work in fs_learn. Subcommands: train, eval, compare, import, import-rcg, scheme.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fs/learn/atomic_file.h"
+#include "fs/learn/compare_app.h"
 #include "fs/learn/rcg_import.h"
 #include "fs/learn/train_app.h"
 
@@ -24,6 +25,10 @@ int main(int argc, char** argv) {
   train->add_option("--out", tc.out, "weight file to write")->required();
   train->add_option("--report", tc.report, "report JSON to write");
   train->add_option("--context", tc.context, "context name stored in the weights; selects rows of a 'context' column when present");
+  train->add_option("--recipe", tc.recipe,
+                    "auto: choose hidden size and regularisation on held-out rows (default); paper: the paper's "
+                    "2-36-2 trainlm with early stopping, changed only by the options given")
+      ->check(CLI::IsMember({"auto", "paper"}));
   train->add_option("--hidden", tc.options.hidden, "hidden units")->capture_default_str();
   std::string act = "tanh";
   train->add_option("--activation", act, "hidden units: tanh or logistic")->capture_default_str();
@@ -52,6 +57,24 @@ int main(int argc, char** argv) {
   eval->add_option("--data", ec.data, "snapshot CSV")->required();
   eval->add_option("--report", ec.report, "report JSON to write");
   eval->add_option("--delaunay-from", ec.delaunay_from, "build the Delaunay baseline from this CSV (its samples)");
+  eval->add_flag("--match-roles", ec.match_roles, "pair the field players by least total distance in each row "
+                                                  "(formations whose role numbers differ)");
+
+  CompareCommand cc;
+  std::string seeds = "5";
+  bool cmp_random = false;
+  auto* cmp = app.add_subcommand("compare", "table: default recipe vs paper recipe, Delaunay and kNN over seeded splits");
+  cmp->add_option("INPUTS", cc.inputs, "HELIOS .conf files, snapshot CSVs or directories of HELIOS' expert files "
+                                      "(default $FS_SHARED_DIR/data/helios; exit 77 when none exists)");
+  cmp->add_option("--train", cc.train, "a fixed split: training CSV (with --val, --test)");
+  cmp->add_option("--val", cc.val, "validation CSV of the fixed split");
+  cmp->add_option("--test", cc.test, "test CSV of the fixed split");
+  cmp->add_option("--seeds", seeds, "N (seeds 1..N) or a comma-separated list")->capture_default_str();
+  cmp->add_flag("--random-split", cmp_random, "plain random split (default keeps mirror twins in one part)");
+  cmp->add_option("--scheme", cc.scheme, "scheme file or built-in name")->capture_default_str();
+  cmp->add_option("-j,--threads", cc.threads, "worker threads")->capture_default_str();
+  cmp->add_option("--report", cc.report, "JSON of every run");
+  cmp->add_flag("-q,--quiet", cc.quiet, "no line per run");
 
   std::string in_conf, out_csv;
   auto* imp = app.add_subcommand("import", "convert a HELIOS/fedit formation file to snapshot CSV (+ .roles.json)");
@@ -83,7 +106,31 @@ int main(int argc, char** argv) {
       tc.options.activation = *a;
       tc.options.update = !no_update;
       tc.split.twins_together = !random_split;
+      // A model option chooses the recipe by hand: the paper's with that change (as before --recipe existed).
+      int given = 0;
+      for (const char* o : {"--hidden", "--activation", "--no-update", "--epochs", "--max-fail", "--restarts",
+                            "--ensemble", "--mirror", "--weight-decay", "--bayesian"})
+        given += static_cast<int>(train->count(o));
+      if (given > 0 && train->count("--recipe") == 0) tc.recipe = "paper";
+      if (given > 0 && tc.recipe == "auto")
+        throw std::runtime_error("--recipe auto chooses the model options itself: drop them or use --recipe paper");
       st = run_train(tc);
+    } else if (*cmp) {
+      cc.seeds.clear();
+      if (seeds.find(',') == std::string::npos) {
+        const int n = std::stoi(seeds);
+        if (n < 1) throw std::runtime_error("--seeds: expected N >= 1 or a list");
+        for (int k = 1; k <= n; ++k) cc.seeds.push_back(static_cast<std::uint64_t>(k));
+      } else {
+        for (size_t b = 0, e; b < seeds.size(); b = e + 1) {
+          e = seeds.find(',', b);
+          if (e == std::string::npos) e = seeds.size();
+          cc.seeds.push_back(std::stoull(seeds.substr(b, e - b)));
+        }
+      }
+      cc.split.twins_together = !cmp_random;
+      st = run_compare(cc);
+      if (st && cc.skipped) return kCompareSkipped;
     } else if (*eval) {
       st = run_eval(ec);
     } else if (*imp) {

@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -78,6 +79,7 @@ struct StadiumStats {
   long dropped = 0;            ///< ignored (oversize never reaches us; wrong sender on a client socket, ...)
   long errors_sent = 0;        ///< `(error ...)` replies
   long missed_cycles = 0;      ///< synch cycles that ended by the think timeout
+  long missed_in_game = 0;     ///< ... of them before time_over (cycles that went on without a client's commands)
 };
 
 class Stadium {
@@ -106,14 +108,18 @@ class Stadium {
   void send_synch_visuals();
   /// see_global to online coaches with (eye on).
   void send_coach_visuals();
-  /// Synch mode: `(think)` to every connected player and eye-on coach; clears their done flags.
+  /// Synch mode: `(think)` to every connected player and eye-on coach; clears their done flags. Until the cycle is
+  /// completed or timed out, the datagrams of players and coaches are then kept (a `(done)` or `(bye)` among
+  /// them counts at once) and run client by client in an order drawn from the seed, each client's in the order
+  /// they came: which process got the CPU first would otherwise decide the noise of turns, kicks, tackles and
+  /// catches, who touches the ball first and which say is heard (rcssserver executes commands as they arrive).
   void send_think();
   /// Synch mode: every client sent to think has answered `(done)` (or left).
   bool all_done() const;
-  /// Synch mode: the think timeout expired; counts a missed cycle like rcssserver (more than 20 in a row
-  /// after T > 0 ends the game).
+  /// Synch mode: the think timeout expired; runs the kept datagrams, counts a missed cycle like rcssserver (more
+  /// than 20 in a row after T > 0 end the game).
   void think_timed_out();
-  /// Synch mode: every client answered in time (resets the missed-cycle streak).
+  /// Synch mode: every client answered in time; runs the kept datagrams, resets the missed-cycle streak.
   void cycle_completed();
 
   // ---- state -------------------------------------------------------------------------------------------
@@ -124,6 +130,12 @@ class Stadium {
   /// Called with each line fs_server prints on stdout (the loop prints them; tests collect them).
   void set_output(std::function<void(const std::string&)> out) { out_ = std::move(out); }
   int connected_players() const;
+  /// All 22 players are connected and `expect_coaches` online coaches are settled: gone again after joining, or
+  /// with (eye on), whose (think)/(done) ties their commands to the cycles. (A coach without it acts whenever
+  /// its process gets to it, like fs_coach's type changes, which it retries until the players are there.)
+  bool expected_clients_ready() const;
+  /// Auto mode: the connect wait is over (GameLoop held cycle 0 for it): kick off at the next step.
+  void end_connect_wait() { connect_wait_ = 0; }
   int cycle() const { return engine_.time(); }
   const PlayerClient& player(rcss::Side side, int unum) const { return players_[slot(side, unum)]; }
   const CoachClient& coach(rcss::Side side) const { return coaches_[side == rcss::Side::Left ? 0 : 1]; }
@@ -160,6 +172,10 @@ class Stadium {
   void on_monitor_datagram(int index, std::string_view bytes);
   void execute(int slot, const rcss::PlayerCommand& command);
   void send_sense_body_to(int slot);
+
+  // synch mode's kept datagrams (stadium_kept.cpp)
+  void keep(const ClientRef& ref, std::string_view bytes);
+  void run_kept();
 
   // cycle helpers (stadium_cycle.cpp)
   void check_auto_mode();
@@ -199,6 +215,14 @@ class Stadium {
 
   int connect_wait_ = 0, kick_off_wait_ = 0, game_over_wait_ = 0;
   int missed_in_a_row_ = 0;
+  std::array<bool, 2> coach_left_{false, false};  // an online coach joined and said (bye)
+  struct KeptDatagram {
+    ClientRef ref;
+    std::string bytes;
+  };
+  bool keeping_ = false;                // synch mode, between send_think() and the end of the cycle
+  std::vector<KeptDatagram> kept_;
+  std::mt19937_64 client_order_rng_;    // the order the kept datagrams run in
   bool alive_ = true;
   bool finished_ = false;
   std::unique_ptr<TextLog> text_log_;
