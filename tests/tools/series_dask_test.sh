@@ -5,13 +5,8 @@
 # the same seeds played serially (fs_server is deterministic by seed).
 # Skips (77) without Dask distributed (Debian: python3-distributed) or without the binaries.
 set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-bin=${FS_BIN_DIR:-$root/build/bin}
-py=""
-for p in /usr/bin/python3 python3; do
-  if command -v "$p" >/dev/null && "$p" -c "import distributed" 2>/dev/null; then py=$(command -v "$p"); break; fi
-done
-[ -n "$py" ] || { echo "SKIP: no Python with Dask distributed (apt-get install python3-distributed)"; exit 77; }
+# shellcheck source=dask_python.sh
+source "$(dirname "$0")/dask_python.sh"
 command -v dask >/dev/null || { echo "SKIP: no dask command (python3-distributed)"; exit 77; }
 for b in fs_server fs_player fs_stats fs_coach; do [ -x "$bin/$b" ] || { echo "SKIP: $bin/$b not built"; exit 77; }; done
 export FS_BIN=$bin

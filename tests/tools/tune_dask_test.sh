@@ -3,13 +3,8 @@
 # same weight file, iterations and training objectives, and both workers evaluated particles. Bad input is
 # refused with a clear message. Skips (77) without Dask distributed (Debian: python3-distributed) or fs_tune.
 set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-bin=${FS_BIN_DIR:-$root/build/bin}
-py=""
-for p in /usr/bin/python3 python3; do
-  if command -v "$p" >/dev/null && "$p" -c "import distributed" 2>/dev/null; then py=$(command -v "$p"); break; fi
-done
-[ -n "$py" ] || { echo "SKIP: no Python with Dask distributed (apt-get install python3-distributed)"; exit 77; }
+# shellcheck source=dask_python.sh
+source "$(dirname "$0")/dask_python.sh"
 [ -x "$bin/fs_tune" ] || { echo "SKIP: $bin/fs_tune not built"; exit 77; }
 export FS_BIN=$bin
 tmp=$(mktemp -d)
