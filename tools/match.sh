@@ -3,6 +3,7 @@
 #   tools/match.sh [--left KIND] [--right KIND] [--server-bin PATH] [--mode synch|realtime] [--half-time SECONDS]
 #                  [--seed N] [--out DIR] [--port P] [--view] [--left-name NAME] [--right-name NAME]
 #                  [--left-option ARG]... [--right-option ARG]... [--server-option server::NAME=VALUE]...
+#                  [--left-coach on|off] [--right-coach on|off]
 # KIND: a formation of our team (tools/start.sh --formation: learned, learned-base, static, sbsp), or
 #   team:PATH, any team's start script that takes helios-base's `-h HOST -p PORT -t TEAM` options.
 # --server-bin: e.g. the official rcssserver (`--server-bin rcssserver`, or FS_RCSSSERVER=PATH). Same options
@@ -10,6 +11,7 @@
 # --mode realtime: the server's own 100 ms cycles instead of synch mode (and its text log DIR/match.rcl).
 # --left-option/--right-option pass one more argument to our team's fs_player (repeat, e.g.
 #   --left-option --mark-weights --left-option FILE).
+# --left-coach/--right-coach off: our team plays without its online coach (server's default player types).
 # Prints one result line `TEAM_L G_L - G_R TEAM_R` (from the game log); keeps DIR/match.rcg (rcssmonitor and
 # soccerwindow2 replay it), DIR/stats.json (fs_stats: passes, shots, possession, offences), DIR/match.png and,
 # on fs_server, DIR/match.csv (trace); with --view, DIR/match.html (replay in a browser).
@@ -17,11 +19,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 bin=${FS_BIN:-$root/build/bin}
+[ -d "$bin" ] && bin=$(cd "$bin" && pwd)
 # Our team plays the player and coach of the same binaries (tools/start.sh reads FS_PLAYER).
 export FS_PLAYER=${FS_PLAYER:-$bin/fs_player}
 
 left=learned; right=sbsp; half_time=300; seed=1; out=out/match; port=6000; view=0; mode=synch
-server_bin=""; name_l=""; name_r=""; extra=(); opt_l=(); opt_r=()
+server_bin=""; name_l=""; name_r=""; extra=(); opt_l=(); opt_r=(); coach_l=on; coach_r=on
 while [ $# -gt 0 ]; do
   case "$1" in
     --left) left=$2; shift 2 ;;
@@ -38,9 +41,14 @@ while [ $# -gt 0 ]; do
     --server-option) extra+=("$2"); shift 2 ;;
     --left-option) opt_l+=("$2"); shift 2 ;;
     --right-option) opt_r+=("$2"); shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --left-coach) coach_l=$2; shift 2 ;;
+    --right-coach) coach_r=$2; shift 2 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "match.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
+done
+for c in "$coach_l" "$coach_r"; do
+  [[ "$c" == on || "$c" == off ]] || { echo "match.sh: --left-coach/--right-coach must be on or off, got '$c'" >&2; exit 2; }
 done
 case "$mode" in
   synch) synch=true ;;
@@ -89,7 +97,8 @@ text_log=false
 per_server=(player::random_seed="$seed")
 if [ "$(basename "$server_bin")" = fs_server ]; then
   coaches=0
-  for k in "$left" "$right"; do [[ "$k" == team:* ]] || coaches=$((coaches + 1)); done
+  [[ "$left" == team:* || "$coach_l" == off ]] || coaches=$((coaches + 1))
+  [[ "$right" == team:* || "$coach_r" == off ]] || coaches=$((coaches + 1))
   per_server+=(server::random_seed="$seed" server::connect_wait=600 --expect-coaches "$coaches")
 fi
 # The server runs in DIR: rcssserver 19 writes its default configuration to "~/.rcssserver/" taken literally,
@@ -109,24 +118,26 @@ out=$abs_out
 pids+=("$server_pid")
 sleep 0.5
 
-# start_team SIDE KIND NAME SEED OPTIONS...: our team through tools/start.sh, another through its own script.
+# start_team SIDE KIND NAME SEED COACH OPTIONS...: our team through tools/start.sh, another through its own
+# script.
 start_team() {
-  local side=$1 kind=$2 name=$3 s=$4
-  shift 4
+  local side=$1 kind=$2 name=$3 s=$4 coach_flag=()
+  [ "$5" = off ] && coach_flag=(--without-coach)
+  shift 5
   if [[ "$kind" == team:* ]]; then
     local script=${kind#team:}
     setsid bash "$script" -h 127.0.0.1 -p "$port" -t "$name" >"$out/$side.log" 2>&1 &
   else
-    setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name" --formation "$kind" \
+    setsid bash tools/start.sh -h 127.0.0.1 -p "$port" -t "$name" --formation "$kind" ${coach_flag[@]+"${coach_flag[@]}"} \
       --log-dir "$out/$side" --trace-dir "$out/$side" -- --seed "$s" "$@" >"$out/$side.log" 2>&1 &
   fi
   team_pid=$!
 }
-start_team left "$left" "$name_l" "$seed" ${opt_l[@]+"${opt_l[@]}"}
+start_team left "$left" "$name_l" "$seed" "$coach_l" ${opt_l[@]+"${opt_l[@]}"}
 left_pid=$team_pid
 pids+=("$left_pid")
 sleep 0.5
-start_team right "$right" "$name_r" $((seed + 100)) ${opt_r[@]+"${opt_r[@]}"}
+start_team right "$right" "$name_r" $((seed + 100)) "$coach_r" ${opt_r[@]+"${opt_r[@]}"}
 right_pid=$team_pid
 pids+=("$right_pid")
 

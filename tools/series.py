@@ -4,7 +4,8 @@
   tools/series.py --left learned --right team:/path/to/helios-base/start.sh --server-bin rcssserver -n 50
                   [--half-time 300] [--mode synch|realtime] [--out out/series] [--port 6100]
                   [--workers [N] | --scheduler tcp://HOST:PORT [--project-dir DIR]] [--match-timeout S]
-                  [--left-option=ARG]... [--right-option=ARG]... [--label NAME] [--no-play]
+                  [--left-option=ARG]... [--right-option=ARG]... [--left-coach on|off] [--right-coach on|off]
+                  [--label NAME] [--no-play]
   (write --left-option=--contexts with "=" when ARG starts with "-")
 
 KIND (--left, --right): our formations (learned, learned-base, static, sbsp; tools/start.sh --help) or
@@ -126,6 +127,7 @@ def match_command(opts, root, out, seed, port):
         cmd += ["--left-option", o]
     for o in opts["right_option"]:
         cmd += ["--right-option", o]
+    cmd += ["--left-coach", opts.get("left_coach", "on"), "--right-coach", opts.get("right_coach", "on")]
     return cmd
 
 
@@ -241,6 +243,9 @@ def main():
     ap.add_argument("--left-option", action="append", default=[], metavar="ARG",
                     help="one more fs_player argument for the left team (repeat; match.sh --left-option)")
     ap.add_argument("--right-option", action="append", default=[], metavar="ARG")
+    ap.add_argument("--left-coach", choices=["on", "off"], default="on",
+                    help="our left team with or without its online coach fs_coach (match.sh --left-coach)")
+    ap.add_argument("--right-coach", choices=["on", "off"], default="on")
     ap.add_argument("--label", help="name of the series in the table and its folders (default LEFT-vs-RIGHT)")
     ap.add_argument("--no-play", action="store_true",
                     help="do not play: recompute the table from the matches already in --out")
@@ -254,7 +259,8 @@ def main():
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     label = a.label or re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{a.left}-vs-{a.right}")
     opts = {k: getattr(a, k) for k in ("left", "right", "half_time", "server_bin", "mode", "left_option",
-                                        "right_option", "no_play", "port", "match_timeout")}
+                                        "right_option", "left_coach", "right_coach", "no_play", "port",
+                                        "match_timeout")}
     opts["out"] = os.path.abspath(a.out)
     results, failed, where = {}, [], {}
 
