@@ -5,7 +5,7 @@
                   [--half-time 300] [--mode synch|realtime] [--out out/series] [--port 6100]
                   [--workers [N] | --scheduler tcp://HOST:PORT [--project-dir DIR]] [--match-timeout S]
                   [--left-option=ARG]... [--right-option=ARG]... [--left-coach on|off] [--right-coach on|off]
-                  [--label NAME] [--no-play]
+                  [--label NAME] [--no-play | --resume]
   (write --left-option=--contexts with "=" when ARG starts with "-")
 
 KIND (--left, --right): our formations (learned, learned-base, static, sbsp; tools/start.sh --help) or
@@ -28,7 +28,9 @@ and offences per match: fouls (charge/push), back passes. All from each match's 
 figures are the same on any server). On fs_server, whose CSV trace has the true positions, a second table gives
 each side's positioning: mean |position - target| of players going to or standing at their target (trace intent
 `position` or `wait`), and the mean step of a player's target between consecutive play_on cycles.
---no-play recomputes the tables from the match directories already in --out.
+--no-play recomputes the tables from the match directories already in --out; --resume plays only the seeds
+whose match directory has no stats.json yet (an interrupted or extended series: -n 50 after -n 20) and reads
+the others. The match directories record no binary: resume with the same build.
 """
 import argparse
 import csv
@@ -249,7 +251,11 @@ def main():
     ap.add_argument("--label", help="name of the series in the table and its folders (default LEFT-vs-RIGHT)")
     ap.add_argument("--no-play", action="store_true",
                     help="do not play: recompute the table from the matches already in --out")
+    ap.add_argument("--resume", action="store_true",
+                    help="play only the seeds not yet in --out (same build), read the others")
     a = ap.parse_args()
+    if a.resume and a.no_play:
+        ap.error("--resume plays the missing matches; --no-play plays none: choose one")
     if a.n < 1:
         ap.error("-n must be >= 1")
     dask_jobs.check_arguments(ap, a)
@@ -281,9 +287,18 @@ def main():
               + (f"  worker {worker}" if worker else ""), flush=True)
 
     seeds = list(range(1, a.n + 1))
-    if distributed_run:
+    if a.resume:
+        kept = [s for s in seeds if os.path.exists(os.path.join(opts["out"], f"{label}-{s}", "stats.json"))]
+        for seed in kept:
+            try:
+                report(seed, read_match(os.path.join(opts["out"], f"{label}-{seed}"), seed), None, None)
+            except RuntimeError as e:
+                report(seed, None, None, str(e))
+        seeds = [s for s in seeds if s not in kept]
+        print(f"series: {len(kept)} match(es) already in {opts['out']}, {len(seeds)} to play", flush=True)
+    if distributed_run and seeds:
         run_dask(opts, a, root, label, seeds, report)
-    else:
+    elif seeds:
         run_serial(opts, root, label, seeds, report)
     if not results:
         print("series: no match finished", file=sys.stderr)
