@@ -1,5 +1,5 @@
-# The tools: timing.py and series.py --resume on made-up logs; match.sh with one coach off; series.py on a real Dask scheduler
-# with two workers and tune.py on a local Dask cluster (tool; the Dask ones skip without Dask distributed).
+# The tools: timing.py and series.py --resume on made-up logs; match.sh with one coach off; series.py on a real
+# Dask scheduler with two workers and tune.py on a local Dask cluster (tool; the Dask ones skip without Dask).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME tools_timing COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/timing_test.py)
