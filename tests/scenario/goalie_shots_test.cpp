@@ -33,6 +33,25 @@ TEST(GoalieShots, TheGoalieSavesMoreShotsThanThePreviousOneWithoutBackPasses) {
   EXPECT_GE(now->saved_share(), 0.5);
 }
 
+// The shots seen against helios-base: close, one cycle after a pass, into the open corner. The goalie saves
+// fewer of them than of the settled shots (same goalie, same count), and gives away no back pass.
+TEST(GoalieShots, AfterAPassIntoTheOpenCornerIsHarderThanASettledShot) {
+  GoalieShotOptions o;
+  o.shots = shots_from_env();
+  o.seed = 13;
+  auto settled = run_goalie_shots(o);
+  ASSERT_TRUE(settled.ok()) << settled.error().message;
+  o.after_pass = true;
+  auto now = run_goalie_shots(o);
+  ASSERT_TRUE(now.ok()) << now.error().message;
+  std::printf("goalie shots after a pass (%d, seed 13): saved %.1f %% (caught %d, goals %d); settled shots "
+              "%.1f %%\n", now->shots, 100.0 * now->saved_share(), now->caught, now->goals,
+              100.0 * settled->saved_share());
+  EXPECT_EQ(now->back_passes, 0);
+  EXPECT_LT(now->saved_share(), settled->saved_share());
+  EXPECT_GE(now->saved_share(), 0.3);
+}
+
 // A teammate's back pass: the previous goalie catches it (back_pass_l on the engine's referee, rcssserver's
 // CatchRef rule), the new one clears it and never gives one away.
 TEST(GoalieShots, TheGoalieDoesNotCatchATeammatesBackPass) {

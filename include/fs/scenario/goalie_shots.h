@@ -5,6 +5,12 @@
 /// still at a random point 10..30 m from our goal for `settle_cycles` (the goalie takes position), then the ball
 /// is shot at 2.0..3.0 m/cycle toward a random point of the goal mouth (posts +-0.3 m inside). A shot is saved
 /// when it does not end in our goal: caught, cleared, deflected wide or stopped.
+///
+/// `after_pass`: the shots seen against helios-base (6..16 m from goal, the ball arriving by a pass a cycle
+/// before). The ball is held at a pass origin 8..18 m from the shot point while the goalie settles, passed to the
+/// shot point in 5..9 cycles, and shot one cycle after it arrives, at 2.3..3.0 m/cycle, toward the point of the
+/// goal mouth (9 candidates, posts 0.4 m inside) whose path passes farthest from the goalie (its true position
+/// at the shot): a shooter who picks the open corner, as helios-base's shoot generator does.
 
 #include <cstdint>
 
@@ -18,6 +24,7 @@ struct GoalieShotOptions {
   int shots = 200;           ///< number of shots (each on a fresh engine)
   int settle_cycles = 20;    ///< cycles the ball is held before the shot (goalie positioning)
   int max_cycles = 60;       ///< cycles after the shot before it is judged
+  bool after_pass = false;   ///< the match-like shots above instead of settled ones from 10..30 m
   agent::GoalieOptions goalie;  ///< goalie.legacy = the previous goalie
 };
 
