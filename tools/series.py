@@ -24,8 +24,10 @@ retried once on another worker, then reported; Ctrl-C stops every match started 
 The table has, per side: goals per match with a 95 % confidence interval (Student's t over the matches), the
 goal difference per match (left - right) with its interval, shots (on target) and passes completed per match
 with the completion rate, possession (share of play_on cycles in which that side's player is nearest the ball),
-and offences per match: fouls (charge/push), back passes. All from each match's game log (fs_stats, so the
-figures are the same on any server). On fs_server, whose CSV trace has the true positions, a second table gives
+and offences per match: fouls (charge/push), back passes; then each side's goals per match by where its
+possession began (a set play, or the third of the pitch where it won the ball). All from each match's game log
+(fs_stats, so the figures are the same on any server; `fs_stats --json DIR/match.rcg > DIR/stats.json` brings an
+older match directory up to date). On fs_server, whose CSV trace has the true positions, a second table gives
 each side's positioning: mean |position - target| of players going to or standing at their target (trace intent
 `position` or `wait`), and the mean step of a player's target between consecutive play_on cycles.
 --no-play recomputes the tables from the match directories already in --out; --resume plays only the seeds
@@ -223,6 +225,12 @@ def print_tables(label, rows, positioning):
     print(f"| right | {right} | " + " | ".join(side_cells(rows, "right")) + " |")
     print(f"won-drawn-lost (left): {w}-{d}-{l}; goal difference per match (left - right): {fmt_ci(diff)}; "
           f"goals {sum(r['left']['goals'] for r in rows)} - {sum(r['right']['goals'] for r in rows)}")
+    origins = [("set play", "goals_after_set_play"), ("won in own third", "goals_won_own_third"),
+               ("middle third", "goals_won_middle_third"), ("attacking third", "goals_won_attacking_third")]
+    if all(key in r[side] for r in rows for side in ("left", "right") for _, key in origins):
+        per = lambda side, key: sum(r[side][key] for r in rows) / len(rows)
+        print("goals per match by where the scorer's possession began (left / right): " +
+              ", ".join(f"{name} {per('left', key):.2f} / {per('right', key):.2f}" for name, key in origins))
     pos = [p for p in positioning if p]
     if pos:
         mean = lambda k: sum(p[k] for p in pos if not math.isnan(p[k])) / max(1, sum(not math.isnan(p[k]) for p in pos))

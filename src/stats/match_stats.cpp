@@ -64,6 +64,40 @@ void count_offence(MatchStats& m, PlayMode mode) {
   }
 }
 
+// Counts each goal of the log by where the scorer's last possession began (a score change between shows).
+void count_goal_origins(MatchStats& m, const rcss::RcgLog& log, const std::vector<TouchEvent>& touches) {
+  constexpr double kThird = 105.0 / 6.0;  // the middle third is |x| < 17.5
+  std::size_t k = 0;  // touches before show i: [0, k)
+  for (std::size_t i = 1; i < log.shows.size(); ++i) {
+    while (k < touches.size() && touches[k].show <= i) ++k;
+    const auto& s = log.shows[i];
+    const auto& before = log.shows[i - 1];
+    for (const Side scorer : {Side::Left, Side::Right}) {
+      const int goals = scorer == Side::Left ? s.score_l - before.score_l : s.score_r - before.score_r;
+      if (goals <= 0) continue;
+      // A touch taken in a set play (the show before it not in play_on) starts a possession.
+      auto set_play_kick = [&](const TouchEvent& t) {
+        return t.show > 0 && log.shows[t.show - 1].play_mode != PlayMode::PlayOn;
+      };
+      std::size_t start = k;
+      while (start > 0 && touches[start - 1].side == scorer) {
+        --start;
+        if (set_play_kick(touches[start])) break;
+      }
+      if (start == k) continue;  // an own goal
+      const TouchEvent& first = touches[start];
+      SideStats& side = side_of(m, scorer);
+      if (set_play_kick(first)) {
+        side.goals_after_set_play += goals;
+        continue;
+      }
+      const Vector2D at = first.show > 0 ? log.shows[first.show - 1].ball_pos : log.shows[first.show].ball_pos;
+      const double x = scorer == Side::Left ? at.x : -at.x;
+      (x < -kThird ? side.goals_won_own_third : x < kThird ? side.goals_won_middle_third
+                                                            : side.goals_won_attacking_third) += goals;
+    }
+  }
+}
 
 }  // namespace
 
@@ -73,7 +107,10 @@ void to_json(nlohmann::json& j, const SideStats& s) {
        {"passes_completed", s.passes_completed}, {"shots", s.shots}, {"shots_on_target", s.shots_on_target},
        {"catches", s.catches}, {"tackles", s.tackles}, {"possession", s.possession}, {"fouls", s.fouls},
        {"back_passes", s.back_passes}, {"free_kick_faults", s.free_kick_faults},
-       {"catch_faults", s.catch_faults}, {"offsides", s.offsides}};
+       {"catch_faults", s.catch_faults}, {"offsides", s.offsides},
+       {"goals_after_set_play", s.goals_after_set_play}, {"goals_won_own_third", s.goals_won_own_third},
+       {"goals_won_middle_third", s.goals_won_middle_third},
+       {"goals_won_attacking_third", s.goals_won_attacking_third}};
 }
 
 std::string MatchStats::result_line() const {
@@ -171,6 +208,7 @@ MatchStats compute_stats(const rcss::RcgLog& log, const StatsOptions& opt) {
     ++mine.passes;
     if (same_stretch && next->side == t.side) ++mine.passes_completed;
   }
+  count_goal_origins(m, log, touches);
   return m;
 }
 

@@ -97,6 +97,37 @@ TEST(MatchStats, DribbleIsNotAPassAndShortBallIsNoShot) {
   EXPECT_DOUBLE_EQ(m.left.possession, 1.0);
 }
 
+// Three goals: the left wins the ball from r5 in its own third and scores after a pass; the left scores from
+// its kick-in; the right wins it in the middle third (x = 5 seen from the right is -5) and scores.
+TEST(MatchStats, GoalsCountedByWhereThePossessionBegan) {
+  std::string g = "ULG6\n(team 1 L R 0 0)\n(playmode 1 play_on)\n";
+  g += show(1, 10, 0, 0, 0, {{'l', 6, -21, 0}, {'l', 7, 30, 0}, {'r', 5, 10.3, 0}});
+  g += show(2, 5, 0, -2, 0, {{'l', 6, -21, 0}, {'l', 7, 30, 0}, {'r', 5, 10.3, 0, 1}});
+  g += show(3, -20, 0, 0, 0, {{'l', 6, -21, 0}, {'l', 7, 30, 0}, {'r', 5, 10.3, 0, 1}});
+  g += show(4, -18, 0, 3, 0, {{'l', 6, -21, 0, 1}, {'l', 7, 30, 0}, {'r', 5, 10.3, 0, 1}});
+  g += show(5, 31, 0, 2, 0, {{'l', 6, -21, 0, 1}, {'l', 7, 30, 0, 1}, {'r', 5, 10.3, 0, 1}});
+  g += "(playmode 6 goal_l)\n(team 6 L R 1 0)\n";
+  g += show(6, 52.6, 0, 0, 0, {{'l', 6, -21, 0, 1}, {'l', 7, 30, 0, 1}, {'r', 5, 10.3, 0, 1}});
+  g += "(playmode 10 kick_in_l)\n";
+  g += show(10, 40, 34, 0, 0, {{'l', 6, -21, 0, 1}, {'l', 7, 40, 34.5, 1}, {'r', 5, 10.3, 0, 1}});
+  g += "(playmode 11 play_on)\n";
+  g += show(11, 42, 32, 2, -2, {{'l', 6, -21, 0, 1}, {'l', 7, 40, 34.5, 2}, {'r', 5, 10.3, 0, 1}});
+  g += show(12, 50, 20, 0, 0, {{'l', 6, -21, 0, 1}, {'l', 7, 49.5, 20, 2}, {'r', 5, 10.3, 0, 1}});
+  g += show(13, 51, 10, 0.5, -3, {{'l', 6, -21, 0, 1}, {'l', 7, 49.5, 20, 3}, {'r', 5, 10.3, 0, 1}});
+  g += "(playmode 14 goal_l)\n(team 14 L R 2 0)\n(playmode 20 play_on)\n";
+  g += show(20, 5, 0, 0, 0, {{'l', 6, -21, 0, 1}, {'l', 7, 49.5, 20, 3}, {'r', 5, 5.5, 0, 1}});
+  g += show(21, 2, 0, -3, 0, {{'l', 6, -21, 0, 1}, {'l', 7, 49.5, 20, 3}, {'r', 5, 5.5, 0, 2}});
+  g += "(playmode 30 goal_r)\n(team 30 L R 2 1)\n";
+  g += show(30, -52.6, 0, 0, 0, {{'l', 6, -21, 0, 1}, {'l', 7, 49.5, 20, 3}, {'r', 5, 5.5, 0, 2}});
+  const MatchStats m = parse(g);
+  EXPECT_EQ(m.result_line(), "L 2 - 1 R");
+  EXPECT_EQ(m.left.goals_won_own_third, 1);
+  EXPECT_EQ(m.left.goals_after_set_play, 1);
+  EXPECT_EQ(m.left.goals_won_middle_third + m.left.goals_won_attacking_third, 0);
+  EXPECT_EQ(m.right.goals_won_middle_third, 1);
+  EXPECT_EQ(m.right.goals_won_own_third + m.right.goals_won_attacking_third + m.right.goals_after_set_play, 0);
+}
+
 TEST(MatchStats, JsonHasBothSides) {
   const MatchStats m = parse("ULG6\n(team 1 A B 2 3)\n");
   const std::string j = m.to_json();

@@ -9,6 +9,12 @@
 /// A pass is a kick whose next touch, before the play mode changes, is by another player: completed when that
 /// player is a teammate. A shot is a kick after which the ball, rolling on with ball_decay, would cross the
 /// opponents' goal line within `shot_margin` of the goal mouth (on target: between the posts).
+///
+/// Goal origins: for each goal, where the scoring side's last possession began: its first touch after the
+/// other side's last touch. A possession that began with a set-play kick (kick-off, kick-in, free kick, corner,
+/// goal kick, ...) counts as a set play; otherwise by the ball's x at that touch, in thirds of the pitch length
+/// seen from the scorer (own third, middle, attacking third = the conceding side's own third). A goal with no
+/// touch of the scorer in it (an own goal) counts in none.
 
 #include <string>
 
@@ -34,6 +40,11 @@ struct SideStats {
   int free_kick_faults = 0; ///< free_kick_fault_X
   int catch_faults = 0;     ///< catch_fault_X
   int offsides = 0;         ///< offside_X
+  /// This side's goals by where its possession began (see the file comment).
+  int goals_after_set_play = 0;
+  int goals_won_own_third = 0;
+  int goals_won_middle_third = 0;
+  int goals_won_attacking_third = 0;
 };
 
 struct MatchStats {
