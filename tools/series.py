@@ -5,12 +5,12 @@
                   [--half-time 300] [--mode synch|realtime] [--out out/series] [--port 6100]
                   [--workers [N] | --scheduler tcp://HOST:PORT [--project-dir DIR]] [--match-timeout S]
                   [--left-option=ARG]... [--right-option=ARG]... [--left-coach on|off] [--right-coach on|off]
-                  [--label NAME] [--no-play | --resume]
+                  [--label NAME] [--first-seed FIRST] [--no-play | --resume]
   (write --left-option=--contexts with "=" when ARG starts with "-")
 
 KIND (--left, --right): our formations (learned, learned-base, static, sbsp; tools/start.sh --help) or
 team:PATH, another team's start script taking -h HOST -p PORT -t TEAM (tools/match.sh --help).
-Seeds are 1..N (server::random_seed, player::random_seed); fs_server plays the same game for the same seed, so
+Seeds are 1..N, or FIRST..FIRST+N-1 with --first-seed (server::random_seed, player::random_seed); fs_server plays the same game for the same seed, so
 a series on it gives the same table however it is run.
 
 Without --workers/--scheduler the matches are played one after another on PORT..PORT+2. With them each match is
@@ -242,7 +242,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--left", default="learned")
     ap.add_argument("--right", default="static")
-    ap.add_argument("-n", type=int, default=10, help="matches (seeds 1..N)")
+    ap.add_argument("-n", type=int, default=10, help="matches (seeds 1..N, or FIRST..FIRST+N-1)")
+    ap.add_argument("--first-seed", type=int, default=1, metavar="FIRST",
+                    help="seed of the first match (a series split over machines or days: -n 30 --first-seed 21)")
     ap.add_argument("--half-time", type=int, default=300, help="seconds of 10 cycles (300 = 3000 cycles)")
     ap.add_argument("--server-bin", help="server binary (default: the bundled fs_server; e.g. rcssserver)")
     ap.add_argument("--mode", default="synch", choices=["synch", "realtime"])
@@ -266,6 +268,8 @@ def main():
         ap.error("--resume plays the missing matches; --no-play plays none: choose one")
     if a.n < 1:
         ap.error("-n must be >= 1")
+    if a.first_seed < 1:
+        ap.error("--first-seed must be >= 1")
     dask_jobs.check_arguments(ap, a)
     distributed_run = (a.workers or a.scheduler) and not a.no_play
     if distributed_run:
@@ -294,7 +298,7 @@ def main():
               f"passes {L['passes_completed']}/{R['passes_completed']}  possession {L['possession']:.0%}"
               + (f"  worker {worker}" if worker else ""), flush=True)
 
-    seeds = list(range(1, a.n + 1))
+    seeds = list(range(a.first_seed, a.first_seed + a.n))
     if a.resume:
         kept = [s for s in seeds if os.path.exists(os.path.join(opts["out"], f"{label}-{s}", "stats.json"))]
         for seed in kept:

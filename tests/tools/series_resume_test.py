@@ -36,6 +36,21 @@ class ResumeTest(unittest.TestCase):
             self.assertIn("goals 2 - 1", out)  # the two read matches
             self.assertNotEqual(r.returncode, 0)  # the missing match failed
 
+    def test_first_seed_moves_the_seeds(self):
+        with tempfile.TemporaryDirectory() as d:
+            for seed in (1, 21, 22):
+                m = os.path.join(d, f"s-{seed}")
+                os.makedirs(m)
+                with open(os.path.join(m, "stats.json"), "w") as f:
+                    json.dump({"result": f"A {seed} - 0 B", "left": side("A", seed), "right": side("B", 0)}, f)
+            env = dict(os.environ, FS_BIN=os.path.join(d, "no-build"))
+            r = subprocess.run([sys.executable, SERIES, "-n", "3", "--first-seed", "21", "--resume", "--out", d,
+                                "--label", "s", "--match-timeout", "60"], capture_output=True, text=True, env=env)
+            out = r.stdout + r.stderr
+            self.assertIn("2 match(es) already in", out)  # 21 and 22; seed 1 is not in 21..23
+            self.assertRegex(out, r"match  23: FAILED")
+            self.assertIn("goals 43 - 0", out)  # 21 + 22
+
     def test_resume_and_no_play_exclude_each_other(self):
         r = subprocess.run([sys.executable, SERIES, "--resume", "--no-play"], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
