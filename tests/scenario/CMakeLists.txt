@@ -4,3 +4,5 @@ fs_gtest(scenario_test SOURCES engine_marking_test.cpp DEPS fs_scenario LABELS m
 fs_gtest(scenario_match_test SOURCES seeing_match_test.cpp DEPS fs_scenario LABELS match)
 # Random shots at our goalie on the in-process engine (see-based goalie): new vs previous goalie, label match.
 fs_gtest(scenario_goalie_test SOURCES goalie_shots_test.cpp DEPS fs_scenario LABELS match)
+# Build-up under pressure: our defenders with the ball in our third against scripted pressers, label match.
+fs_gtest(scenario_build_up_test SOURCES build_up_test.cpp DEPS fs_scenario LABELS match)
