@@ -44,7 +44,8 @@ std::string TraceRow::to_csv() const {
 
 Decision::Decision(std::unique_ptr<Formation> formation, DecisionOptions options, ContextSource contexts)
     : formation_(std::move(formation)), options_(options), contexts_(std::move(contexts)), team_(options.team),
-      blend_(options.context_blend_cycles), goalie_(options.goalie), stamina_(options.stamina) {}
+      blend_(options.context_blend_cycles), planner_(options.planner), goalie_(options.goalie),
+      stamina_(options.stamina) {}
 
 bool Decision::our_kickoff_expected(const world::WorldModel& wm) const {
   const auto& gm = wm.gameMode();

@@ -1,11 +1,14 @@
 // fs_skills: the ball skills on engine scenarios (fs_sim physics and noise): interception prediction against
-// what happened, and the smart kick (1-3 touches) against a one-kick baseline.
+// what happened, the smart kick (1-3 touches) against a one-kick baseline, and build-ups under pressure with
+// the planner's margins as options.
 //   fs_skills --intercept 1000 --kick 1000 --planner 1000 --seed 1
+//   fs_skills --intercept 0 --kick 0 --build-up 300 --own-third-margin 2
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <exception>
 
+#include "fs/scenario/build_up.h"
 #include "fs/scenario/skill_scenarios.h"
 #include "report_exceptions.h"
 
@@ -21,6 +24,18 @@ int run(int argc, char** argv) {
   app.add_option("--planner", planner, "random 11 vs 11 states timed through the action planner (0 = skip)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--seed", seed, "scenario seed");
+  int build_up = 0;
+  fs::scenario::BuildUpOptions bo;
+  auto& po = bo.decision.planner;
+  app.add_option("--build-up", build_up, "build-ups from our third under pressure (0 = skip)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--opponents", bo.opponents, "build-up: scripted pressing attackers")->check(CLI::Range(1, 10));
+  app.add_option("--own-third-margin", po.own_third_extra_margin,
+                 "build-up: extra cycles of margin a pass from our third needs");
+  app.add_option("--safety-margin", po.safety_margin, "build-up: cycles of margin every pass needs");
+  app.add_option("--clear-dist", po.clear_opp_dist, "build-up: clear when nothing is safe and an opponent is this close (m)");
+  app.add_option("--hold-dist", po.hold_opp_dist, "build-up: hold only with no opponent this close (m)");
+  app.add_option("--pressed-dist", bo.decision.pressed_dist, "build-up: one-touch kicks with an opponent this close (m)");
   CLI11_PARSE(app, argc, argv);
   using clock = std::chrono::steady_clock;
   if (intercept > 0) {
@@ -33,6 +48,16 @@ int run(int argc, char** argv) {
     std::printf("smart %s\n", s.summary().c_str());
     const auto b = fs::scenario::run_kick_scenarios(kick, seed, false);
     std::printf("one-kick baseline %s\n", b.summary().c_str());
+  }
+  if (build_up > 0) {
+    bo.trials = build_up;
+    bo.seed = seed;
+    const auto r = fs::scenario::run_build_up(bo);
+    if (!r.ok()) {
+      std::fprintf(stderr, "fs_skills: %s\n", r.error().message.c_str());
+      return 2;
+    }
+    std::printf("%s\n", r->summary().c_str());
   }
   if (planner > 0) std::printf("%s\n", fs::scenario::run_planner_scenarios(planner, seed).summary().c_str());
   return 0;

@@ -82,6 +82,8 @@ struct DecisionOptions {
   /// formation's targets as they are.
   bool attack_line = true;
   AttackLineOptions attack;
+  /// The with-ball planner's candidates and margins (action_planner.h).
+  ActionPlannerOptions planner;
 };
 
 /// What the decision did this cycle (for logs and tests).
