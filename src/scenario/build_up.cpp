@@ -21,6 +21,13 @@ constexpr int kField = 7;  // our field players 2..8
 
 // Sum of the opponents' kicks and of their tackles with the ball within reach (the engine counts every tackle
 // command).
+double nearest_of(const sim::Engine& eng, Side side, Vector2D at) {
+  double best = 1e9;
+  for (const auto& p : eng.players())
+    if (p.enabled && p.side == side) best = std::min(best, p.pos.dist(at));
+  return best;
+}
+
 int opponent_touches(const sim::Engine& eng) {
   int n = 0;
   for (const auto& p : eng.players()) {
@@ -36,9 +43,10 @@ int opponent_touches(const sim::Engine& eng) {
 std::string BuildUpResult::summary() const {
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "build-up (%d trials): escaped %.1f %% (mean %.1f cycles), lost in our third %.1f %% (goals after "
-                "a loss %d), out %.1f %%, undecided %.1f %%",
-                trials, 100.0 * share(escaped), mean_cycles_to_escape, 100.0 * share(lost), goals_after_loss,
+                "build-up (%d trials): escaped %.1f %% (mean %.1f cycles), lost in our third %.1f %% (%.1f %% at "
+                "our feet; goals after a loss %d), out %.1f %%, undecided %.1f %%",
+                trials, 100.0 * share(escaped), mean_cycles_to_escape, 100.0 * share(lost),
+                100.0 * share(lost_at_feet), goals_after_loss,
                 100.0 * share(out), 100.0 * share(undecided));
   return buf;
 }
@@ -110,6 +118,7 @@ Result<BuildUpResult> run_build_up(const BuildUpOptions& o) {
     for (int t = 0; t < o.cycles + o.attack_cycles; ++t) {
       const int touches_before = opponent_touches(eng);
       const Vector2D ball_before = eng.ball().pos;
+      const double ours_before = nearest_of(eng, Side::Left, ball_before);
       ours.act(eng);
       press.act(eng);
       eng.step();
@@ -123,6 +132,7 @@ Result<BuildUpResult> run_build_up(const BuildUpOptions& o) {
       }
       if (opponent_touches(eng) > touches_before && ball_before.x < kOwnThirdX) {
         ++res.lost;
+        if (ours_before < 2.0) ++res.lost_at_feet;
         lost_at = t;
         decided = true;
         if (goal) {

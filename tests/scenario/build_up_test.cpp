@@ -27,6 +27,7 @@ TEST(BuildUp, EveryTrialHasOneOutcomeAndBothHappen) {
   EXPECT_GT(r->escaped, 0);
   EXPECT_GT(r->lost, 0);
   EXPECT_LE(r->goals_after_loss, r->lost);
+  EXPECT_LE(r->lost_at_feet, r->lost);
 }
 
 TEST(BuildUp, BadOpponentCountIsAnError) {

@@ -30,7 +30,9 @@ struct BuildUpOptions {
 struct BuildUpResult {
   int trials = 0;
   int escaped = 0;        ///< the ball out of our third, no opponent touch in it
-  int lost = 0;           ///< an opponent touched the ball in our third
+  int lost = 0;           ///< an opponent touched the ball in our third...
+  int lost_at_feet = 0;   ///< ...of which with the ball within 2 m of one of our players the cycle before (a
+                          ///< tackle or a contest at the ball), the rest in flight (a pass or clearance cut out)
   int out = 0;            ///< play stopped first (kick-in, corner, ...)
   int undecided = 0;      ///< none of these within `cycles`
   int goals_after_loss = 0;
