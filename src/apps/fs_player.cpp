@@ -58,6 +58,14 @@ int main(int argc, char** argv) {
                  "With --attack-line on: how many of the most advanced field roles go up to the offside line")
       ->capture_default_str()
       ->check(CLI::Range(1, 10));
+  app.add_option("--pass-margin", opt.decision.planner.safety_margin,
+                 "Cycles a pass or dribble must beat the fastest opponent by")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 5));
+  app.add_option("--own-third-margin", opt.decision.planner.own_third_extra_margin,
+                 "Extra cycles of margin a pass from our third needs")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 5));
   std::string stamina_policy = "on";
   app.add_option("--stamina-policy", stamina_policy,
                  "Dash powers from the stamina policy by role and situation: on | off (fixed powers)")
