@@ -32,7 +32,7 @@ int run(int argc, char** argv) {
   app.add_option("--opponents", bo.opponents, "build-up: scripted pressing attackers")->check(CLI::Range(1, 10));
   app.add_option("--own-third-margin", po.own_third_extra_margin,
                  "build-up: extra cycles of margin a pass from our third needs");
-  app.add_option("--safety-margin", po.safety_margin, "build-up: cycles of margin every pass needs");
+  app.add_option("--pass-margin", po.safety_margin, "build-up: cycles of margin every pass needs");
   app.add_option("--clear-dist", po.clear_opp_dist, "build-up: clear when nothing is safe and an opponent is this close (m)");
   app.add_option("--hold-dist", po.hold_opp_dist, "build-up: hold only with no opponent this close (m)");
   app.add_option("--pressed-dist", bo.decision.pressed_dist, "build-up: one-touch kicks with an opponent this close (m)");
