@@ -19,6 +19,7 @@ using namespace std::chrono_literals;
 using fs::testing::bin_dir;
 using fs::testing::Child;
 using fs::testing::free_udp_port;
+using fs::testing::free_udp_ports;
 using fs::testing::slurp;
 using fs::testing::wait_for_text;
 
@@ -47,11 +48,12 @@ class PlayerProcess : public ::testing::Test {
   }
   /// fs_server on a free port (synch mode, no auto mode: the game never starts by itself).
   std::unique_ptr<Child> start_server(int port, bool synch = true) {
+    const std::vector<int> coach_ports = free_udp_ports(2, {port});
     auto s = std::make_unique<Child>(
         server_,
         std::vector<std::string>{"server::port=" + std::to_string(port),
-                                 "server::coach_port=" + std::to_string(free_udp_port()),
-                                 "server::olcoach_port=" + std::to_string(free_udp_port()),
+                                 "server::coach_port=" + std::to_string(coach_ports[0]),
+                                 "server::olcoach_port=" + std::to_string(coach_ports[1]),
                                  std::string("server::synch_mode=") + (synch ? "true" : "false"),
                                  "server::auto_mode=false", "server::game_logging=false",
                                  "server::text_logging=false"},

@@ -105,9 +105,8 @@ std::string decide(const Client& c) {
 TEST(MatchTest, ShortSynchGameOverUdpToTimeOver) {
   const fsys::path dir = fsys::temp_directory_path() / ("fs_match_" + std::to_string(::getpid()));
   fsys::create_directories(dir);
-  const int port = testing::free_udp_port();
-  const int coach_port = testing::free_udp_port();
-  const int olcoach_port = testing::free_udp_port();
+  const std::vector<int> ports = testing::free_udp_ports(3);
+  const int port = ports[0], coach_port = ports[1], olcoach_port = ports[2];
   ServerProcess server({"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(coach_port),
                         "server::olcoach_port=" + std::to_string(olcoach_port), "server::synch_mode=true",
                         "server::auto_mode=true", "server::fullstate_l=true", "server::fullstate_r=true",
@@ -278,10 +277,11 @@ TEST(MatchTest, RealTimeModeTimingAndSigint) {
   namespace fsys = std::filesystem;
   const fsys::path dir = fsys::temp_directory_path() / ("fs_rt_" + std::to_string(::getpid()));
   fsys::create_directories(dir);
-  const int port = testing::free_udp_port();
+  const std::vector<int> ports = testing::free_udp_ports(3);
+  const int port = ports[0];
   testing::ServerProcess server(
-      {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(testing::free_udp_port()),
-       "server::olcoach_port=" + std::to_string(testing::free_udp_port()), "server::game_log_dir=" + dir.string(),
+      {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(ports[1]),
+       "server::olcoach_port=" + std::to_string(ports[2]), "server::game_log_dir=" + dir.string(),
        "server::text_log_dir=" + dir.string()},
       (dir / "server.out").string());
   ASSERT_TRUE(server.wait_ready(std::chrono::seconds(10))) << server.output();
@@ -391,7 +391,8 @@ std::string play_paced_game(const fsys::path& dir, std::chrono::milliseconds pac
 TEST(MatchTest, SameSeedSameGameLogWhateverTheConnectPace) {
   const fsys::path dir = fsys::temp_directory_path() / ("fs_pace_" + std::to_string(::getpid()));
   fsys::create_directories(dir);
-  const std::array<int, 3> ports{testing::free_udp_port(), testing::free_udp_port(), testing::free_udp_port()};
+  const std::vector<int> picked = testing::free_udp_ports(3);
+  const std::array<int, 3> ports{picked[0], picked[1], picked[2]};
   const std::string fast = play_paced_game(dir, std::chrono::milliseconds(0), ports);
   const std::string slow = play_paced_game(dir, std::chrono::milliseconds(60), ports);
   ASSERT_GT(fast.size(), 10000u);

@@ -32,11 +32,12 @@ TEST(ProbeTest, HandshakeFactsEqualRcssserver19) {
     GTEST_SKIP() << "FS_SHARED_DIR with tools/rcss_probe.py not available";
   const fsys::path dir = fsys::temp_directory_path() / ("fs_probe_" + std::to_string(::getpid()));
   fsys::create_directories(dir);
-  const int port = testing::free_udp_port();
+  const std::vector<int> ports = testing::free_udp_ports(3);
+  const int port = ports[0];
   // As the reference was taken: synch mode, no auto mode.
   testing::ServerProcess server(
-      {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(testing::free_udp_port()),
-       "server::olcoach_port=" + std::to_string(testing::free_udp_port()), "server::synch_mode=true",
+      {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(ports[1]),
+       "server::olcoach_port=" + std::to_string(ports[2]), "server::synch_mode=true",
        "server::auto_mode=false", "server::game_logging=false", "server::text_logging=false"},
       (dir / "server.out").string());
   ASSERT_TRUE(server.wait_ready(std::chrono::seconds(10))) << server.output();

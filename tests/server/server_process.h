@@ -11,6 +11,9 @@
 
 namespace fs::server::testing {
 
+using fs::testing::free_udp_port;
+using fs::testing::free_udp_ports;
+
 class ServerProcess {
  public:
   /// `args` are fs_server's arguments; stdout and stderr go to `log_path`.

@@ -77,17 +77,4 @@ class UdpTestClient {
   bool nul_terminated_ = true;
 };
 
-/// A UDP port that was free a moment ago (bind to 0, read, close).
-inline int free_udp_port() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in me{};
-  me.sin_family = AF_INET;
-  me.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&me), sizeof me);
-  socklen_t len = sizeof me;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&me), &len);
-  ::close(fd);
-  return ntohs(me.sin_port);
-}
-
 }  // namespace fs::server::testing

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -85,22 +86,32 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-/// A UDP port on loopback that was free a moment ago (bound to port 0 and released).
-inline int free_udp_port() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  if (fd < 0) return 0;
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  socklen_t len = sizeof a;
-  int port = 0;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0)
-    port = ntohs(a.sin_port);
-  ::close(fd);
-  return port;
+/// `n` distinct UDP ports on loopback, none of them in `besides`, that were free a moment ago. Every socket stays
+/// bound until all are picked: picked and released one at a time, the kernel may hand out the same port twice
+/// (a server given one port for players and coach then refuses to start).
+inline std::vector<int> free_udp_ports(std::size_t n, const std::vector<int>& besides = {}) {
+  std::vector<int> fds, ports;
+  while (ports.size() < n && fds.size() < n + besides.size() + 8) {
+    const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+    if (fd < 0) break;
+    fds.push_back(fd);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof a;
+    if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0)
+      continue;
+    const int port = ntohs(a.sin_port);
+    if (std::find(besides.begin(), besides.end(), port) == besides.end()) ports.push_back(port);
+  }
+  for (int fd : fds) ::close(fd);
+  ports.resize(n, 0);
+  return ports;
 }
+
+/// A UDP port on loopback that was free a moment ago.
+inline int free_udp_port() { return free_udp_ports(1)[0]; }
 
 /// Waits until `file` contains `text`.
 inline bool wait_for_text(const std::filesystem::path& file, const std::string& text,
