@@ -17,6 +17,7 @@ fs_library(fs_agent SOURCES
   attack_line.cpp
   stamina_policy.cpp
   tackle.cpp
+  keeper_reach.cpp
   goalie.cpp
   defence.cpp
   decision.cpp

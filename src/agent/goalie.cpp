@@ -5,6 +5,7 @@
 
 #include "fs/agent/body_skills.h"
 #include "fs/agent/intercept.h"
+#include "fs/agent/keeper_reach.h"
 #include "fs/agent/kick_planner.h"
 #include "fs/agent/tackle.h"
 
@@ -111,60 +112,12 @@ std::optional<double> catch_direction(Vector2D ball_rel, double body, const rcss
 
 namespace {
 
-// v19 dash direction rate (rcssserver player.cpp dash()).
-double goalie_dash_dir_rate(const rcss::ServerParam& sp, double dir) {
-  const double a = std::abs(dir);
-  if (a <= 90.0) return 1.0 - (1.0 - sp.side_dash_rate) * a / 90.0;
-  return sp.side_dash_rate + (sp.back_dash_rate - sp.side_dash_rate) * (a - 90.0) / 90.0;
-}
-
-// Best progress per unit of dash power toward relative direction `rel` (deg from the body): the dash
-// direction maximising dir_rate(d) cos(rel - d).
-double goalie_best_dash_eff(const rcss::ServerParam& sp, double rel, double* dir_out = nullptr) {
-  double best_dir = 0.0, best_eff = -1.0;
-  for (double d = -180.0; d <= 180.0; d += 5.0) {
-    const double eff = goalie_dash_dir_rate(sp, d) * std::cos((rel - d) * kDegToRad);
-    if (eff > best_eff) {
-      best_eff = eff;
-      best_dir = d;
-    }
-  }
-  if (dir_out) *dir_out = best_dir;
-  return best_eff;
-}
-
-// Distance covered in `n` dashes of accel `a` per cycle from speed `v0` along the line (player decay `decay`).
-double goalie_cover(int n, double a, double v0, double decay, double vmax) {
-  double v = v0, covered = 0.0;
-  for (int i = 0; i < n; ++i) {
-    v = std::min(v + a, vmax);
-    covered += v;
-    v *= decay;
-  }
-  return covered;
+KeeperBody keeper_body(const world::WorldModel& wm) {
+  const auto& self = wm.self();
+  return {*self.pos, self.vel, self.body, self.effort};
 }
 
 }  // namespace
-
-int Goalie::goalie_reach_cycles(const world::WorldModel& wm, Vector2D p, double reach) const {
-  // The goalie's own reach model: omni dashes without turning (v19 dash direction rates), or one turn and
-  // then forward dashes; whichever is quicker.
-  const auto& self = wm.self();
-  const auto& sp = wm.server_param();
-  const auto& t = wm.self_type();
-  const Vector2D to = p - *self.pos;
-  const double dist = to.length() - reach;
-  if (dist <= 0.0) return 0;
-  const double rel = normalize_deg(to.dir_deg() - self.body);
-  const double eff = std::max(0.0, goalie_best_dash_eff(sp, rel));
-  const double a = sp.max_dash_power * t.dash_power_rate * std::max(self.effort, 0.1);
-  const double v_along = std::max(0.0, self.vel.dot(to) / std::max(to.length(), 1e-6));
-  for (int n = 1; n <= 60; ++n) {
-    if (eff > 0.05 && goalie_cover(n, a * eff, v_along, t.player_decay, t.player_speed_max) >= dist) return n;
-    if (n >= 2 && goalie_cover(n - 1, a, 0.0, t.player_decay, t.player_speed_max) >= dist) return n;
-  }
-  return 1000;
-}
 
 BodyCommand Goalie::move_to(const world::WorldModel& wm, Vector2D target, double power, double tolerance,
                             bool allow_turn) {
@@ -177,17 +130,15 @@ BodyCommand Goalie::move_to(const world::WorldModel& wm, Vector2D target, double
   // goalie slides along its line forward or backward without turning.
   const double rel = normalize_deg(to.dir_deg() - self.body);
   double best_dir = 0.0;
-  const double best_eff = goalie_best_dash_eff(sp, rel, &best_dir);
+  const double best_eff = best_dash_efficiency(sp, rel, &best_dir);
   // Turn first when a turn and forward dashes get there sooner than dashing in the best direction now.
   {
     const auto& t = wm.self_type();
     const double a = sp.max_dash_power * t.dash_power_rate * std::max(self.effort, 0.1);
     int omni = 1000, turned = 1000;
     for (int n = 1; n <= 40 && (omni == 1000 || turned == 1000); ++n) {
-      if (omni == 1000 && goalie_cover(n, a * std::max(best_eff, 0.0), 0.0, t.player_decay, t.player_speed_max) >= dist)
-        omni = n;
-      if (turned == 1000 && n >= 2 && goalie_cover(n - 1, a, 0.0, t.player_decay, t.player_speed_max) >= dist)
-        turned = n;
+      if (omni == 1000 && dash_cover(n, a * std::max(best_eff, 0.0), 0.0, t) >= dist) omni = n;
+      if (turned == 1000 && n >= 2 && dash_cover(n - 1, a, 0.0, t) >= dist) turned = n;
     }
     // Never two turns in a row (a new estimate next cycle would turn again and the goalie never runs).
     if (allow_turn && turned < omni && std::abs(rel) > 20.0 && wm.cycle() - last_turn_cycle_ > 1) {
@@ -385,7 +336,7 @@ std::optional<BodyCommand> Goalie::decide(const world::WorldModel& wm, StaminaPo
     for (int k = 1; k <= 40 && b.x > -52.5 - 0.5; ++k) {
       b += v;
       v *= sp.ball_decay;
-      const int late = goalie_reach_cycles(wm, b, reach) - k;
+      const int late = keeper_reach_cycles(keeper_body(wm), b, reach, sp, type) - k;
       if (late < best_late) {
         best_late = late;
         point = b;

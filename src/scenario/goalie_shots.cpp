@@ -6,7 +6,9 @@
 #include <random>
 #include <utility>
 
+#include "fs/agent/keeper_reach.h"
 #include "fs/scenario/seeing_player.h"
+#include "fs/world/rcss_adapter.h"
 #include "fs/sim/engine.h"
 
 namespace fs::scenario {
@@ -110,7 +112,10 @@ Result<GoalieShotResult> run_goalie_shots(const GoalieShotOptions& o) {
   GoalieShotResult res;
   Uniform uniform(o.seed);
   rcss::ServerParam sp;
-  for (int s = 0; s < o.shots; ++s) {
+  // The goalie is our only defender, so the receiver of the pass would always be offside (in matches our back
+  // line keeps the shooter onside): the referee's call would count as a save.
+  sp.use_offside = false;
+  for (int s = 0; res.shots < o.shots && s < 2 * o.shots; ++s) {
     sim::EngineOptions eo;
     eo.seed = o.seed * 7919 + static_cast<std::uint64_t>(s);
     sim::Engine eng(sp, eo);
@@ -160,6 +165,11 @@ Result<GoalieShotResult> run_goalie_shots(const GoalieShotOptions& o) {
       eng.take_referee_messages(referee);
       ours.sense(eng, referee);
     }
+    if (eng.play_mode() != rcss::PlayMode::PlayOn) {
+      // The goalie came out and caught the ball the passer was holding still: no pass, no shot.
+      ++res.discarded;
+      continue;
+    }
     kick_exactly(eng, ours, referee, 10, origin, pass);
     for (int t = 1; t < pass_cycles && eng.play_mode() == rcss::PlayMode::PlayOn && !eng.ball_catcher(); ++t) {
       ours.act(eng);
@@ -174,8 +184,14 @@ Result<GoalieShotResult> run_goalie_shots(const GoalieShotOptions& o) {
       continue;
     }
     const sim::PlayerState* keeper = eng.find_player(Side::Left, 1);
-    const Vector2D aim = open_corner(shot_at, keeper->pos, sp);
-    kick_exactly(eng, ours, referee, 9, shot_at, (aim - shot_at).with_length(uniform(2.3, 3.0)));
+    const double speed = uniform(2.3, 3.0);
+    Vector2D aim = open_corner(shot_at, keeper->pos, sp);
+    if (o.aim == ShotAim::Reach) {
+      const agent::KeeperBody k{keeper->pos, keeper->vel, keeper->body, keeper->effort};
+      aim = agent::worst_shot(k, shot_at, speed, 1, sp.catchable_area_l, sp,
+                               world::to_params(eng.player_types().at(keeper->type))).aim;
+    }
+    kick_exactly(eng, ours, referee, 9, shot_at, (aim - shot_at).with_length(speed));
     judge_shot(eng, ours, referee, o.max_cycles, res);
   }
   return res;

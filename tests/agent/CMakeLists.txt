@@ -11,4 +11,4 @@ if(TARGET fs_server AND TARGET fs_player)
   add_dependencies(agent_player_process_test fs_server fs_player)
 endif()
 # The ball skills against the in-process engine (interception, smart kick, hold, planner): ~seconds.
-fs_gtest(agent_skills_test SOURCES ball_skills_test.cpp DEPS fs_agent fs_scenario fs_sim)
+fs_gtest(agent_skills_test SOURCES ball_skills_test.cpp keeper_reach_test.cpp DEPS fs_agent fs_scenario fs_sim)

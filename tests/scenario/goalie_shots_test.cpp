@@ -33,9 +33,9 @@ TEST(GoalieShots, TheGoalieSavesMoreShotsThanThePreviousOneWithoutBackPasses) {
   EXPECT_GE(now->saved_share(), 0.5);
 }
 
-// The shots seen against helios-base: close, one cycle after a pass, into the open corner. The goalie saves
-// fewer of them than of the settled shots (same goalie, same count), and gives away no back pass.
-TEST(GoalieShots, AfterAPassIntoTheOpenCornerIsHarderThanASettledShot) {
+// The shots seen against helios-base: close, one cycle after a pass, where the goalie is latest. The goalie
+// saves far fewer of them than of the settled shots (same goalie, same count), and gives away no back pass.
+TEST(GoalieShots, AfterAPassWhereTheGoalieIsLatestIsHarderThanASettledShot) {
   GoalieShotOptions o;
   o.shots = shots_from_env();
   o.seed = 13;
@@ -48,8 +48,8 @@ TEST(GoalieShots, AfterAPassIntoTheOpenCornerIsHarderThanASettledShot) {
               "%.1f %%\n", now->shots, 100.0 * now->saved_share(), now->caught, now->goals,
               100.0 * settled->saved_share());
   EXPECT_EQ(now->back_passes, 0);
-  EXPECT_LT(now->saved_share(), settled->saved_share());
-  EXPECT_GE(now->saved_share(), 0.3);
+  EXPECT_LT(now->saved_share(), settled->saved_share() - 0.2);
+  EXPECT_GE(now->saved_share(), 0.2);
 }
 
 // A teammate's back pass: the previous goalie catches it (back_pass_l on the engine's referee, rcssserver's

@@ -126,8 +126,6 @@ class Goalie {
   std::optional<BodyCommand> restart(const world::WorldModel& wm);
   BodyCommand move_to(const world::WorldModel& wm, Vector2D target, double power, double tolerance,
                       bool allow_turn = true);
-  /// Cycles until the goalie has `p` within `reach` m (omni dash, or a turn then forward dashes).
-  int goalie_reach_cycles(const world::WorldModel& wm, Vector2D p, double reach) const;
   BodyCommand face_for_lateral_moves(const world::WorldModel& wm, Vector2D ball);
 
   GoalieOptions options_;

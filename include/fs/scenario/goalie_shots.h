@@ -19,12 +19,20 @@
 
 namespace fs::scenario {
 
+/// How the after-pass shooter picks its point of the goal mouth, from the goalie's true state at the shot.
+enum class ShotAim {
+  OpenCorner,  ///< the path that passes farthest from the goalie's position
+  Reach,       ///< the point the goalie is latest for by agent/keeper_reach (body, velocity, dash model), as
+               ///< helios-base's shoot generator aims where the goalie cannot get
+};
+
 struct GoalieShotOptions {
   std::uint64_t seed = 1;
   int shots = 200;           ///< number of shots (each on a fresh engine)
   int settle_cycles = 20;    ///< cycles the ball is held before the shot (goalie positioning)
   int max_cycles = 60;       ///< cycles after the shot before it is judged
   bool after_pass = false;   ///< the match-like shots above instead of settled ones from 10..30 m
+  ShotAim aim = ShotAim::Reach;  ///< after_pass only
   agent::GoalieOptions goalie;  ///< goalie.legacy = the previous goalie
 };
 
@@ -33,10 +41,12 @@ struct GoalieShotResult {
   int goals = 0;
   int caught = 0;       ///< the goalie holds the ball (our free kick)
   int back_passes = 0;  ///< must stay 0: nobody of ours kicked before
+  int discarded = 0;    ///< after a pass: trials drawn again because the goalie caught the held ball
   double saved_share() const { return shots > 0 ? 1.0 - static_cast<double>(goals) / shots : 0.0; }
 };
 
-/// Runs the shots. Errors: engine set-up errors.
+/// Runs the shots. The after-pass shots play without offside: the goalie is our only defender, so the receiver
+/// would always be offside, where in matches our back line keeps him onside. Errors: engine set-up errors.
 Result<GoalieShotResult> run_goalie_shots(const GoalieShotOptions& options);
 
 /// Back passes: our defender 4 (scripted on the engine's truth) stands 12..25 m in front of our goal with the
