@@ -47,6 +47,15 @@ Decision::Decision(std::unique_ptr<Formation> formation, DecisionOptions options
       blend_(options.context_blend_cycles), planner_(options.planner), goalie_(options.goalie),
       stamina_(options.stamina) {}
 
+Vector2D formation_focus(const world::WorldModel& wm, const InterceptTable& table, bool use_reach) {
+  const Vector2D ball = Formation::ball_or_centre(wm);
+  if (!use_reach || wm.gameMode().type != GameType::PlayOn || !wm.ball().pos) return ball;
+  const int step = std::min({table.self_step(), table.mate_step(), table.opp_step()});
+  const BallPath& path = table.ball_path();
+  if (step >= 1000 || path.size == 0) return ball;
+  return path.at(step);
+}
+
 bool Decision::our_kickoff_expected(const world::WorldModel& wm) const {
   const auto& gm = wm.gameMode();
   if (gm.type == GameType::AfterGoal) return gm.restart_side() == wm.side();
@@ -113,8 +122,11 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
     mode_start_cycle_ = wm.cycle();
   }
   const std::string context = contexts_.update(wm);
+  // The interception table first: the chase below and the formation's focus point both read it.
+  if (gm.type == GameType::PlayOn) table_.update(wm);
+  const Vector2D focus = formation_focus(wm, table_, options_.focus_point);
   const Targets targets = blend_.apply(wm.cycle(), gm.type == GameType::PlayOn, context,
-                                       formation_->targets_for(Formation::ball_or_centre(wm), context));
+                                       formation_->targets_for(focus, context));
 
   // Dynamic position assignment: the same computation every teammate makes from its own view (no messages).
   const bool may_chase = gm.type == GameType::PlayOn || wm.our_set_play() || gm.type == GameType::DropBall;
@@ -128,7 +140,7 @@ CycleCommands Decision::decide(const world::WorldModel& wm) {
   const int marked = plan.mark_of[static_cast<std::size_t>(me)];
   const bool attacking = options_.attack_line && context == "attack" && gm.type == GameType::PlayOn;
   const Vector2D role_target =
-      attacking ? attack_line_target(targets, role, wm.offsideLineX(), Formation::ball_or_centre(wm), options_.attack)
+      attacking ? attack_line_target(targets, role, wm.offsideLineX(), focus, options_.attack)
                 : targets[static_cast<std::size_t>(role - 1)];
   Vector2D target =
       constrain_target(marked > 0 ? plan.mark_point[static_cast<std::size_t>(me)] : role_target, wm.offsideLineX());
@@ -285,7 +297,6 @@ BodyCommand Decision::decide_body(const world::WorldModel& wm, Vector2D target) 
       if ((u != wm.unum() && at_ball(wm.teammates()[u])) || at_ball(wm.opponents()[u])) cooldown_until_ = -1;
   }
   const bool cooling = wm.cycle() < cooldown_until_;
-  if (play_on) table_.update(wm);
   if (wm.kickable() && !cooling) {
     if (play_on) {
       intent_ = Intent::Kick;

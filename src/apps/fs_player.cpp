@@ -48,6 +48,12 @@ int main(int argc, char** argv) {
                  "off (helios-base's full chase rule)")
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
+  std::string focus_point = "off";
+  app.add_option("--focus-point", focus_point,
+                 "The formation's ball input in play on: the ball where the first player of either team reaches it "
+                 "(on, helios-base's focus point) | the ball as seen (off)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
   std::string attack_line = "on";
   app.add_option("--attack-line", attack_line,
                  "In the attack context the most advanced roles stand on the offside line: on | off (the "
@@ -162,6 +168,7 @@ int main(int argc, char** argv) {
   }
   opt.decision.team.assignment = assignment == "on";
   opt.decision.chaser_presses = chaser_presses == "on";
+  opt.decision.focus_point = focus_point == "on";
   opt.say = say == "on";
   opt.decision.attack_line = attack_line == "on";
   opt.decision.stamina_policy = stamina_policy == "on";

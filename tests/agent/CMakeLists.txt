@@ -1,4 +1,4 @@
-fs_gtest(agent_test SOURCES skills_test.cpp formation_test.cpp decision_test.cpp player_agent_test.cpp context_source_test.cpp context_blend_test.cpp attack_line_test.cpp team_assignment_test.cpp team_voice_test.cpp goalie_test.cpp defence_test.cpp DEPS fs_agent)
+fs_gtest(agent_test SOURCES skills_test.cpp formation_test.cpp decision_test.cpp player_agent_test.cpp context_source_test.cpp context_blend_test.cpp attack_line_test.cpp team_assignment_test.cpp team_voice_test.cpp goalie_test.cpp defence_test.cpp formation_focus_test.cpp DEPS fs_agent)
 # Trains a small formation with fs_learn (0.3 s release, ~8 s under ASan): not a unit test.
 fs_gtest(agent_learned_test SOURCES learned_formation_test.cpp DEPS fs_agent LABELS tool)
 fs_gtest(agent_sim_match_test SOURCES sim_match_test.cpp DEPS fs_agent fs_sim LABELS match)

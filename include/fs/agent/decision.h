@@ -84,7 +84,16 @@ struct DecisionOptions {
   AttackLineOptions attack;
   /// The with-ball planner's candidates and margins (action_planner.h).
   ActionPlannerOptions planner;
+  /// In play on, the formation's ball input is the focus point (formation_focus): where the ball will be when
+  /// the first player of either team reaches it (helios-base's Strategy focus point), so targets jump once per
+  /// pass to where it will be received rather than trailing the ball's flight. false: the ball as seen now.
+  bool focus_point = false;
 };
+
+/// The formation's ball input: in play on with `use_reach`, the ball's predicted position at the earliest reach
+/// step of the interception table (self, teammates, opponents; the ball as seen when nobody reaches it within
+/// the table's horizon); otherwise the ball as seen (the field centre when unknown). Own frame.
+Vector2D formation_focus(const world::WorldModel& wm, const InterceptTable& table, bool use_reach);
 
 /// What the decision did this cycle (for logs and tests).
 enum class Intent { None, Move, Position, Intercept, Kick, Catch, Wait, Search, Tackle };
