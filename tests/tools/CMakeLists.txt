@@ -1,9 +1,11 @@
-# The tools: timing.py and series.py --resume on made-up logs; match.sh with one coach off; series.py on a real
+# The tools: timing.py, defence_stats.py and series.py --resume on made-up logs; match.sh with one coach off; series.py on a real
 # Dask scheduler with two workers and tune.py on a local Dask cluster (tool; the Dask ones skip without Dask).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME tools_timing COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/timing_test.py)
   set_tests_properties(tools_timing PROPERTIES LABELS "tool")
+  add_test(NAME tools_defence_stats COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/defence_stats_test.py)
+  set_tests_properties(tools_defence_stats PROPERTIES LABELS "tool")
   add_test(NAME tools_series_resume COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/series_resume_test.py)
   set_tests_properties(tools_series_resume PROPERTIES LABELS "tool")
 endif()
