@@ -8,18 +8,18 @@
 #                  [-- extra fs_player options]
 # After the players it starts the online coach fs_coach on COACH_PORT (default PORT+2, rcssserver's
 # olcoach_port), which gives each player a heterogeneous type for its role; -C / --without-coach: no coach.
-# Without --formation the team plays its best configuration: the learned formation with the shipped contexts,
-# role assignment and marking. Logs go to LOG_DIR/TEAM_UNUM.log, overlay traces to TRACE_DIR/TEAM_UNUM.trace.csv;
-# --formation learned defaults --formations to the repository's formations/. learned-base = the learned
-# formation with only its normal context (formations/contexts-normal-only.json) and --assignment off: the
-# baseline for contexts + assignment.
+# Without --formation the team plays its best configuration against helios-base, learned-base: the learned
+# formation with only its normal context (formations/contexts-normal-only.json) and fixed roles (--assignment
+# off). learned = the same nets with the shipped contexts, role assignment and marking. Logs go to
+# LOG_DIR/TEAM_UNUM.log, overlay traces to TRACE_DIR/TEAM_UNUM.trace.csv; the learned kinds default
+# --formations to the repository's formations/.
 set -euo pipefail
 
 host=127.0.0.1
 port=6000
 team=FormationStr
 num=11
-formation=learned
+formation=learned-base
 formations=""
 log_dir=""
 trace_dir=""
